@@ -1,0 +1,37 @@
+// `animat`: the command-line entry point. Parses the subcommand, runs it, and turns every
+// InputError into one line on stderr with exit code 2 (no half-written output: commands write
+// through AtomicFile).
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.hpp"
+#include "core/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"animat: basal-ganglia action selection and navigation (Girard et al. 2005)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "animat 0.1.0");
+  animat::app::Action run;
+  animat::app::add_bg_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "animat: error: %s (see animat --help)\n", e.what());
+    return animat::kExitBadInput;
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const animat::InputError& e) {
+    std::fprintf(stderr, "animat: error: %s\n", e.what());
+    return animat::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "animat: internal error: %s\n", e.what());
+    return 1;
+  }
+}

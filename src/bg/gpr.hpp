@@ -1,0 +1,121 @@
+// GPR basal-ganglia loop (Gurney, Prescott & Redgrave 2001) as used by Girard et al. 2005,
+// appendix "GPR structure", with the fixes pinned in shared/MODEL.md §1:
+//
+//   tau da/dt = I - a,  y = f(a) = clamp(m (a - eps), 0, 1)                       (transfer)
+//   I_D1  = (1 + lambda) S_i - sum_{j!=i} w_ij y_D1_j                             (eqD1)
+//   I_D2  = (1 - lambda) S_i - sum_{j!=i} w_ij y_D2_j                             (eqD2)
+//   I_STN = S_i - y_GP_i
+//   I_GP  = - y_D2_i + 0.8 sum_j y_STN_j
+//   I_EP  = - y_D1_i - 0.4 y_GP_i + 0.8 sum_j y_STN_j  [+ 0.4 sum_j y_STNdorsal_j] (stnconnect)
+//   I_VL  = y_P_i - y_EP_i - 0.13 sum_{j!=i} y_TRN_j
+//   I_TRN = y_VL_i + y_P_i
+//   I_P   = y_VL_i                                                                (eqP)
+//
+// Reference integrator: synchronous forward Euler. Every input of a step is computed from the
+// outputs of the previous step, then a += (I - a) dt / tau, then y = f(a). Initial a = 0,
+// y = f(0).
+//
+// Lateral inhibition: dorsal w_ij = 1 (j != i); ventral w_ij = d(i,j) / (N/2) with d the
+// circular channel distance (MODEL.md fixes the paper's "|i-j| mod N/2" misprint).
+// The ventral sum is a circulant product; for even N it is computed in O(N) with the exact
+// recurrence L_{i+1} = L_i + (sum_j y_j) - 2 sum_{k=1..N/2} y_{i+k} (derivation in gpr.cpp);
+// lateral_weights() gives the dense matrix for inspection and tests.
+#pragma once
+#include <Eigen/Core>
+#include <array>
+#include <string_view>
+
+namespace animat::bg {
+
+enum Nucleus : int { D1 = 0, D2, STN, GP, EP, VL, TRN, P, kNucleusCount };
+inline constexpr std::array<std::string_view, kNucleusCount> kNucleusNames = {
+    "d1", "d2", "stn", "gp", "ep", "vl", "trn", "p"};
+
+// Piecewise-linear transfer function of one nucleus (appendix, Table 5).
+struct Transfer {
+  double eps = 0.0;
+  double m = 1.0;
+};
+
+inline double transfer(double a, const Transfer& t) {
+  if (a < t.eps) return 0.0;
+  const double y = t.m * (a - t.eps);
+  return y < 1.0 ? y : 1.0;
+}
+
+// Every constant of the loop equations. Defaults are the paper's (appendix, "GPR structure").
+struct GprParams {
+  double tau_s = 0.025;     // appendix: tau = 25 ms (ModelDB 83560 and Girard 2008 use 40 ms)
+  double dopamine = 0.2;    // appendix: lambda = 0.2
+  // Table 5: (eps, m) per nucleus, in Nucleus order.
+  std::array<Transfer, kNucleusCount> transfer = {{
+      {0.2, 1.0},    // D1
+      {0.2, 1.0},    // D2
+      {-0.25, 1.0},  // STN
+      {-0.2, 1.0},   // GP
+      {-0.2, 1.0},   // EP/SNr
+      {-0.8, 0.62},  // VL
+      {0.0, 0.5},    // TRN
+      {0.0, 1.0},    // P (cortex)
+  }};
+  double w_lateral = 1.0;       // eqD1/eqD2: striatal lateral inhibition scale
+  double w_d1_ep = 1.0;         // I_EP:  - y_D1
+  double w_d2_gp = 1.0;         // I_GP:  - y_D2
+  double w_gp_stn = 1.0;        // I_STN: - y_GP
+  double w_stn_gp = 0.8;        // I_GP:  + 0.8 sum y_STN
+  double w_stn_ep = 0.8;        // I_EP:  + 0.8 sum y_STN
+  double w_gp_ep = 0.4;         // I_EP:  - 0.4 y_GP
+  double w_p_vl = 1.0;          // I_VL:  + y_P
+  double w_ep_vl = 1.0;         // I_VL:  - y_EP
+  double w_trn_vl = 0.13;       // I_VL:  - 0.13 sum_{j!=i} y_TRN
+  double w_vl_trn = 1.0;        // I_TRN: + y_VL
+  double w_p_trn = 1.0;         // I_TRN: + y_P
+  double w_vl_p = 1.0;          // I_P:   + y_VL
+  double w_trans_stn = 0.4;     // stnconnect: + 0.4 sum y_STNdorsal into the ventral EP/SNr
+};
+
+enum class LateralShape { Uniform, Circular };
+
+// What is fixed for one loop during a run: parameters, shape, size and dt-derived constants
+// (computed once, as in NEST calibrate()).
+struct LoopModel {
+  GprParams params;
+  LateralShape shape = LateralShape::Uniform;
+  int channels = 2;
+  double dt_s = 0.001;
+  double k = 0.04;  // dt / tau, derived
+  LoopModel() = default;
+  LoopModel(const GprParams& p, LateralShape s, int n, double dt);
+  // Dense lateral weight matrix w_ij (zero diagonal), for inspection and tests.
+  Eigen::MatrixXd lateral_weights() const;
+};
+
+// What changes: activations and outputs of the eight nuclei, plus step workspace.
+struct LoopState {
+  std::array<Eigen::ArrayXd, kNucleusCount> a, y;
+  std::array<Eigen::ArrayXd, kNucleusCount> input;  // workspace: last step's inputs
+  explicit LoopState(const LoopModel& m);
+  LoopState() = default;
+  void reset(const LoopModel& m);
+};
+
+// Lateral inhibition sum L_i = sum_{j!=i} w_ij y_j, written into `out`.
+void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& out);
+
+// One reference Euler step. `extra_ep_input` is added to every EP/SNr input (the
+// trans-subthalamic term for the ventral loop; 0 for the dorsal loop).
+void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& salience, double extra_ep_input);
+
+// The two coupled loops. The dorsal STN outputs of the previous step feed the ventral
+// EP/SNr of this step (MODEL.md §1, "Coupling").
+struct CoupledModel {
+  LoopModel dorsal, ventral;
+};
+struct CoupledState {
+  LoopState dorsal, ventral;
+  explicit CoupledState(const CoupledModel& m) : dorsal(m.dorsal), ventral(m.ventral) {}
+};
+void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
+          const Eigen::ArrayXd& ventral_salience);
+
+}  // namespace animat::bg

@@ -1,0 +1,37 @@
+// The `animat bg` trace: drives one loop (dorsal, ventral) or the coupled pair with a
+// salience schedule and records every nucleus of every channel.
+//
+// Output columns: t, then for each loop present (dorsal first), for each nucleus in the order
+// d1,d2,stn,gp,ep,vl,trn,p, for each channel k: "<loop>.<nucleus>.<k>"; then
+// "dorsal.selected" (channel or -1) if the dorsal loop is present and "ventral.heading_deg"
+// (empty when nothing is selected) if the ventral loop is present. t is the time at the end
+// of the step, printed as the shortest text that reads back to the same double.
+#pragma once
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "bg/presets.hpp"
+#include "bg/schedule.hpp"
+
+namespace animat::bg {
+
+enum class LoopKind { Dorsal, Ventral, Coupled };
+
+struct TraceOptions {
+  LoopKind loop = LoopKind::Dorsal;
+  double duration_s = 1.0;
+  double dt_s = 0.001;
+  long every = 1;             // one output row every `every` steps
+  bool persistence = false;   // add the preset's persistence terms w * y_P to the saliences
+  BgPreset preset;
+};
+
+// Validates options against the schedule (InputError naming the option or the file), then
+// runs and streams the CSV text to `sink` in chunks.
+void run_trace(const TraceOptions& opt, const Schedule& sched,
+               const std::function<void(std::string_view)>& sink);
+
+LoopKind parse_loop_kind(const std::string& s);  // InputError for unknown names
+
+}  // namespace animat::bg

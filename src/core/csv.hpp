@@ -1,0 +1,40 @@
+// Small CSV helpers shared by every tool that reads or writes tables:
+// strict number parsing, shortest round-trip formatting, and an output file that only
+// appears under its final name once it is complete (no half-written output on error).
+#pragma once
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace animat {
+
+// Splits one CSV line on commas (no quoting: our tables hold numbers and plain names).
+std::vector<std::string_view> split_csv_line(std::string_view line);
+
+// Parses a whole field as a finite double; nullopt if empty, trailing junk, nan or inf.
+std::optional<double> parse_finite(std::string_view field);
+
+// Appends the shortest decimal text that reads back to exactly `v` (std::to_chars).
+void append_double(std::string& out, double v);
+
+// Writes to "<path>.partial" and renames to `path` on commit(); if destroyed without
+// commit() (error, exception) the partial file is removed.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);  // throws InputError if it cannot be created
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  void write(std::string_view s);
+  void commit();  // flush, close, rename; throws InputError on failure
+  void discard();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, partial_;
+  std::FILE* f_ = nullptr;
+};
+
+}  // namespace animat

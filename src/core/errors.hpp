@@ -1,0 +1,23 @@
+// Errors at the boundary (files, command line). See STYLE.md "Errors in three tiers":
+// programming bugs are asserts; bad input is an InputError carrying where it happened, so the
+// command prints one line "file:line:col: what was expected" and exits with code 2.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace animat {
+
+// Exit code for any bad input (file, key, command-line value).
+inline constexpr int kExitBadInput = 2;
+
+class InputError : public std::runtime_error {
+ public:
+  // `where` is "file", "file:line", "file:line:col" or "file: key.path"; `what` says what was
+  // expected. The message is "where: what".
+  InputError(const std::string& where, const std::string& what);
+};
+
+// "file:line:col" helper.
+std::string location(const std::string& file, long line = 0, long col = 0);
+
+}  // namespace animat

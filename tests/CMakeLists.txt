@@ -1,0 +1,15 @@
+include(GoogleTest)
+function(animat_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ANIMAT_SOURCE_DIR="${ANIMAT_SOURCE_DIR}" ANIMAT_BINARY="$<TARGET_FILE:animat>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+animat_test(bg_test animat_bg)
+animat_test(cli_bg_test animat_bg)
+
+if(ANIMAT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_dependencies(cli_bg_test animat)
