@@ -10,6 +10,8 @@
 
 namespace animat::app {
 
+namespace {
+
 void add_bg_command(CLI::App& app, Action& run) {
   struct Args {
     std::string loop = "dorsal", saliences, preset = "paper", out;
@@ -51,4 +53,7 @@ void add_bg_command(CLI::App& app, Action& run) {
   };
 }
 
+const Registrar registrar{"bg", add_bg_command};
+
+}  // namespace
 }  // namespace animat::app

@@ -3,16 +3,32 @@
 // through AtomicFile).
 #include <cstdio>
 #include <exception>
+#include <map>
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+
+namespace animat::app {
+
+static std::map<std::string, AddCommand>& registry() {
+  static std::map<std::string, AddCommand> r;  // function-local: safe from init order
+  return r;
+}
+
+Registrar::Registrar(const char* name, AddCommand add) { registry()[name] = add; }
+
+void add_all_commands(CLI::App& app, Action& run) {
+  for (auto& [name, add] : registry()) add(app, run);
+}
+
+}  // namespace animat::app
 
 int main(int argc, char** argv) {
   CLI::App app{"animat: basal-ganglia action selection and navigation (Girard et al. 2005)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "animat 0.1.0");
   animat::app::Action run;
-  animat::app::add_bg_command(app, run);
+  animat::app::add_all_commands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

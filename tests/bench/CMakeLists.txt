@@ -1,4 +1,6 @@
+# One benchmark binary (build/animat_bench) from every tests/bench/*_bench.cpp.
 find_package(benchmark REQUIRED)
-add_executable(animat_bench bg_bench.cpp)
-target_link_libraries(animat_bench PRIVATE animat_bg benchmark::benchmark benchmark::benchmark_main)
+file(GLOB ANIMAT_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+add_executable(animat_bench ${ANIMAT_BENCHES})
+target_link_libraries(animat_bench PRIVATE animat_libs benchmark::benchmark benchmark::benchmark_main)
 set_target_properties(animat_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
