@@ -47,34 +47,56 @@ void LoopState::reset(const LoopModel& m) {
 
 namespace {
 
-// Circular lateral sums of two output vectors at once (D1 and D2): two independent add
-// chains interleaved, so the CPU overlaps their latencies. No modulo in the loop.
+// Circular lateral sums of two output vectors at once (D1 and D2). The recurrence of the
+// header note runs from two starting points, i = 0 and i = N/2, whose values follow from one
+// pass over y: on an even circle d(N/2, j) = N/2 - d(0, j), so D_{N/2} = (N/2) T - D_0, and
+// A_{N/2} = T - A_0. Four independent add chains of length N/2 (two vectors x two halves)
+// replace two chains of length N; the CPU overlaps them. No modulo in the loop.
+struct CircularStart {
+  double total = 0, d0 = 0, a0 = 0;
+};
+
+inline CircularStart circular_start(const double* y, int n, int half) {
+  // Two accumulators per sum (even / odd j) halve the dependency chains; n is even.
+  double t0 = 0, t1 = 0, d0 = 0, d1 = 0, w0 = 0, w1 = 0;
+  for (int j = 0; j < n; j += 2) {
+    const double dist0 = j <= half ? j : n - j;            // d(0, j)
+    const double dist1 = j + 1 <= half ? j + 1 : n - j - 1;  // d(0, j + 1)
+    t0 += y[j];
+    t1 += y[j + 1];
+    d0 += dist0 * y[j];
+    d1 += dist1 * y[j + 1];
+  }
+  int k = 1;
+  for (; k + 1 <= half; k += 2) {
+    w0 += y[k];
+    w1 += y[k + 1];
+  }
+  if (k <= half) w0 += y[k];
+  return {t0 + t1, d0 + d1, w0 + w1};
+}
+
 void circular_pair(const LoopModel& m, const double* ya, const double* yb, double* oa, double* ob) {
   const int n = m.channels, half = n / 2;
-  double ta = 0.0, tb = 0.0, da = 0.0, db = 0.0, wa = 0.0, wb = 0.0;
-  for (int j = 0; j < n; ++j) {
-    ta += ya[j];
-    tb += yb[j];
-    const double dist = j <= half ? j : n - j;  // d(0, j)
-    da += dist * ya[j];
-    db += dist * yb[j];
-  }
-  for (int kk = 1; kk <= half; ++kk) {
-    wa += ya[kk];
-    wb += yb[kk];
-  }
+  const CircularStart sa = circular_start(ya, n, half), sb = circular_start(yb, n, half);
   const double scale = m.params.w_lateral / half;
-  int add = half + 1 == n ? 0 : half + 1, sub = 1 == n ? 0 : 1;
-  for (int i = 0; i < n; ++i) {
-    oa[i] = da * scale;
-    ob[i] = db * scale;
-    da += ta - 2.0 * wa;
-    db += tb - 2.0 * wb;
-    // slide the window from (i+1 .. i+half) to (i+2 .. i+half+1)
-    wa += ya[add] - ya[sub];
-    wb += yb[add] - yb[sub];
-    if (++add == n) add = 0;
-    if (++sub == n) sub = 0;
+  double da1 = sa.d0, da2 = half * sa.total - sa.d0, wa = sa.a0;
+  double db1 = sb.d0, db2 = half * sb.total - sb.d0, wb = sb.a0;
+  for (int i = 0; i < half; ++i) {
+    oa[i] = da1 * scale;
+    oa[i + half] = da2 * scale;
+    ob[i] = db1 * scale;
+    ob[i + half] = db2 * scale;
+    // Second half's window is the complement of the first's: A_{i+N/2} = T - A_i.
+    da1 += sa.total - 2.0 * wa;
+    da2 += 2.0 * wa - sa.total;
+    db1 += sb.total - 2.0 * wb;
+    db2 += 2.0 * wb - sb.total;
+    // Slide the window from (i+1 .. i+half) to (i+2 .. i+half+1); i + half + 1 < n here
+    // except on the last step, where it wraps to 0.
+    const int add = i + half + 1 < n ? i + half + 1 : 0;
+    wa += ya[add] - ya[i + 1];
+    wb += yb[add] - yb[i + 1];
   }
 }
 

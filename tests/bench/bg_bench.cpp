@@ -32,3 +32,16 @@ static void BM_VentralLateralSum(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_VentralLateralSum);
+
+static void BM_LoopStep(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  GprParams p;
+  LoopModel m(p, n == 2 ? LateralShape::Uniform : LateralShape::Circular, n, 0.001);
+  LoopState s(m);
+  Eigen::ArrayXd S = Eigen::ArrayXd::LinSpaced(n, 0.0, 0.5);
+  for (auto _ : state) {
+    step(m, s, S, 0.0);
+    benchmark::DoNotOptimize(s.y[EP].data());
+  }
+}
+BENCHMARK(BM_LoopStep)->Arg(2)->Arg(36);
