@@ -1,0 +1,52 @@
+// `animat check SCENE`: validates a scene file (world/scene.hpp) and prints a short summary.
+// A bad scene is one line "animat: error: FILE: key.path: what was expected", exit code 2.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
+
+namespace animat::app {
+
+namespace {
+
+void add_check_command(CLI::App& app, Action& run) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("check", "Validate a scene file and print a summary");
+  sub->add_option("scene", *path, "scene JSON file (see scenes/README.md)")->required();
+  run = [path]() {
+    const world::Scene s = world::load_scene(*path);
+    const world::World w(s);  // builds the Box2D world too: proves the scene is usable
+    std::printf("scene %s (%s): valid\n", s.name.c_str(), s.file.c_str());
+    std::printf("  arena %g x %g m, %zu wall segments\n", s.width_m, s.height_m, s.walls.size());
+    for (const auto& r : w.resources()) {
+      std::printf("  resource %-4s %-3s at (%.2f, %.2f) m, %g m square", r.spec.label.c_str(),
+                  world::resource_type_name(r.spec.type), r.spec.centre.x, r.spec.centre.y, r.spec.size_m);
+      if (!r.spec.present_mapping) std::printf(", absent while mapping");
+      if (!r.spec.present_test) std::printf(", absent in tests");
+      if (r.spec.appear_s > 0) std::printf(", appears at %g s", r.spec.appear_s);
+      if (r.spec.disappear_s < 1e300) std::printf(", removed at %g s", r.spec.disappear_s);
+      if (r.spec.capacity < 1e300) std::printf(", capacity %g", r.spec.capacity);
+      std::printf("\n");
+    }
+    std::printf("  start (%.2f, %.2f) m heading %g deg; E %g, E_P %g, fear %g\n", s.start.x_m, s.start.y_m,
+                world::rad_to_deg(s.start.heading_rad), s.initial.E, s.initial.Ep, s.initial.fear);
+    std::printf("  saliences %s", s.saliences.preset.c_str());
+    if (s.saliences.w_plan) std::printf(", w_plan %g", *s.saliences.w_plan);
+    if (s.saliences.w_taxon_ep) std::printf(", w_taxon_ep %g", *s.saliences.w_taxon_ep);
+    std::printf("; bg preset %s; seed %llu; noise %s\n", s.bg_preset.c_str(), static_cast<unsigned long long>(s.seed),
+                s.noise.enabled ? "on" : "off");
+    if (!s.protocol.experiment.empty())
+      std::printf("  protocol %s: %d runs, stop on %s, cap %g s, mapping %g s, %zu rows\n", s.protocol.experiment.c_str(),
+                  s.protocol.runs, s.protocol.stop_on.c_str(), s.protocol.max_duration_s, s.protocol.mapping_duration_s,
+                  s.protocol.rows.size());
+    return 0;
+  };
+}
+
+const Registrar registrar{"check", add_check_command};
+
+}  // namespace
+}  // namespace animat::app

@@ -1,0 +1,76 @@
+// Small 2D geometry for the world and the senses: points, segments, exact ray/segment and
+// disc/segment tests. Everything is double precision, metres and radians.
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+namespace animat::world {
+
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double kTwoPi = 2.0 * kPi;
+inline constexpr double deg_to_rad(double d) { return d * (kPi / 180.0); }
+inline constexpr double rad_to_deg(double r) { return r * (180.0 / kPi); }
+
+struct Vec2 {
+  double x = 0.0, y = 0.0;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+inline Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
+
+// Angle wrapped into (-pi, pi].
+inline double wrap_pi(double a) {
+  a = std::remainder(a, kTwoPi);
+  return a <= -kPi ? a + kTwoPi : a;
+}
+// Angle wrapped into [0, 2 pi).
+inline double wrap_2pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  return a >= kTwoPi ? 0.0 : a;
+}
+
+// Distance from point p to segment [a, b].
+inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len2 = dot(ab, ab);
+  double t = len2 > 0 ? dot(p - a, ab) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return norm(p - (a + t * ab));
+}
+
+// Distance t >= 0 along the ray o + t d (d a unit vector) to segment [a, b], or a negative
+// value when the ray misses it. A ray that grazes an endpoint hits; a ray parallel to the
+// segment misses (zero-thickness segments are invisible edge-on).
+inline double ray_segment(Vec2 o, Vec2 d, Vec2 a, Vec2 b) {
+  const Vec2 e = b - a;
+  const double den = cross(d, e);
+  if (den == 0.0) return -1.0;
+  const Vec2 ao = a - o;
+  const double t = cross(ao, e) / den;
+  const double u = cross(ao, d) / den;
+  if (t < 0.0 || u < 0.0 || u > 1.0) return -1.0;
+  return t;
+}
+
+// Whether the open segments [p, q] and [a, b] intersect (proper or touching).
+inline bool segments_intersect(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
+  const double d1 = cross(q - p, a - p), d2 = cross(q - p, b - p);
+  const double d3 = cross(b - a, p - a), d4 = cross(b - a, q - a);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on = [](Vec2 s, Vec2 t, Vec2 r) {  // r on segment [s, t], given collinear
+    return std::min(s.x, t.x) <= r.x && r.x <= std::max(s.x, t.x) && std::min(s.y, t.y) <= r.y &&
+           r.y <= std::max(s.y, t.y);
+  };
+  if (d1 == 0 && on(p, q, a)) return true;
+  if (d2 == 0 && on(p, q, b)) return true;
+  if (d3 == 0 && on(a, b, p)) return true;
+  if (d4 == 0 && on(a, b, q)) return true;
+  return false;
+}
+
+}  // namespace animat::world

@@ -1,0 +1,578 @@
+// Strict scene loader. Sections: 1. JSON reading with key paths; 2. value readers;
+// 3. the scene's objects; 4. geometric checks.
+#include "world/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace animat::world {
+
+using json = nlohmann::json;
+
+const char* resource_type_name(ResourceType t) {
+  return t == ResourceType::E ? "E" : t == ResourceType::Ep ? "Ep" : "DA";
+}
+
+int Scene::resource_index(const std::string& label) const {
+  for (std::size_t i = 0; i < resources.size(); ++i)
+    if (resources[i].label == label) return static_cast<int>(i);
+  return -1;
+}
+
+const Region* Scene::region(const std::string& n) const {
+  for (const auto& r : regions)
+    if (r.name == n) return &r;
+  return nullptr;
+}
+
+namespace {
+
+// ---- 1. JSON reading with key paths ----
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+std::string shown(const json& j) {
+  if (j.is_object()) return "an object";
+  if (j.is_array()) return "an array";
+  std::string s = j.dump();
+  if (s.size() > 40) s = s.substr(0, 37) + "...";
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+struct Ctx {
+  std::string file;
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InputError(path.empty() ? file : file + ": " + path, what);
+  }
+};
+
+// An object whose keys are consumed one by one; done() rejects the keys nobody asked for.
+// "_comment" (a string or an array of strings) is accepted in every object.
+class Obj {
+ public:
+  Obj(const Ctx& c, const json& j, std::string path) : c_(c), j_(j), path_(std::move(path)) {
+    if (!j.is_object()) c_.fail(path_, std::string("expected an object, got ") + type_name(j));
+    if (j.contains("_comment")) {
+      const json& cm = j["_comment"];
+      bool ok = cm.is_string() || cm.is_array();
+      if (cm.is_array())
+        for (const auto& e : cm) ok = ok && e.is_string();
+      if (!ok) c_.fail(join(path_, "_comment"), "expected a string or an array of strings");
+    }
+    allowed_.insert("_comment");
+  }
+  const json* opt(const std::string& key) {
+    allowed_.insert(key);
+    auto it = j_.find(key);
+    return it == j_.end() ? nullptr : &*it;
+  }
+  const json& req(const std::string& key) {
+    const json* v = opt(key);
+    if (!v) c_.fail(join(path_, key), "missing required key");
+    return *v;
+  }
+  std::string at(const std::string& key) const { return join(path_, key); }
+  const std::string& path() const { return path_; }
+  const json& raw() const { return j_; }
+  void done() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      if (allowed_.count(it.key())) continue;
+      std::string list;
+      for (const auto& k : order_of(allowed_)) list += (list.empty() ? "" : ", ") + k;
+      c_.fail(join(path_, it.key()), "unknown key (allowed here: " + list + ")");
+    }
+  }
+
+ private:
+  static std::vector<std::string> order_of(const std::set<std::string>& s) {
+    std::vector<std::string> v;
+    for (const auto& k : s)
+      if (k != "_comment") v.push_back(k);
+    v.push_back("_comment");
+    return v;
+  }
+  const Ctx& c_;
+  const json& j_;
+  std::string path_;
+  std::set<std::string> allowed_;
+};
+
+// ---- 2. value readers ----
+
+double number(const Ctx& c, const json& j, const std::string& path, double lo, double hi, bool lo_open = false,
+              bool hi_open = false) {
+  auto range = [&] {
+    std::string r = std::string(lo_open ? "(" : "[") + (std::isinf(lo) ? "-inf" : fmt(lo)) + ", " +
+                    (std::isinf(hi) ? "inf" : fmt(hi)) + (hi_open ? ")" : "]");
+    return r;
+  };
+  if (!j.is_number()) c.fail(path, "expected a number in " + range() + ", got " + shown(j));
+  const double v = j.get<double>();
+  const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  if (!ok) c.fail(path, "expected a number in " + range() + ", got " + shown(j));
+  return v;
+}
+
+long integer(const Ctx& c, const json& j, const std::string& path, long lo, long hi) {
+  const std::string want = "expected an integer " + std::to_string(lo) + ".." + std::to_string(hi);
+  if (!j.is_number_integer()) c.fail(path, want + ", got " + shown(j));
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(hi)) c.fail(path, want + ", got " + shown(j));
+    return static_cast<long>(u);
+  }
+  const auto v = j.get<std::int64_t>();
+  if (v < lo || v > hi) c.fail(path, want + ", got " + shown(j));
+  return static_cast<long>(v);
+}
+
+std::string string(const Ctx& c, const json& j, const std::string& path) {
+  if (!j.is_string()) c.fail(path, std::string("expected a string, got ") + shown(j));
+  return j.get<std::string>();
+}
+
+std::string one_of(const Ctx& c, const json& j, const std::string& path, const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  if (!j.is_string()) c.fail(path, "expected one of " + list + ", got " + shown(j));
+  const auto s = j.get<std::string>();
+  if (std::find(allowed.begin(), allowed.end(), s) == allowed.end())
+    c.fail(path, "expected one of " + list + ", got " + shown(j));
+  return s;
+}
+
+bool boolean(const Ctx& c, const json& j, const std::string& path) {
+  if (!j.is_boolean()) c.fail(path, std::string("expected true or false, got ") + shown(j));
+  return j.get<bool>();
+}
+
+const json& array(const Ctx& c, const json& j, const std::string& path, std::size_t min_size = 0) {
+  if (!j.is_array()) c.fail(path, std::string("expected an array, got ") + type_name(j));
+  if (j.size() < min_size) c.fail(path, "expected at least " + std::to_string(min_size) + " elements, got " + std::to_string(j.size()));
+  return j;
+}
+
+Vec2 point(const Ctx& c, const json& j, const std::string& path) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+    c.fail(path, "expected a point [x_m, y_m], got " + shown(j));
+  return {number(c, j[0], index(path, 0), -1e6, 1e6), number(c, j[1], index(path, 1), -1e6, 1e6)};
+}
+
+template <class T, class F>
+void optional_into(Obj& o, const std::string& key, T& out, F read) {
+  if (const json* v = o.opt(key)) out = read(*v, o.at(key));
+}
+
+// ---- 3. the scene's objects ----
+
+struct WallSource {  // for messages: which entry and point a segment came from
+  int entry, point;
+};
+
+void read_walls(const Ctx& c, const json& arr, Scene& s, std::vector<WallSource>& src) {
+  array(c, arr, "walls", 1);
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string p = index("walls", i);
+    Obj o(c, arr[i], p);
+    const int gray = static_cast<int>(integer(c, o.req("gray"), o.at("gray"), 0, 255));
+    if (gray == kGrayE || gray == kGrayEp || gray == kGrayDA)
+      c.fail(o.at("gray"), "expected a wall gray other than 255 (E), 127 (E_P) and 31 (DA), got " + std::to_string(gray) +
+                               ": the camera tells resources from walls by their gray");
+    std::string label;
+    optional_into(o, "label", label, [&](const json& v, const std::string& at) { return string(c, v, at); });
+    const json& pts = array(c, o.req("points"), o.at("points"), 2);
+    std::vector<Vec2> v;
+    for (std::size_t k = 0; k < pts.size(); ++k) v.push_back(point(c, pts[k], index(o.at("points"), k)));
+    o.done();
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (v[k].x < -1e-9 || v[k].x > s.width_m + 1e-9 || v[k].y < -1e-9 || v[k].y > s.height_m + 1e-9)
+        c.fail(index(o.at("points"), k), "point (" + fmt(v[k].x) + ", " + fmt(v[k].y) + ") is outside the arena [0, " +
+                                             fmt(s.width_m) + "] x [0, " + fmt(s.height_m) + "] m");
+      if (k == 0) continue;
+      if (norm(v[k] - v[k - 1]) < 1e-6)
+        c.fail(index(o.at("points"), k), "zero-length wall segment (same point as points[" + std::to_string(k - 1) + "])");
+      s.walls.push_back(Wall{v[k - 1], v[k], gray, label, static_cast<int>(i)});
+      src.push_back({static_cast<int>(i), static_cast<int>(k)});
+    }
+  }
+}
+
+ResourceType parse_type(const Ctx& c, const json& j, const std::string& path) {
+  const auto t = one_of(c, j, path, {"E", "Ep", "DA"});
+  return t == "E" ? ResourceType::E : t == "Ep" ? ResourceType::Ep : ResourceType::DA;
+}
+
+void read_resources(const Ctx& c, const json& arr, Scene& s) {
+  array(c, arr, "resources");
+  int count[kResourceTypes] = {0, 0, 0};
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string p = index("resources", i);
+    Obj o(c, arr[i], p);
+    ResourceSpec r;
+    r.type = parse_type(c, o.req("type"), o.at("type"));
+    r.label = std::string(resource_type_name(r.type)) + std::to_string(++count[static_cast<int>(r.type)]);
+    optional_into(o, "label", r.label, [&](const json& v, const std::string& at) {
+      auto l = string(c, v, at);
+      if (l.empty()) c.fail(at, "expected a non-empty label");
+      return l;
+    });
+    r.centre = point(c, o.req("centre_m"), o.at("centre_m"));
+    optional_into(o, "size_m", r.size_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5, true); });
+    optional_into(o, "capacity", r.capacity, [&](const json& v, const std::string& at) {
+      return number(c, v, at, 0, 1e12, true);
+    });
+    if (const json* pr = o.opt("present_in")) {
+      Obj q(c, *pr, o.at("present_in"));
+      optional_into(q, "mapping", r.present_mapping, [&](const json& v, const std::string& at) { return boolean(c, v, at); });
+      optional_into(q, "test", r.present_test, [&](const json& v, const std::string& at) { return boolean(c, v, at); });
+      q.done();
+    }
+    optional_into(o, "appear_s", r.appear_s, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1e9); });
+    optional_into(o, "disappear_s", r.disappear_s, [&](const json& v, const std::string& at) {
+      return number(c, v, at, r.appear_s, 1e9, true);
+    });
+    o.done();
+    const double h = r.size_m / 2;
+    if (r.centre.x - h < 0 || r.centre.x + h > s.width_m || r.centre.y - h < 0 || r.centre.y + h > s.height_m)
+      c.fail(o.at("centre_m"), "the " + fmt(r.size_m) + " m square at (" + fmt(r.centre.x) + ", " + fmt(r.centre.y) +
+                                   ") is not inside the arena [0, " + fmt(s.width_m) + "] x [0, " + fmt(s.height_m) + "] m");
+    for (const auto& q : s.resources)
+      if (q.label == r.label) c.fail(o.at("label"), "duplicate resource label \"" + r.label + "\"");
+    s.resources.push_back(r);
+  }
+}
+
+Pose read_pose(const Ctx& c, const json& j, const std::string& path) {
+  Obj o(c, j, path);
+  Pose p;
+  p.x_m = number(c, o.req("x_m"), o.at("x_m"), -1e6, 1e6);
+  p.y_m = number(c, o.req("y_m"), o.at("y_m"), -1e6, 1e6);
+  p.heading_rad = deg_to_rad(number(c, o.req("heading_deg"), o.at("heading_deg"), -360, 360));
+  o.done();
+  return p;
+}
+
+void read_protocol(const Ctx& c, const json& j, Scene& s) {
+  Obj o(c, j, "protocol");
+  Protocol& p = s.protocol;
+  p.experiment = one_of(c, o.req("experiment"), o.at("experiment"),
+                        {"exp1", "exp2_new", "exp2_exhausted", "exp3_danger", "exp3_tmaze", "none"});
+  optional_into(o, "runs", p.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
+  optional_into(o, "stop_on", p.stop_on, [&](const json& v, const std::string& at) { return one_of(c, v, at, {"death", "reload_Ep"}); });
+  optional_into(o, "max_duration_s", p.max_duration_s, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1e9, true); });
+  optional_into(o, "mapping_duration_s", p.mapping_duration_s, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1e9); });
+  if (const json* rows = o.opt("rows")) {
+    array(c, *rows, o.at("rows"));
+    for (std::size_t i = 0; i < rows->size(); ++i) {
+      Obj r(c, (*rows)[i], index(o.at("rows"), i));
+      ProtocolRow row;
+      row.label = string(c, r.req("label"), r.at("label"));
+      optional_into(r, "runs", row.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
+      auto unit = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); };
+      optional_into(r, "E", row.E, unit);
+      optional_into(r, "Ep", row.Ep, unit);
+      optional_into(r, "fear", row.fear, unit);
+      optional_into(r, "w_plan", row.w_plan, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); });
+      optional_into(r, "w_taxon_ep", row.w_taxon_ep, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); });
+      if (const json* ab = r.opt("absent")) {
+        array(c, *ab, r.at("absent"));
+        for (std::size_t k = 0; k < ab->size(); ++k) {
+          auto l = string(c, (*ab)[k], index(r.at("absent"), k));
+          if (s.resource_index(l) < 0) c.fail(index(r.at("absent"), k), "no resource labelled \"" + l + "\" in this scene");
+          row.absent.push_back(l);
+        }
+      }
+      r.done();
+      p.rows.push_back(row);
+    }
+  }
+  o.done();
+}
+
+// ---- 4. geometric checks ----
+
+void check_boundary_closed(const Ctx& c, const Scene& s) {
+  struct Side {
+    const char* name;
+    bool vertical;
+    double coord, length;
+  };
+  const Side sides[4] = {{"south", false, 0, s.width_m}, {"north", false, s.height_m, s.width_m},
+                         {"west", true, 0, s.height_m}, {"east", true, s.width_m, s.height_m}};
+  const double eps = 1e-9;
+  for (const auto& side : sides) {
+    std::vector<std::pair<double, double>> iv;
+    for (const auto& w : s.walls) {
+      const double a0 = side.vertical ? w.a.x : w.a.y, b0 = side.vertical ? w.b.x : w.b.y;
+      if (std::abs(a0 - side.coord) > eps || std::abs(b0 - side.coord) > eps) continue;
+      const double a1 = side.vertical ? w.a.y : w.a.x, b1 = side.vertical ? w.b.y : w.b.x;
+      iv.push_back({std::min(a1, b1), std::max(a1, b1)});
+    }
+    std::sort(iv.begin(), iv.end());
+    double covered = 0;
+    for (const auto& [lo, hi] : iv) {
+      if (lo > covered + eps) break;
+      covered = std::max(covered, hi);
+    }
+    if (covered < side.length - eps) {
+      double gap_end = side.length;
+      for (const auto& [lo, hi] : iv)
+        if (lo > covered + eps) {
+          gap_end = lo;
+          break;
+        }
+      const char* axis = side.vertical ? "y" : "x";
+      c.fail("walls", std::string("the arena boundary is not closed: the ") + side.name + " side (" + (side.vertical ? "x" : "y") +
+                          " = " + fmt(side.coord) + ") has no wall from " + axis + " = " + fmt(covered) + " to " + axis + " = " +
+                          fmt(gap_end) + " m");
+    }
+  }
+}
+
+void check_resources_clear(const Ctx& c, const Scene& s, const std::vector<WallSource>& src) {
+  for (std::size_t i = 0; i < s.resources.size(); ++i) {
+    const auto& r = s.resources[i];
+    const double h = r.size_m / 2;
+    const Vec2 q[4] = {{r.centre.x - h, r.centre.y - h}, {r.centre.x + h, r.centre.y - h},
+                       {r.centre.x + h, r.centre.y + h}, {r.centre.x - h, r.centre.y + h}};
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+      const auto& wl = s.walls[w];
+      bool hit = false;
+      for (int e = 0; e < 4 && !hit; ++e) hit = segments_intersect(q[e], q[(e + 1) % 4], wl.a, wl.b);
+      auto inside = [&](Vec2 p) { return p.x > q[0].x && p.x < q[2].x && p.y > q[0].y && p.y < q[2].y; };
+      hit = hit || inside(wl.a) || inside(wl.b);
+      if (hit)
+        c.fail(index("resources", i), "the " + fmt(r.size_m) + " m square at (" + fmt(r.centre.x) + ", " + fmt(r.centre.y) +
+                                          ") touches walls[" + std::to_string(src[w].entry) + "]; a resource must be clear of every wall");
+    }
+  }
+}
+
+void check_start(const Ctx& c, const Scene& s, const std::vector<WallSource>& src) {
+  const Vec2 p{s.start.x_m, s.start.y_m};
+  const double r = s.body.radius_m;
+  if (p.x - r < 0 || p.x + r > s.width_m || p.y - r < 0 || p.y + r > s.height_m)
+    c.fail("start", "the animat's disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") is not inside the arena");
+  for (std::size_t w = 0; w < s.walls.size(); ++w)
+    if (point_segment_distance(p, s.walls[w].a, s.walls[w].b) < r + 0.01)
+      c.fail("start", "the animat's " + fmt(2 * r) + " m disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") overlaps walls[" +
+                          std::to_string(src[w].entry) + "] (needs " + fmt(r + 0.01) + " m clearance from the centre)");
+}
+
+// Duplicate keys: nlohmann keeps the last one silently, so the parse callback rejects them.
+struct DupFrame {
+  bool is_array = false;
+  long idx = -1;
+  std::string key;
+  std::set<std::string> keys;
+};
+
+std::string dup_path(const std::vector<DupFrame>& st) {
+  std::string p;
+  for (std::size_t i = 0; i + 1 < st.size(); ++i) {
+    if (st[i].is_array)
+      p = index(p, static_cast<std::size_t>(st[i].idx));
+    else
+      p = join(p, st[i].key);
+  }
+  return p;
+}
+
+json parse_json(const Ctx& c, const std::string& text) {
+  std::vector<DupFrame> st;
+  auto enter_value = [&] {
+    if (!st.empty() && st.back().is_array) ++st.back().idx;
+  };
+  json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) -> bool {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+        enter_value();
+        st.push_back({});
+        break;
+      case json::parse_event_t::array_start:
+        enter_value();
+        st.push_back({true, -1, "", {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!st.empty()) st.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        auto k = parsed.get<std::string>();
+        if (!st.back().keys.insert(k).second) {
+          st.back().key = k;
+          c.fail(join(dup_path(st), k), "duplicate key");
+        }
+        st.back().key = k;
+        break;
+      }
+      case json::parse_event_t::value:
+        enter_value();
+        break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, cb);
+  } catch (const json::parse_error& e) {
+    long line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+    std::string what = e.what();
+    auto pos = what.find("column ");
+    if (pos != std::string::npos) pos = what.find(": ", pos);
+    what = pos == std::string::npos ? what : what.substr(pos + 2);
+    throw InputError(location(c.file, line, col), "invalid JSON: " + what);
+  }
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& name) {
+  const Ctx c{name};
+  const json root = parse_json(c, text);
+  Obj o(c, root, "");
+  Scene s;
+  s.file = name;
+  if (const json* cm = root.is_object() && root.contains("_comment") ? &root["_comment"] : nullptr) {
+    if (cm->is_string()) s.comment.push_back(cm->get<std::string>());
+    else
+      for (const auto& l : *cm) s.comment.push_back(l.get<std::string>());
+  }
+  s.name = string(c, o.req("name"), "name");
+  {
+    Obj a(c, o.req("arena"), "arena");
+    s.width_m = number(c, a.req("width_m"), a.at("width_m"), 0, 1000, true);
+    s.height_m = number(c, a.req("height_m"), a.at("height_m"), 0, 1000, true);
+    a.done();
+  }
+  // Optional parameter blocks first: the body radius is needed by the start check.
+  if (const json* b = o.opt("body")) {
+    Obj q(c, *b, "body");
+    optional_into(q, "diameter_m", s.body.radius_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5, true) / 2; });
+    optional_into(q, "speed_mps", s.body.speed_mps, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10, true); });
+    optional_into(q, "turn_rate_deg_s", s.body.turn_rate_rad_s, [&](const json& v, const std::string& at) {
+      return deg_to_rad(number(c, v, at, 0, 3600, true));
+    });
+    q.done();
+  }
+  std::vector<WallSource> src;
+  read_walls(c, o.req("walls"), s, src);
+  read_resources(c, o.req("resources"), s);
+  s.start = read_pose(c, o.req("start"), "start");
+  if (const json* in = o.opt("internal")) {
+    Obj q(c, *in, "internal");
+    auto unit = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); };
+    optional_into(q, "E", s.initial.E, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1, true); });
+    optional_into(q, "Ep", s.initial.Ep, unit);
+    optional_into(q, "fear", s.initial.fear, unit);
+    q.done();
+  }
+  {
+    Obj q(c, o.req("saliences"), "saliences");
+    s.saliences.preset = one_of(c, q.req("preset"), q.at("preset"), {"exp1_2", "exp3_1", "exp3_2"});
+    auto w = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); };
+    optional_into(q, "w_plan", s.saliences.w_plan, w);
+    optional_into(q, "w_taxon_ep", s.saliences.w_taxon_ep, w);
+    q.done();
+  }
+  optional_into(o, "bg_preset", s.bg_preset, [&](const json& v, const std::string& at) {
+    auto p = string(c, v, at);
+    if (p.empty()) c.fail(at, "expected a non-empty preset name");
+    return p;
+  });
+  s.seed = static_cast<std::uint64_t>(integer(c, o.req("seed"), "seed", 0, std::numeric_limits<long>::max()));
+  if (const json* n = o.opt("noise")) {
+    Obj q(c, *n, "noise");
+    optional_into(q, "enabled", s.noise.enabled, [&](const json& v, const std::string& at) { return boolean(c, v, at); });
+    optional_into(q, "sonar_direction_deg", s.noise.sonar_direction_rad, [&](const json& v, const std::string& at) {
+      return deg_to_rad(number(c, v, at, 0, 90));
+    });
+    optional_into(q, "sonar_distance_m", s.noise.sonar_distance_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5); });
+    optional_into(q, "odometry_fraction", s.noise.odometry_fraction, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); });
+    optional_into(q, "compass_deg", s.noise.compass_rad, [&](const json& v, const std::string& at) { return deg_to_rad(number(c, v, at, 0, 180)); });
+    q.done();
+  }
+  if (const json* m = o.opt("metabolism")) {
+    Obj q(c, *m, "metabolism");
+    optional_into(q, "e_full_duration_s", s.metabolism.e_decay_per_s, [&](const json& v, const std::string& at) {
+      return 1.0 / number(c, v, at, 0, 1e9, true);
+    });
+    auto rate = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1000); };
+    optional_into(q, "ep_reload_per_s", s.metabolism.ep_reload_per_s, rate);
+    optional_into(q, "e_reload_per_s", s.metabolism.e_reload_per_s, rate);
+    optional_into(q, "ep_decay_per_s", s.metabolism.ep_decay_per_s, rate);
+    q.done();
+  }
+  if (const json* se = o.opt("sensors")) {
+    Obj q(c, *se, "sensors");
+    optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, [&](const json& v, const std::string& at) {
+      return static_cast<int>(integer(c, v, at, 1, 64));
+    });
+    optional_into(q, "sonar_range_m", s.sensors.sonar_range_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 100, true); });
+    optional_into(q, "usable_distance_m", s.sensors.usable_distance_m, [&](const json& v, const std::string& at) {
+      return number(c, v, at, 0, 10, true);
+    });
+    q.done();
+  }
+  if (const json* rg = o.opt("regions")) {
+    array(c, *rg, "regions");
+    for (std::size_t i = 0; i < rg->size(); ++i) {
+      Obj q(c, (*rg)[i], index("regions", i));
+      Region r;
+      r.name = string(c, q.req("name"), q.at("name"));
+      r.min = point(c, q.req("min_m"), q.at("min_m"));
+      r.max = point(c, q.req("max_m"), q.at("max_m"));
+      q.done();
+      if (!(r.min.x < r.max.x && r.min.y < r.max.y)) c.fail(q.at("max_m"), "expected max_m above and to the right of min_m");
+      if (r.min.x < 0 || r.min.y < 0 || r.max.x > s.width_m || r.max.y > s.height_m) c.fail(q.path(), "region not inside the arena");
+      if (s.region(r.name)) c.fail(q.at("name"), "duplicate region name \"" + r.name + "\"");
+      s.regions.push_back(r);
+    }
+  }
+  if (const json* p = o.opt("protocol")) read_protocol(c, *p, s);
+  o.done();
+  check_boundary_closed(c, s);
+  check_resources_clear(c, s, src);
+  check_start(c, s, src);
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, "cannot open the scene file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+}  // namespace animat::world

@@ -1,0 +1,142 @@
+// A scene: everything an experiment's world is made of, read from a strict JSON file
+// (scenes/README.md documents every key with its unit and default).
+//
+// Strictness (STYLE.md "Strict input"): an unknown key, a duplicate key, a missing required
+// key, a wrong type or a value out of range is an InputError whose `where` is
+// "file: key.path[i].key" and whose `what` says what was allowed and what was found, e.g.
+//   scenes/x.json: walls[3].gray: expected an integer 0..255, got 300
+// Geometric checks run after the types: the arena boundary must be closed by walls lying on it,
+// no wall of zero length, every resource square inside the arena and clear of every wall, the
+// start disc inside the arena and clear of every wall, wall grays distinct from the resource
+// grays (the camera tells resources from walls by their gray only).
+// The Scene is built whole and returned only when all of it is valid.
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "animat/perception.hpp"
+#include "world/geometry.hpp"
+#include "world/metabolism.hpp"
+
+namespace animat::world {
+
+// Resource grays fixed by the paper ("Environment and survival task").
+inline constexpr int kGrayE = 255, kGrayEp = 127, kGrayDA = 31;
+inline int resource_gray(ResourceType t) {
+  return t == ResourceType::E ? kGrayE : t == ResourceType::Ep ? kGrayEp : kGrayDA;
+}
+const char* resource_type_name(ResourceType t);  // "E", "Ep", "DA"
+
+// One straight wall segment with its gray level. `source` is the index of the entry in the
+// scene's `walls` array it came from (a polyline entry gives several segments).
+struct Wall {
+  Vec2 a, b;
+  int gray = 0;
+  std::string label;
+  int source = 0;
+};
+
+// Phases of an experiment protocol: the map-building run and the tests (experiments 2 and 3
+// start their tests from a map built beforehand; see protocol.mapping_duration_s).
+enum class Phase { Mapping, Test };
+
+struct ResourceSpec {
+  ResourceType type = ResourceType::E;
+  std::string label;      // unique in the scene, e.g. "Ep1"
+  Vec2 centre;            // m
+  double size_m = 0.5;    // side of the square (paper: 50 cm)
+  double capacity = std::numeric_limits<double>::infinity();  // E_P units it can give
+  bool present_mapping = true, present_test = true;
+  double appear_s = 0.0;  // simulated time (s, from the start of the phase) it appears
+  double disappear_s = std::numeric_limits<double>::infinity();  // ... and is removed
+};
+
+struct Pose {
+  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
+};
+
+struct Region {  // an axis-aligned named rectangle, for metrics and protocols
+  std::string name;
+  Vec2 min, max;
+  bool contains(Vec2 p) const { return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y; }
+};
+
+struct InternalInit {  // initial internal variables (paper, "The animat")
+  double E = 1.0, Ep = 1.0, fear = 0.0;
+};
+
+struct SalienceSpec {  // which appendix equations the control layer uses, and their weights
+  std::string preset = "exp1_2";         // exp1_2 | exp3_1 | exp3_2
+  std::optional<double> w_plan;          // default of the preset when absent
+  std::optional<double> w_taxon_ep;
+};
+
+struct NoiseParams {  // paper, "The animat": uniform errors within +-bound
+  bool enabled = true;
+  double sonar_direction_rad = deg_to_rad(5.0);
+  double sonar_distance_m = 0.10;
+  double odometry_fraction = 0.05;
+  double compass_rad = deg_to_rad(10.0);
+};
+
+struct BodyParams {  // paper, "The animat"
+  double radius_m = 0.15;              // 30 cm diameter
+  double speed_mps = 0.40;             // 40 cm/s
+  double turn_rate_rad_s = deg_to_rad(10.0);  // 10 deg/s
+};
+
+struct SensorParams {
+  int camera_rays_per_sector = 8;  // see animat/senses.hpp for why 8
+  double sonar_range_m = 5.0;      // paper
+  double usable_distance_m = 0.70; // paper: A(res) below 70 cm centre to centre
+};
+
+struct ProtocolRow {  // one condition of an experiment (a row of the paper's tables)
+  std::string label;
+  std::optional<int> runs;
+  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  std::vector<std::string> absent;  // resource labels removed in this row (control runs)
+};
+
+struct Protocol {
+  std::string experiment;       // exp1 | exp2_new | exp2_exhausted | exp3_danger | exp3_tmaze | none
+  int runs = 1;
+  std::string stop_on = "death";  // death | reload_Ep
+  double max_duration_s = 14400;  // paper: four hours
+  double mapping_duration_s = 0;  // 0: no mapping phase before the tests
+  std::vector<ProtocolRow> rows;
+};
+
+struct Scene {
+  std::string file;   // where it was read from (for messages)
+  std::string name;
+  std::vector<std::string> comment;
+  double width_m = 0, height_m = 0;  // arena [0, width] x [0, height]
+  std::vector<Wall> walls;
+  std::vector<ResourceSpec> resources;
+  Pose start;
+  InternalInit initial;
+  SalienceSpec saliences;
+  std::string bg_preset = "paper";
+  std::uint64_t seed = 1;
+  NoiseParams noise;
+  MetabolismParams metabolism;
+  BodyParams body;
+  SensorParams sensors;
+  std::vector<Region> regions;
+  Protocol protocol;
+
+  int resource_index(const std::string& label) const;  // -1 if none
+  const Region* region(const std::string& name) const;  // nullptr if none
+};
+
+// Reads and validates a scene file. Throws InputError (file unreadable, bad JSON with
+// line:col, or any violation above).
+Scene load_scene(const std::string& path);
+// Same from text; `name` is used in messages as the file name.
+Scene parse_scene(const std::string& json_text, const std::string& name);
+
+}  // namespace animat::world

@@ -1,0 +1,172 @@
+#include "world/world.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace animat::world {
+
+const char* resource_state_name(ResourceState s) {
+  return s == ResourceState::Present ? "present" : s == ResourceState::Absent ? "absent" : "exhausted";
+}
+
+World::World(const Scene& scene, Phase phase, const std::vector<std::string>& absent)
+    : scene_(scene), phase_(phase), b2_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  b2_->SetAllowSleeping(false);
+  b2BodyDef wd;  // static by default
+  b2Body* walls = b2_->CreateBody(&wd);
+  for (const auto& w : scene_.walls) {
+    b2EdgeShape e;
+    e.SetTwoSided(b2Vec2(static_cast<float>(w.a.x), static_cast<float>(w.a.y)),
+                  b2Vec2(static_cast<float>(w.b.x), static_cast<float>(w.b.y)));
+    b2FixtureDef fd;
+    fd.shape = &e;
+    fd.friction = 0.0f;  // slide along walls
+    walls->CreateFixture(&fd);
+  }
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.fixedRotation = true;
+  bd.position.Set(static_cast<float>(scene_.start.x_m), static_cast<float>(scene_.start.y_m));
+  body_ = b2_->CreateBody(&bd);
+  b2CircleShape c;
+  c.m_radius = static_cast<float>(scene_.body.radius_m);
+  b2FixtureDef fd;
+  fd.shape = &c;
+  fd.density = 1.0f;
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  body_->CreateFixture(&fd);
+  pose_ = scene_.start;
+  pose_.heading_rad = wrap_pi(pose_.heading_rad);
+
+  for (const auto& spec : scene_.resources) {
+    Resource r;
+    r.spec = spec;
+    r.remaining = spec.capacity;
+    for (const auto& l : absent) r.removed = r.removed || l == spec.label;
+    resources_.push_back(r);
+  }
+  update_resource_states(true);
+}
+
+World::~World() = default;
+
+void World::step(double dt_s, const MotorCommand& cmd) {
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::runtime_error("world: step needs a finite dt > 0");
+  if (!std::isfinite(cmd.heading_rad))
+    throw std::runtime_error("world: non-finite motor command heading at t = " + std::to_string(t_s_) + " s");
+  // Turn first (at most turn_rate * dt), then drive at the speed the remaining error allows.
+  double speed = 0.0;
+  if (cmd.rotate || cmd.translate) {
+    const double err = wrap_pi(cmd.heading_rad - pose_.heading_rad);
+    const double max_turn = scene_.body.turn_rate_rad_s * dt_s;
+    const double turn = std::abs(err) <= max_turn ? err : std::copysign(max_turn, err);
+    pose_.heading_rad = wrap_pi(pose_.heading_rad + turn);
+    if (cmd.translate) speed = scene_.body.speed_mps * std::max(0.0, std::cos(err - turn));
+  }
+  last_speed_mps_ = speed;
+  const Vec2 v = speed * unit(pose_.heading_rad);
+  body_->SetLinearVelocity(b2Vec2(static_cast<float>(v.x), static_cast<float>(v.y)));
+  b2_->Step(static_cast<float>(dt_s), 8, 3);
+  const b2Vec2 p = body_->GetPosition();
+  const Vec2 np{p.x, p.y};
+  if (!std::isfinite(np.x) || !std::isfinite(np.y))
+    throw std::runtime_error("world: non-finite animat position at t = " + std::to_string(t_s_) + " s");
+  distance_m_ += norm(np - position());
+  pose_.x_m = np.x;
+  pose_.y_m = np.y;
+  t_s_ += dt_s;
+
+  bool touching = false;
+  for (b2ContactEdge* ce = body_->GetContactList(); ce; ce = ce->next) touching = touching || ce->contact->IsTouching();
+  contact_duration_s_ = touching ? (in_contact_ ? contact_duration_s_ + dt_s : dt_s) : 0.0;
+  in_contact_ = touching;
+  update_resource_states(false);
+}
+
+void World::set_pose(const Pose& p) {
+  pose_ = p;
+  pose_.heading_rad = wrap_pi(p.heading_rad);
+  body_->SetTransform(b2Vec2(static_cast<float>(p.x_m), static_cast<float>(p.y_m)), 0.0f);
+  body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  const b2Vec2 q = body_->GetPosition();  // what Box2D holds (float)
+  pose_.x_m = q.x;
+  pose_.y_m = q.y;
+  in_contact_ = false;
+  contact_duration_s_ = 0.0;
+}
+
+void World::update_resource_states(bool force_rebuild) {
+  bool changed = force_rebuild;
+  for (auto& r : resources_) {
+    const bool in_phase = phase_ == Phase::Mapping ? r.spec.present_mapping : r.spec.present_test;
+    ResourceState s;
+    // A nanosecond of slack so that ten steps of 0.1 s reach an appearance time of 1 s.
+    const double t = t_s_ + 1e-9;
+    if (r.removed || !in_phase || t < r.spec.appear_s || t >= r.spec.disappear_s)
+      s = ResourceState::Absent;
+    else if (r.remaining <= 0.0)
+      s = ResourceState::Exhausted;
+    else
+      s = ResourceState::Present;
+    changed = changed || s != r.state;
+    r.state = s;
+  }
+  if (changed) rebuild_visual();
+}
+
+void World::rebuild_visual() {
+  visual_.clear();
+  for (const auto& w : scene_.walls) visual_.push_back({w.a, w.b, w.gray, -1});
+  for (std::size_t i = 0; i < resources_.size(); ++i) {
+    const auto& r = resources_[i];
+    if (r.state != ResourceState::Present) continue;
+    const double h = r.spec.size_m / 2;
+    const Vec2 c = r.spec.centre;
+    const Vec2 q[4] = {{c.x - h, c.y - h}, {c.x + h, c.y - h}, {c.x + h, c.y + h}, {c.x - h, c.y + h}};
+    const int g = resource_gray(r.spec.type);
+    for (int e = 0; e < 4; ++e) visual_.push_back({q[e], q[(e + 1) % 4], g, static_cast<int>(i)});
+  }
+  ++visual_version_;
+}
+
+int World::usable_resource(ResourceType t) const {
+  int best = -1;
+  double best_d = scene_.sensors.usable_distance_m;
+  const Vec2 p = position();
+  for (std::size_t i = 0; i < resources_.size(); ++i) {
+    const auto& r = resources_[i];
+    if (r.state != ResourceState::Present || r.spec.type != t) continue;
+    const double d = norm(r.spec.centre - p);
+    if (!(d < best_d)) continue;
+    bool blocked = false;
+    for (const auto& w : scene_.walls) blocked = blocked || segments_intersect(p, r.spec.centre, w.a, w.b);
+    if (blocked) continue;
+    best = static_cast<int>(i);
+    best_d = d;
+  }
+  return best;
+}
+
+double World::consume(int i, double amount) {
+  auto& r = resources_.at(static_cast<std::size_t>(i));
+  if (r.state != ResourceState::Present || !(amount > 0)) return 0.0;
+  const double taken = std::min(amount, r.remaining);
+  r.remaining -= taken;
+  update_resource_states(false);
+  return taken;
+}
+
+void World::set_removed(int i, bool removed) {
+  resources_.at(static_cast<std::size_t>(i)).removed = removed;
+  update_resource_states(false);
+}
+
+void World::move_resource(int i, Vec2 centre) {
+  resources_.at(static_cast<std::size_t>(i)).spec.centre = centre;
+  update_resource_states(true);
+}
+
+}  // namespace animat::world
