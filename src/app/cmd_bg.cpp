@@ -32,7 +32,8 @@ void add_bg_command(CLI::App& app, Action& run) {
   sub->add_flag("--persistence", a->persistence,
                 "add the appendix's thalamo-cortical persistence terms (0.4 P dorsal, 0.2 P ventral) to the saliences");
   sub->add_option("--out", a->out, "output CSV")->required();
-  run = [a]() {
+  // Set the action only when this subcommand is the one parsed (several commands register).
+  sub->callback([a, &run] { run = [a]() {
     bg::TraceOptions opt;
     opt.loop = bg::parse_loop_kind(a->loop);
     opt.preset = bg::preset(a->preset);
@@ -50,7 +51,7 @@ void add_bg_command(CLI::App& app, Action& run) {
     out.commit();
     std::printf("animat bg: wrote %s\n", a->out.c_str());
     return 0;
-  };
+  }; });
 }
 
 const Registrar registrar{"bg", add_bg_command};

@@ -16,7 +16,7 @@ void add_check_command(CLI::App& app, Action& run) {
   auto path = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("check", "Validate a scene file and print a summary");
   sub->add_option("scene", *path, "scene JSON file (see scenes/README.md)")->required();
-  run = [path]() {
+  sub->callback([path, &run] { run = [path]() {
     const world::Scene s = world::load_scene(*path);
     const world::World w(s);  // builds the Box2D world too: proves the scene is usable
     std::printf("scene %s (%s): valid\n", s.name.c_str(), s.file.c_str());
@@ -43,7 +43,7 @@ void add_check_command(CLI::App& app, Action& run) {
                   s.protocol.runs, s.protocol.stop_on.c_str(), s.protocol.max_duration_s, s.protocol.mapping_duration_s,
                   s.protocol.rows.size());
     return 0;
-  };
+  }; });
 }
 
 const Registrar registrar{"check", add_check_command};

@@ -1,6 +1,7 @@
 // Subcommand registry. Each cmd_*.cpp defines one `static const Registrar r{"name", add_fn};`
-// that adds its subcommand to the CLI11 app and sets the action to run after a successful
-// parse. Registration order is the order of the --help listing (sorted by name).
+// that adds its subcommand to the CLI11 app and, in the subcommand's CLI11 callback (so only
+// when that subcommand was given), sets the action to run after a successful parse.
+// Registration order is the order of the --help listing (sorted by name).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <functional>
