@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <random>
 
 #include "bg/gpr.hpp"
@@ -299,4 +300,41 @@ TEST(Presets, PaperAndGpr40DifferOnlyInTau) {
   EXPECT_DOUBLE_EQ(preset("paper").gpr.tau_s, 0.025);
   EXPECT_DOUBLE_EQ(preset("gpr40").gpr.tau_s, 0.040);
   EXPECT_THROW(preset("nope"), animat::InputError);
+}
+
+// The optimised step (plain loops, run-time AVX2 clone) against a direct Eigen transcription
+// of the equations: bit for bit, over 2000 steps of a coupled-size ventral loop.
+TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
+  const GprParams p;
+  LoopModel m(p, LateralShape::Circular, 36, kDt);
+  LoopState s(m), r(m);
+  Eigen::ArrayXd S(36), lat1(36), lat2(36);
+  for (int k = 0; k < 36; ++k) S[k] = 0.5 * std::exp(-0.5 * (k - 9) * (k - 9) / 4.0) + 0.01 * k;
+  for (int it = 0; it < 2000; ++it) {
+    step(m, s, S, 0.07);
+    // Reference, from r's previous outputs.
+    lateral_sum(m, r.y[D1], lat1);
+    lateral_sum(m, r.y[D2], lat2);
+    // Sequential sums, as the step does (Eigen's .sum() reduces in another order).
+    const double stn = std::accumulate(r.y[STN].begin(), r.y[STN].end(), 0.0);
+    const double trn = std::accumulate(r.y[TRN].begin(), r.y[TRN].end(), 0.0);
+    std::array<Eigen::ArrayXd, kNucleusCount> I;
+    I[D1] = (1.0 + p.dopamine) * S - lat1;
+    I[D2] = (1.0 - p.dopamine) * S - lat2;
+    I[STN] = S - p.w_gp_stn * r.y[GP];
+    I[GP] = -p.w_d2_gp * r.y[D2] + p.w_stn_gp * stn;
+    I[EP] = -p.w_d1_ep * r.y[D1] - p.w_gp_ep * r.y[GP] + (p.w_stn_ep * stn + 0.07);
+    I[VL] = p.w_p_vl * r.y[P] - p.w_ep_vl * r.y[EP] - p.w_trn_vl * (trn - r.y[TRN]);
+    I[TRN] = p.w_vl_trn * r.y[VL] + p.w_p_trn * r.y[P];
+    I[P] = p.w_vl_p * r.y[VL];
+    for (int n = 0; n < kNucleusCount; ++n) {
+      r.a[n] = r.a[n] + (I[n] - r.a[n]) * m.k;
+      for (int k = 0; k < 36; ++k) r.y[n][k] = transfer(r.a[n][k], p.transfer[n]);
+    }
+  }
+  for (int n = 0; n < kNucleusCount; ++n)
+    for (int k = 0; k < 36; ++k) {
+      ASSERT_EQ(s.a[n][k], r.a[n][k]) << kNucleusNames[n] << " " << k;
+      ASSERT_EQ(s.y[n][k], r.y[n][k]) << kNucleusNames[n] << " " << k;
+    }
 }

@@ -112,34 +112,73 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
   }
 }
 
+// The step is plain loops over restrict pointers. GCC compiles it twice (baseline x86-64 and
+// AVX2, picked at run time by target_clones): the loops auto-vectorise, and since every loop
+// is element-wise (no reassociation; ISO C++ mode does not contract into FMA) both versions give
+// bit-identical results. The two sums are sequential scalar loops in both. Measured with
+// callgrind: 1.49e9 -> 1.00e9 instructions for 200k coupled steps.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define ANIMAT_CLONES __attribute__((target_clones("default", "avx2")))
+#else
+#define ANIMAT_CLONES
+#endif
+
+ANIMAT_CLONES
 void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extra_ep_input) {
   const GprParams& p = m.params;
-  const auto& y = s.y;
   auto& I = s.input;
   assert(S.size() == m.channels);
-
-  if (m.shape == LateralShape::Circular && m.channels % 2 == 0) {
-    circular_pair(m, y[D1].data(), y[D2].data(), I[D1].data(), I[D2].data());
+  const int n = m.channels;
+  if (m.shape == LateralShape::Circular && n % 2 == 0) {
+    circular_pair(m, s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
   } else {
-    lateral_sum(m, y[D1], I[D1]);
-    lateral_sum(m, y[D2], I[D2]);
+    lateral_sum(m, s.y[D1], I[D1]);
+    lateral_sum(m, s.y[D2], I[D2]);
   }
-  I[D1] = (1.0 + p.dopamine) * S - I[D1];
-  I[D2] = (1.0 - p.dopamine) * S - I[D2];
-  const double stn_sum = y[STN].sum();
-  const double trn_sum = y[TRN].sum();
-  I[STN] = S - p.w_gp_stn * y[GP];
-  I[GP] = -p.w_d2_gp * y[D2] + p.w_stn_gp * stn_sum;
-  I[EP] = -p.w_d1_ep * y[D1] - p.w_gp_ep * y[GP] + (p.w_stn_ep * stn_sum + extra_ep_input);
-  I[VL] = p.w_p_vl * y[P] - p.w_ep_vl * y[EP] - p.w_trn_vl * (trn_sum - y[TRN]);
-  I[TRN] = p.w_vl_trn * y[VL] + p.w_p_trn * y[P];
-  I[P] = p.w_vl_p * y[VL];
-
-  for (int n = 0; n < kNucleusCount; ++n) {
-    s.a[n] += (I[n] - s.a[n]) * m.k;
-    const Transfer& t = p.transfer[n];
-    // f(a) = 0 below eps, m (a - eps) up to eps + 1/m, 1 above: a clamp since m > 0.
-    s.y[n] = (t.m * (s.a[n] - t.eps)).max(0.0).min(1.0);
+  const double* __restrict sv = S.data();
+  const double* __restrict yd1 = s.y[D1].data();
+  const double* __restrict yd2 = s.y[D2].data();
+  const double* __restrict ystn = s.y[STN].data();
+  const double* __restrict ygp = s.y[GP].data();
+  const double* __restrict yep = s.y[EP].data();
+  const double* __restrict yvl = s.y[VL].data();
+  const double* __restrict ytrn = s.y[TRN].data();
+  const double* __restrict yp = s.y[P].data();
+  double stn_sum = 0.0, trn_sum = 0.0;
+  for (int i = 0; i < n; ++i) stn_sum += ystn[i];
+  for (int i = 0; i < n; ++i) trn_sum += ytrn[i];
+  const double ep_common = p.w_stn_ep * stn_sum + extra_ep_input, gp_common = p.w_stn_gp * stn_sum;
+  const double g1 = 1.0 + p.dopamine, g2 = 1.0 - p.dopamine;
+  double* __restrict i1 = I[D1].data();
+  double* __restrict i2 = I[D2].data();
+  double* __restrict istn = I[STN].data();
+  double* __restrict igp = I[GP].data();
+  double* __restrict iep = I[EP].data();
+  double* __restrict ivl = I[VL].data();
+  double* __restrict itrn = I[TRN].data();
+  double* __restrict ip = I[P].data();
+  // Inputs (I_D1 and I_D2 hold the lateral sums on entry), all from the previous outputs.
+  for (int i = 0; i < n; ++i) i1[i] = g1 * sv[i] - i1[i];
+  for (int i = 0; i < n; ++i) i2[i] = g2 * sv[i] - i2[i];
+  for (int i = 0; i < n; ++i) istn[i] = sv[i] - p.w_gp_stn * ygp[i];
+  for (int i = 0; i < n; ++i) igp[i] = -p.w_d2_gp * yd2[i] + gp_common;
+  for (int i = 0; i < n; ++i) iep[i] = -p.w_d1_ep * yd1[i] - p.w_gp_ep * ygp[i] + ep_common;
+  for (int i = 0; i < n; ++i) ivl[i] = p.w_p_vl * yp[i] - p.w_ep_vl * yep[i] - p.w_trn_vl * (trn_sum - ytrn[i]);
+  for (int i = 0; i < n; ++i) itrn[i] = p.w_vl_trn * yvl[i] + p.w_p_trn * yp[i];
+  for (int i = 0; i < n; ++i) ip[i] = p.w_vl_p * yvl[i];
+  // Then every nucleus: a += (I - a) dt / tau, y = f(a); f is a clamp since m > 0.
+  const double k = m.k;
+  for (int nu = 0; nu < kNucleusCount; ++nu) {
+    double* __restrict an = s.a[nu].data();
+    double* __restrict yn = s.y[nu].data();
+    const double* __restrict in = I[nu].data();
+    const double eps = p.transfer[nu].eps, slope = p.transfer[nu].m;
+    for (int i = 0; i < n; ++i) {
+      const double ai = an[i] + (in[i] - an[i]) * k;
+      an[i] = ai;
+      const double yi = slope * (ai - eps);
+      yn[i] = yi < 0.0 ? 0.0 : (yi > 1.0 ? 1.0 : yi);
+    }
   }
 }
 
