@@ -52,51 +52,47 @@ namespace {
 // pass over y: on an even circle d(N/2, j) = N/2 - d(0, j), so D_{N/2} = (N/2) T - D_0, and
 // A_{N/2} = T - A_0. Four independent add chains of length N/2 (two vectors x two halves)
 // replace two chains of length N; the CPU overlaps them. No modulo in the loop.
-struct CircularStart {
-  double total = 0, d0 = 0, a0 = 0;
-};
-
-inline CircularStart circular_start(const double* y, int n, int half) {
-  // Two accumulators per sum (even / odd j) halve the dependency chains; n is even.
-  double t0 = 0, t1 = 0, d0 = 0, d1 = 0, w0 = 0, w1 = 0;
-  for (int j = 0; j < n; j += 2) {
-    const double dist0 = j <= half ? j : n - j;            // d(0, j)
-    const double dist1 = j + 1 <= half ? j + 1 : n - j - 1;  // d(0, j + 1)
-    t0 += y[j];
-    t1 += y[j + 1];
-    d0 += dist0 * y[j];
-    d1 += dist1 * y[j + 1];
-  }
-  int k = 1;
-  for (; k + 1 <= half; k += 2) {
-    w0 += y[k];
-    w1 += y[k + 1];
-  }
-  if (k <= half) w0 += y[k];
-  return {t0 + t1, d0 + d1, w0 + w1};
-}
+// The two vectors travel together as the two lanes of a GCC vector (one SSE2 register on
+// x86-64): each lane does exactly the scalar arithmetic, in the same order, so results are
+// those of a scalar loop, at about half the instructions.
+typedef double v2d __attribute__((vector_size(16)));
 
 void circular_pair(const LoopModel& m, const double* ya, const double* yb, double* oa, double* ob) {
   const int n = m.channels, half = n / 2;
-  const CircularStart sa = circular_start(ya, n, half), sb = circular_start(yb, n, half);
+  // One pass for T, D_0 and A_0, two accumulators per sum (even / odd j) to halve the
+  // dependency chains; n is even.
+  v2d t0 = {0, 0}, t1 = {0, 0}, d0 = {0, 0}, d1 = {0, 0}, w0 = {0, 0}, w1 = {0, 0};
+  for (int j = 0; j < n; j += 2) {
+    const double dist0 = j <= half ? j : n - j;              // d(0, j)
+    const double dist1 = j + 1 <= half ? j + 1 : n - j - 1;  // d(0, j + 1)
+    const v2d y0 = {ya[j], yb[j]}, y1 = {ya[j + 1], yb[j + 1]};
+    t0 += y0;
+    t1 += y1;
+    d0 += dist0 * y0;
+    d1 += dist1 * y1;
+  }
+  int k = 1;
+  for (; k + 1 <= half; k += 2) {
+    w0 += v2d{ya[k], yb[k]};
+    w1 += v2d{ya[k + 1], yb[k + 1]};
+  }
+  if (k <= half) w0 += v2d{ya[k], yb[k]};
+  const v2d total = t0 + t1;
+  v2d dfirst = d0 + d1, w = w0 + w1;
+  v2d dsecond = static_cast<double>(half) * total - dfirst;  // D_{N/2} = (N/2) T - D_0
   const double scale = m.params.w_lateral / half;
-  double da1 = sa.d0, da2 = half * sa.total - sa.d0, wa = sa.a0;
-  double db1 = sb.d0, db2 = half * sb.total - sb.d0, wb = sb.a0;
   for (int i = 0; i < half; ++i) {
-    oa[i] = da1 * scale;
-    oa[i + half] = da2 * scale;
-    ob[i] = db1 * scale;
-    ob[i + half] = db2 * scale;
+    oa[i] = dfirst[0] * scale;
+    ob[i] = dfirst[1] * scale;
+    oa[i + half] = dsecond[0] * scale;
+    ob[i + half] = dsecond[1] * scale;
     // Second half's window is the complement of the first's: A_{i+N/2} = T - A_i.
-    da1 += sa.total - 2.0 * wa;
-    da2 += 2.0 * wa - sa.total;
-    db1 += sb.total - 2.0 * wb;
-    db2 += 2.0 * wb - sb.total;
+    dfirst += total - 2.0 * w;
+    dsecond += 2.0 * w - total;
     // Slide the window from (i+1 .. i+half) to (i+2 .. i+half+1); i + half + 1 < n here
     // except on the last step, where it wraps to 0.
     const int add = i + half + 1 < n ? i + half + 1 : 0;
-    wa += ya[add] - ya[i + 1];
-    wb += yb[add] - yb[i + 1];
+    w += v2d{ya[add], yb[add]} - v2d{ya[i + 1], yb[i + 1]};
   }
 }
 
