@@ -375,15 +375,12 @@ void check_resources_clear(const Ctx& c, const Scene& s, const std::vector<WallS
   }
 }
 
-void check_start(const Ctx& c, const Scene& s, const std::vector<WallSource>& src) {
-  const Vec2 p{s.start.x_m, s.start.y_m};
-  const double r = s.body.radius_m;
-  if (p.x - r < 0 || p.x + r > s.width_m || p.y - r < 0 || p.y + r > s.height_m)
-    c.fail("start", "the animat's disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") is not inside the arena");
-  for (std::size_t w = 0; w < s.walls.size(); ++w)
-    if (point_segment_distance(p, s.walls[w].a, s.walls[w].b) < r + 0.01)
-      c.fail("start", "the animat's " + fmt(2 * r) + " m disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") overlaps walls[" +
-                          std::to_string(src[w].entry) + "] (needs " + fmt(r + 0.01) + " m clearance from the centre)");
+void check_start(const Ctx& c, const Scene& s) {
+  try {
+    check_pose(s, s.start, "start");
+  } catch (const InputError& e) {
+    c.fail("start", std::string(e.what()).substr(std::string("start: ").size()));
+  }
 }
 
 // Duplicate keys: nlohmann keeps the last one silently, so the parse callback rejects them.
@@ -538,6 +535,9 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, [&](const json& v, const std::string& at) {
       return static_cast<int>(integer(c, v, at, 1, 64));
     });
+    optional_into(q, "sonar_cone_half_angle_deg", s.sensors.sonar_cone_half_angle_rad, [&](const json& v, const std::string& at) {
+      return deg_to_rad(number(c, v, at, 0, 45));
+    });
     optional_into(q, "sonar_range_m", s.sensors.sonar_range_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 100, true); });
     optional_into(q, "usable_distance_m", s.sensors.usable_distance_m, [&](const json& v, const std::string& at) {
       return number(c, v, at, 0, 10, true);
@@ -563,8 +563,20 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   o.done();
   check_boundary_closed(c, s);
   check_resources_clear(c, s, src);
-  check_start(c, s, src);
+  check_start(c, s);
   return s;
+}
+
+void check_pose(const Scene& s, const Pose& pose, const std::string& where) {
+  const Vec2 p{pose.x_m, pose.y_m};
+  const double r = s.body.radius_m;
+  if (!(p.x - r >= 0 && p.x + r <= s.width_m && p.y - r >= 0 && p.y + r <= s.height_m))
+    throw InputError(where, "the animat's disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") is not inside the arena [0, " +
+                                fmt(s.width_m) + "] x [0, " + fmt(s.height_m) + "] m");
+  for (const auto& w : s.walls)
+    if (point_segment_distance(p, w.a, w.b) < r + 0.01)
+      throw InputError(where, "the animat's " + fmt(2 * r) + " m disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") overlaps walls[" +
+                                  std::to_string(w.source) + "] (needs " + fmt(r + 0.01) + " m clearance from the centre)");
 }
 
 Scene load_scene(const std::string& path) {

@@ -76,7 +76,9 @@ struct SalienceSpec {  // which appendix equations the control layer uses, and t
 
 struct NoiseParams {  // paper, "The animat": uniform errors within +-bound
   bool enabled = true;
-  double sonar_direction_rad = deg_to_rad(5.0);
+  // Extra random error of a sonar's axis (off by default: the paper's +-5 deg directional
+  // incertitude is the sonar's cone, SensorParams::sonar_cone_half_angle_rad).
+  double sonar_direction_rad = 0.0;
   double sonar_distance_m = 0.10;
   double odometry_fraction = 0.05;
   double compass_rad = deg_to_rad(10.0);
@@ -91,6 +93,7 @@ struct BodyParams {  // paper, "The animat"
 struct SensorParams {
   int camera_rays_per_sector = 8;  // see animat/senses.hpp for why 8
   double sonar_range_m = 5.0;      // paper
+  double sonar_cone_half_angle_rad = deg_to_rad(5.0);  // paper: "directional incertitude of +-5 deg"
   double usable_distance_m = 0.70; // paper: A(res) below 70 cm centre to centre
 };
 
@@ -132,6 +135,10 @@ struct Scene {
   int resource_index(const std::string& label) const;  // -1 if none
   const Region* region(const std::string& name) const;  // nullptr if none
 };
+
+// Throws InputError(where, ...) unless the animat's disc at `pose` is inside the arena and
+// clear of every wall (the check the loader applies to `start`).
+void check_pose(const Scene& scene, const Pose& pose, const std::string& where);
 
 // Reads and validates a scene file. Throws InputError (file unreadable, bad JSON with
 // line:col, or any violation above).

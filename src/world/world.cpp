@@ -91,9 +91,8 @@ void World::set_pose(const Pose& p) {
   pose_.heading_rad = wrap_pi(p.heading_rad);
   body_->SetTransform(b2Vec2(static_cast<float>(p.x_m), static_cast<float>(p.y_m)), 0.0f);
   body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
-  const b2Vec2 q = body_->GetPosition();  // what Box2D holds (float)
-  pose_.x_m = q.x;
-  pose_.y_m = q.y;
+  // The pose stays exactly as given (senses at a pose are exact); Box2D holds it in float
+  // and the next step continues from there.
   in_contact_ = false;
   contact_duration_s_ = 0.0;
 }

@@ -1,0 +1,190 @@
+#include "animat/senses.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace animat {
+
+using world::Vec2;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSectorRad = world::kTwoPi / kCameraSectors;
+
+// Ray r of a camera with n rays per sector: angle -5 deg + (r + 0.5) * 10 deg / n.
+double ray_angle(int n, int r) { return -0.5 * kSectorRad + (r + 0.5) * (kSectorRad / n); }
+
+std::vector<Vec2> ray_dirs(int n) {
+  std::vector<Vec2> d(static_cast<std::size_t>(kCameraSectors * n));
+  for (int r = 0; r < kCameraSectors * n; ++r) d[static_cast<std::size_t>(r)] = world::unit(ray_angle(n, r));
+  return d;
+}
+
+void sectors_from_rays(const std::vector<world::VisualSegment>& segs, int n, const std::vector<double>& t,
+                       const std::vector<int>& seg, CameraImage& out) {
+  for (int k = 0; k < kCameraSectors; ++k) {
+    double best = kInf;
+    int which = -1;
+    for (int j = 0; j < n; ++j) {
+      const auto r = static_cast<std::size_t>(k * n + j);
+      if (t[r] < best) best = t[r], which = seg[r];
+    }
+    out.distance_m[k] = best;
+    out.gray[k] = which < 0 ? 0 : segs[static_cast<std::size_t>(which)].gray;
+    out.resource[k] = which < 0 ? -1 : segs[static_cast<std::size_t>(which)].resource;
+  }
+}
+
+}  // namespace
+
+Camera::Camera(int rays_per_sector)
+    : n_(rays_per_sector < 1 ? 1 : rays_per_sector),
+      dirs_(ray_dirs(n_)),
+      t_(dirs_.size()),
+      seg_(dirs_.size()) {}
+
+double Camera::ray_angle_rad(int r) const { return ray_angle(n_, r); }
+
+void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, CameraImage& out) {
+  const int R = static_cast<int>(dirs_.size());
+  const double dr = kSectorRad / n_, a0 = ray_angle(n_, 0);
+  std::fill(t_.begin(), t_.end(), kInf);
+  std::fill(seg_.begin(), seg_.end(), -1);
+  for (std::size_t s = 0; s < segs.size(); ++s) {
+    const Vec2 da = segs[s].a - p, db = segs[s].b - p;
+    const double c = world::cross(da, db);
+    if (c == 0.0) continue;  // seen edge-on: no ray hits it (see ray_segment)
+    const double pa = std::atan2(da.y, da.x), pb = std::atan2(db.y, db.x);
+    // The arc the segment spans, counter-clockwise from `start`, is less than pi wide.
+    const double start = c > 0 ? pa : pb;
+    const double sweep = world::wrap_2pi(c > 0 ? pb - pa : pa - pb);
+    const double s0 = world::wrap_2pi(start - a0);
+    // Candidate rays, widened by one on each side; the exact test below decides.
+    const int first = static_cast<int>(std::ceil(s0 / dr)) - 1;
+    const int last = static_cast<int>(std::floor((s0 + sweep) / dr)) + 1;
+    for (int i = first; i <= last; ++i) {
+      const int r = ((i % R) + R) % R;
+      const double t = world::ray_segment(p, dirs_[static_cast<std::size_t>(r)], segs[s].a, segs[s].b);
+      if (t >= 0.0 && t < t_[static_cast<std::size_t>(r)]) {
+        t_[static_cast<std::size_t>(r)] = t;
+        seg_[static_cast<std::size_t>(r)] = static_cast<int>(s);
+      }
+    }
+  }
+  sectors_from_rays(segs, n_, t_, seg_, out);
+}
+
+void camera_brute_force(const std::vector<world::VisualSegment>& segs, Vec2 p, int n, CameraImage& out) {
+  const auto dirs = ray_dirs(n);
+  std::vector<double> t(dirs.size(), kInf);
+  std::vector<int> seg(dirs.size(), -1);
+  for (std::size_t r = 0; r < dirs.size(); ++r)
+    for (std::size_t s = 0; s < segs.size(); ++s) {
+      const double h = world::ray_segment(p, dirs[r], segs[s].a, segs[s].b);
+      if (h >= 0.0 && h < t[r]) t[r] = h, seg[r] = static_cast<int>(s);
+    }
+  sectors_from_rays(segs, n, t, seg, out);
+}
+
+void compute_prox(const std::array<double, kCameraSectors>& gray, Perception& out) {
+  for (int type = 0; type < kResourceTypes; ++type) {
+    const double g = world::resource_gray(static_cast<ResourceType>(type));
+    std::array<bool, kCameraSectors> px{};
+    for (int k = 0; k < kCameraSectors; ++k) px[k] = gray[k] == g;
+    double m = 0.0;
+    for (int k = 0; k < kCameraSectors; ++k) {
+      int best = 0, run = 0;
+      for (int w = -3; w <= 3; ++w) {
+        run = px[(k + w + kCameraSectors) % kCameraSectors] ? run + 1 : 0;
+        best = std::max(best, run);
+      }
+      out.prox[type][k] = best / 7.0;
+      m = std::max(m, out.prox[type][k]);
+    }
+    out.mprox[type] = m;
+  }
+}
+
+double cast_walls(const std::vector<world::Wall>& walls, Vec2 o, double angle_rad, double range_m) {
+  const Vec2 d = world::unit(angle_rad);
+  double best = range_m;
+  for (const auto& w : walls) {
+    const double t = world::ray_segment(o, d, w.a, w.b);
+    if (t >= 0.0 && t < best) best = t;
+  }
+  return best;
+}
+
+double cast_cone(const std::vector<world::Wall>& walls, Vec2 o, double axis_rad, double half_angle_rad, double range_m) {
+  if (half_angle_rad <= 0.0) return cast_walls(walls, o, axis_rad, range_m);
+  const Vec2 u = world::unit(axis_rad);
+  const double sa = std::sin(half_angle_rad), ca = std::cos(half_angle_rad);
+  double best = range_m;
+  for (const auto& w : walls) {
+    // Endpoints in the sonar's frame (x along the axis).
+    const Vec2 qa = w.a - o, qb = w.b - o;
+    const Vec2 a{world::dot(qa, u), world::cross(u, qa)}, b{world::dot(qb, u), world::cross(u, qb)};
+    // Clip [a, b] to the cone: sa x - ca y >= 0 and sa x + ca y >= 0.
+    double t0 = 0.0, t1 = 1.0;
+    bool empty = false;
+    for (const double sign : {-1.0, 1.0}) {
+      const double fa = sa * a.x + sign * ca * a.y, fb = sa * b.x + sign * ca * b.y;
+      if (fa < 0 && fb < 0) {
+        empty = true;
+        break;
+      }
+      if (fa < 0) t0 = std::max(t0, fa / (fa - fb));
+      if (fb < 0) t1 = std::min(t1, fa / (fa - fb));
+    }
+    if (empty || t0 > t1) continue;
+    const Vec2 p0 = a + t0 * (b - a), p1 = a + t1 * (b - a);
+    best = std::min(best, world::point_segment_distance({0, 0}, p0, p1));
+  }
+  return best;
+}
+
+Senses::Senses(const world::Scene& scene) : Senses(scene, scene.seed) {}
+
+Senses::Senses(const world::Scene& scene, std::uint64_t seed)
+    : noise_params_(scene.noise),
+      sensor_params_(scene.sensors),
+      noise_(scene.noise.enabled),
+      camera_(scene.sensors.camera_rays_per_sector),
+      sonar_rng_(seed, "sonar"),
+      odometry_rng_(seed, "odometry"),
+      compass_rng_(seed, "compass") {}
+
+void Senses::read(const world::World& w, Perception& out) {
+  const world::Pose pose = w.pose();
+  const Vec2 p{pose.x_m, pose.y_m};
+  out.t_s = w.time_s();
+
+  camera_.capture(w.visual_segments(), p, image_);
+  for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
+  compute_prox(out.camera_gray, out);
+  for (int type = 0; type < kResourceTypes; ++type)
+    out.usable[type] = w.usable_resource(static_cast<ResourceType>(type)) >= 0;
+
+  const double range = sensor_params_.sonar_range_m;
+  for (int i = 0; i < kSonars; ++i) {
+    double dir = pose.heading_rad + i * (world::kTwoPi / kSonars);
+    double dist_err = 0.0;
+    if (noise_) {
+      dir += sonar_rng_.symmetric(noise_params_.sonar_direction_rad);
+      dist_err = sonar_rng_.symmetric(noise_params_.sonar_distance_m);
+    }
+    const double truth = cast_cone(w.walls(), p, dir, sensor_params_.sonar_cone_half_angle_rad, range);
+    const double m = truth >= range ? range : std::clamp(truth + dist_err, 0.0, range);
+    out.sonar_m[i] = m;
+    sonar_rays_[i] = {p, world::wrap_pi(dir), truth, m};
+  }
+
+  const double d = w.distance_travelled_m() - last_distance_m_;
+  last_distance_m_ = w.distance_travelled_m();
+  out.odometry_distance_m = noise_ ? d * (1.0 + odometry_rng_.symmetric(noise_params_.odometry_fraction)) : d;
+  out.compass_heading_rad =
+      world::wrap_pi(noise_ ? pose.heading_rad + compass_rng_.symmetric(noise_params_.compass_rad) : pose.heading_rad);
+}
+
+}  // namespace animat

@@ -1,0 +1,440 @@
+// Tests of src/animat: the camera (against hand-computed geometry and against the brute-force
+// ray cast), Prox / mProx / A, the sonars, the noise of every sensor, determinism of the
+// sensor stream, and the avoidance reflex (unit cases and 10 simulated minutes of random
+// commands in every shipped scene).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "animat/reflex.hpp"
+#include "animat/senses.hpp"
+#include "core/random_stream.hpp"
+#include "world/free_space.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
+
+using namespace animat;
+using namespace animat::world;
+using json = nlohmann::json;
+
+namespace {
+
+// A 4 m x 4 m box with one gray per side: south 10, east 20, north 30, west 40.
+json box_scene() {
+  return json::parse(R"({
+    "name": "box",
+    "arena": {"width_m": 4, "height_m": 4},
+    "walls": [
+      {"points": [[0, 0], [4, 0]], "gray": 10},
+      {"points": [[4, 0], [4, 4]], "gray": 20},
+      {"points": [[4, 4], [0, 4]], "gray": 30},
+      {"points": [[0, 4], [0, 0]], "gray": 40}
+    ],
+    "resources": [],
+    "start": {"x_m": 2, "y_m": 2, "heading_deg": 0},
+    "saliences": {"preset": "exp1_2"},
+    "seed": 3
+  })");
+}
+
+Scene scene_of(const json& j) { return parse_scene(j.dump(), "test"); }
+
+const char* kShipped[] = {"exp1",         "exp2_new",       "exp2_exhausted", "exp3_danger",
+                          "exp3_nodanger", "exp3_tmaze_1", "exp3_tmaze_1.5", "exp3_tmaze_2"};
+
+Scene shipped(const std::string& n) { return load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + n + ".json"); }
+
+// Sectors whose rays (8 per sector, at -5 + (j + 0.5) * 1.25 deg) fall inside the angular
+// interval [lo_deg, hi_deg] (allocentric, lo < hi, possibly beyond 360): the independent
+// hand computation of which pixels an unoccluded object covers.
+std::array<bool, 36> sectors_covering(double lo_deg, double hi_deg) {
+  std::array<bool, 36> on{};
+  for (int r = 0; r < 288; ++r) {
+    const double a = -5.0 + (r + 0.5) * 1.25;
+    for (double shift : {0.0, 360.0, -360.0})
+      if (a + shift >= lo_deg && a + shift <= hi_deg) on[r / 8] = true;
+  }
+  return on;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- camera
+
+TEST(Camera, GraysAndDistancesMatchHandGeometry) {
+  const Scene s = scene_of(box_scene());
+  World w(s);
+  Camera cam(8);
+  CameraImage im;
+  cam.capture(w.visual_segments(), {2, 2}, im);
+  // From the centre, sectors 0..4 (-5..45 deg) see the east wall, 5..13 the north wall,
+  // 14..22 the west, 23..31 the south, 32..35 the east again.
+  for (int k = 0; k < 36; ++k) {
+    const int expected = k <= 4 || k >= 32 ? 20 : k <= 13 ? 30 : k <= 22 ? 40 : 10;
+    EXPECT_EQ(im.gray[k], expected) << "sector " << k;
+  }
+  // Nearest hit in sector 0: the rays at +-0.625 deg, 2 / cos(0.625 deg) m away.
+  EXPECT_NEAR(im.distance_m[0], 2.0 / std::cos(deg_to_rad(0.625)), 1e-12);
+  // Sector 4 (35..45 deg): nearest ray 35.625 deg on the east wall.
+  EXPECT_NEAR(im.distance_m[4], 2.0 / std::cos(deg_to_rad(35.625)), 1e-12);
+  // Off-centre: at (1, 3) sector 9 (north) sees the north wall 1 m away.
+  cam.capture(w.visual_segments(), {1, 3}, im);
+  EXPECT_EQ(im.gray[9], 30);
+  EXPECT_NEAR(im.distance_m[9], 1.0 / std::cos(deg_to_rad(0.625)), 1e-12);
+  EXPECT_EQ(im.gray[18], 40);
+  EXPECT_NEAR(im.distance_m[18], 1.0 / std::cos(deg_to_rad(0.625)), 1e-12);
+}
+
+TEST(Camera, RasterEqualsBruteForceBitForBitInEveryScene) {
+  RandomStream rng(11, "camera_test");
+  for (const char* n : kShipped) {
+    const Scene s = shipped(n);
+    World w(s);
+    const FreeSpace fs(s);
+    Camera cam(s.sensors.camera_rays_per_sector);
+    CameraImage a, b;
+    int checked = 0;
+    while (checked < 300) {
+      const Vec2 p{rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
+      if (!fs.free(p)) continue;
+      ++checked;
+      cam.capture(w.visual_segments(), p, a);
+      camera_brute_force(w.visual_segments(), p, s.sensors.camera_rays_per_sector, b);
+      ASSERT_EQ(a.gray, b.gray) << n << " at " << p.x << ", " << p.y;
+      ASSERT_EQ(a.resource, b.resource) << n;
+      ASSERT_EQ(0, std::memcmp(a.distance_m.data(), b.distance_m.data(), sizeof a.distance_m)) << n;
+    }
+  }
+}
+
+TEST(Camera, AFarResourceIsNotMissedBetweenRays) {
+  // A 12 m x 2 m hall; a 0.5 m E square 10.5 m away, at every lateral offset.
+  json j = box_scene();
+  j["arena"] = {{"width_m", 12}, {"height_m", 2}};
+  j["walls"] = {{{"points", {{0, 0}, {12, 0}, {12, 2}, {0, 2}, {0, 0}}}, {"gray", 90}}};
+  j["start"] = {{"x_m", 0.5}, {"y_m", 1}, {"heading_deg", 0}};
+  for (double y = 0.3; y <= 1.7; y += 0.01) {
+    j["resources"] = {{{"type", "E"}, {"centre_m", {11.0, y}}}};
+    World w(scene_of(j));
+    Senses senses(w.scene());
+    Perception p;
+    senses.read(w, p);
+    EXPECT_GT(p.mprox[static_cast<int>(ResourceType::E)], 0.0) << "y " << y;
+  }
+  // One ray per sector does miss it at some offsets (what the 8 rays are for).
+  int missed = 0;
+  for (double y = 0.3; y <= 1.7; y += 0.01) {
+    j["resources"] = {{{"type", "E"}, {"centre_m", {11.0, y}}}};
+    j["sensors"] = {{"camera_rays_per_sector", 1}};
+    World w(scene_of(j));
+    Senses senses(w.scene());
+    Perception p;
+    senses.read(w, p);
+    missed += p.mprox[static_cast<int>(ResourceType::E)] == 0.0;
+  }
+  EXPECT_GT(missed, 0);
+}
+
+TEST(Camera, ProxAndUsableAt069And071Metres) {
+  json j = box_scene();
+  j["resources"] = {{{"type", "Ep"}, {"centre_m", {2.0, 2.0}}}};
+  const Scene s = scene_of(j);
+  for (double d : {0.69, 0.71}) {
+    World w(s);
+    w.set_pose({2.0 + d, 2.0, 0.0});
+    Senses senses(s);
+    senses.set_noise(false);
+    Perception p;
+    senses.read(w, p);
+    const int ep = static_cast<int>(ResourceType::Ep);
+    EXPECT_EQ(p.usable[ep], d < 0.70) << d;
+    EXPECT_FALSE(p.usable[static_cast<int>(ResourceType::E)]);
+    // The near face x = 1.75..2.25 is at 0.44 or 0.46 m; its corners at +-0.25 m.
+    const double half = rad_to_deg(std::atan2(0.25, d - 0.25));
+    const auto on = sectors_covering(180.0 - half, 180.0 + half);
+    for (int k = 0; k < 36; ++k) EXPECT_EQ(p.camera_gray[k] == kGrayEp, on[k]) << d << " sector " << k;
+    // Prox: longest run in the 7-window / 7; both distances cover sectors 15..21.
+    for (int k = 0; k < 36; ++k) {
+      int best = 0, run = 0;
+      for (int w7 = -3; w7 <= 3; ++w7) {
+        run = on[(k + w7 + 36) % 36] ? run + 1 : 0;
+        best = std::max(best, run);
+      }
+      EXPECT_DOUBLE_EQ(p.prox[ep][k], best / 7.0) << d << " sector " << k;
+    }
+    EXPECT_DOUBLE_EQ(p.mprox[ep], 1.0) << d;  // 7 sectors either way: A is the distance test
+    EXPECT_DOUBLE_EQ(p.prox[ep][18], 1.0);
+    EXPECT_DOUBLE_EQ(p.prox[ep][12], 1.0 / 7.0);  // window 9..15 holds sector 15 only
+    EXPECT_DOUBLE_EQ(p.prox[ep][11], 0.0);
+  }
+  // Farther away the square covers fewer sectors and mProx falls below 1.
+  World w(s);
+  w.set_pose({3.5, 2.0, 0.0});
+  Senses senses(s);
+  Perception p;
+  senses.read(w, p);
+  EXPECT_LT(p.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
+  EXPECT_GT(p.mprox[static_cast<int>(ResourceType::Ep)], 0.0);
+}
+
+// ---------------------------------------------------------------- sonars
+
+TEST(Sonar, DistancesMatchHandGeometry) {
+  const Scene s = scene_of(box_scene());
+  World w(s);
+  w.set_pose({1.0, 2.0, 0.0});
+  Senses senses(s);
+  senses.set_noise(false);
+  Perception p;
+  senses.read(w, p);
+  // Sonar k at k * 45 deg, nearest wall point inside its +-5 deg cone: straight at a wall,
+  // the foot of the perpendicular; at 45 deg, the cone's edge nearer to that wall's normal.
+  const double c40 = std::cos(deg_to_rad(40)), s50 = std::sin(deg_to_rad(50));
+  const double expected[8] = {3.0, 2 / s50, 2.0, 1 / c40, 1.0, 1 / c40, 2.0, 2 / s50};
+  for (int k = 0; k < 8; ++k) EXPECT_NEAR(p.sonar_m[k], expected[k], 1e-12) << "sonar " << k;
+  // Heading 90 deg rotates the sonars: sonar 0 now looks north (2 m), sonar 2 west (1 m).
+  w.set_pose({1.0, 2.0, kPi / 2});
+  senses.read(w, p);
+  EXPECT_NEAR(p.sonar_m[0], 2.0, 1e-12);
+  EXPECT_NEAR(p.sonar_m[2], 1.0, 1e-12);
+  EXPECT_NEAR(p.sonar_m[6], 3.0, 1e-12);
+  // Beyond the 5 m range the reading is the range; resources are not seen by sonars.
+  json j = box_scene();
+  j["arena"] = {{"width_m", 12}, {"height_m", 2}};
+  j["walls"] = {{{"points", {{0, 0}, {12, 0}, {12, 2}, {0, 2}, {0, 0}}}, {"gray", 90}}};
+  j["resources"] = {{{"type", "E"}, {"centre_m", {3.0, 1.0}}}};
+  j["start"] = {{"x_m", 1}, {"y_m", 1}, {"heading_deg", 0}};
+  const Scene h = scene_of(j);
+  World wh(h);
+  Senses sh(h);
+  sh.set_noise(false);
+  sh.read(wh, p);
+  EXPECT_EQ(p.sonar_m[0], 5.0);
+  EXPECT_NEAR(p.sonar_m[4], 1.0, 1e-6);
+  EXPECT_GT(p.mprox[static_cast<int>(ResourceType::E)], 0.0);  // the camera does see it
+}
+
+// ---------------------------------------------------------------- noise
+
+namespace {
+struct Stats {
+  double n = 0, sum = 0, sum2 = 0, lo = 1e300, hi = -1e300;
+  void add(double v) { n += 1, sum += v, sum2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v); }
+  double mean() const { return sum / n; }
+  double sd() const { return std::sqrt(sum2 / n - mean() * mean()); }
+};
+// Uniform in +-a: mean 0 (tolerance 4 standard errors), sd a / sqrt 3 (tolerance 3 %), every
+// sample within the bound and the extremes within 1 % of it.
+void expect_uniform(const Stats& s, double a, const char* what) {
+  const double sd = a / std::sqrt(3.0);
+  EXPECT_NEAR(s.mean(), 0.0, 4 * sd / std::sqrt(s.n)) << what;
+  EXPECT_NEAR(s.sd(), sd, 0.03 * sd) << what;
+  EXPECT_GE(s.lo, -a) << what;
+  EXPECT_LE(s.hi, a) << what;
+  EXPECT_LT(s.lo, -0.99 * a) << what;
+  EXPECT_GT(s.hi, 0.99 * a) << what;
+}
+}  // namespace
+
+TEST(Noise, EverySensorWithinItsBoundWithTheStatedSpread) {
+  json jn = box_scene();
+  jn["noise"] = {{"sonar_direction_deg", 5}};  // the optional axis error, off by default
+  const Scene s = scene_of(jn);
+  World w(s);
+  w.set_pose({1.0, 2.0, 0.3});
+  Senses senses(s);
+  Perception p;
+  Stats compass, sonar_dir, sonar_dist;
+  for (int i = 0; i < 10000; ++i) {
+    senses.read(w, p);
+    compass.add(wrap_pi(p.compass_heading_rad - 0.3));
+    for (int k = 0; k < 8; ++k) {
+      const auto& ray = senses.sonar_rays()[k];
+      sonar_dir.add(wrap_pi(ray.direction_rad - (0.3 + k * kPi / 4)));
+      if (k == 0) sonar_dist.add(ray.measured_m - ray.true_m);
+    }
+  }
+  expect_uniform(compass, deg_to_rad(10), "compass");
+  expect_uniform(sonar_dir, deg_to_rad(5), "sonar direction");
+  expect_uniform(sonar_dist, 0.10, "sonar distance");
+  // Odometry: 10,000 reads of 0.04 m of straight travel each.
+  json j = box_scene();
+  j["arena"] = {{"width_m", 500}, {"height_m", 2}};
+  j["walls"] = {{{"points", {{0, 0}, {500, 0}, {500, 2}, {0, 2}, {0, 0}}}, {"gray", 90}}};
+  j["start"] = {{"x_m", 1}, {"y_m", 1}, {"heading_deg", 0}};
+  const Scene h = scene_of(j);
+  World wh(h);
+  Senses so(h);
+  Stats odo;
+  for (int i = 0; i < 10000; ++i) {
+    const double before = wh.distance_travelled_m();
+    wh.step(0.1, {true, 0.0});
+    so.read(wh, p);
+    const double truth = wh.distance_travelled_m() - before;
+    odo.add(p.odometry_distance_m / truth - 1.0);
+  }
+  expect_uniform(odo, 0.05, "odometry");
+  // Noise off: the truth.
+  senses.set_noise(false);
+  senses.read(w, p);
+  EXPECT_EQ(p.compass_heading_rad, 0.3);
+  EXPECT_NEAR(p.sonar_m[0], 3.0 / std::cos(0.3 - deg_to_rad(5)), 1e-12);  // cone edge nearer the normal
+}
+
+namespace {
+// Runs a world and senses for n steps under a fixed pseudo-random command sequence and
+// returns the whole perception stream.
+std::vector<Perception> stream(const Scene& s, std::uint64_t seed, int n) {
+  World w(s);
+  Senses senses(s, seed);
+  RandomStream cmd(99, "commands");
+  std::vector<Perception> out;
+  Perception p;
+  ReflexState rs;
+  double heading = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i % 60 == 0) heading = cmd.uniform(-kPi, kPi);
+    senses.read(w, p);
+    out.push_back(p);
+    const auto r = avoidance_reflex(ReflexParams{}, p.sonar_m, p.compass_heading_rad, {true, heading}, rs);
+    rs = r.next;
+    w.step(0.05, r.command ? *r.command : MotorCommand{true, heading});
+  }
+  return out;
+}
+bool same_bits(const Perception& a, const Perception& b) {
+  return std::memcmp(a.camera_gray.data(), b.camera_gray.data(), sizeof a.camera_gray) == 0 &&
+         std::memcmp(a.prox.data(), b.prox.data(), sizeof a.prox) == 0 &&
+         std::memcmp(a.mprox.data(), b.mprox.data(), sizeof a.mprox) == 0 && a.usable == b.usable &&
+         std::memcmp(a.sonar_m.data(), b.sonar_m.data(), sizeof a.sonar_m) == 0 &&
+         std::memcmp(&a.odometry_distance_m, &b.odometry_distance_m, sizeof(double)) == 0 &&
+         std::memcmp(&a.compass_heading_rad, &b.compass_heading_rad, sizeof(double)) == 0 &&
+         std::memcmp(&a.t_s, &b.t_s, sizeof(double)) == 0;
+}
+}  // namespace
+
+TEST(Determinism, SameSceneAndSeedGiveTheSameSensorStreamBitForBit) {
+  const Scene s = shipped("exp1");
+  const auto a = stream(s, 5, 2000), b = stream(s, 5, 2000);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_TRUE(same_bits(a[i], b[i])) << "read " << i;
+  const auto c = stream(s, 6, 50);
+  int differ = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) differ += !same_bits(a[i], c[i]);
+  EXPECT_GT(differ, 40);  // another seed, other noise
+}
+
+TEST(Determinism, OneSensorsNoiseDoesNotDependOnAnothers) {
+  // Changing the sonar noise bounds changes the sonar readings but not the compass stream.
+  const Scene a = scene_of(box_scene());
+  json j = box_scene();
+  j["noise"] = {{"sonar_direction_deg", 0}, {"sonar_distance_m", 0}};
+  const Scene b = scene_of(j);
+  World wa(a), wb(b);
+  Senses sa(a), sb(b);
+  Perception pa, pb;
+  for (int i = 0; i < 100; ++i) {
+    sa.read(wa, pa);
+    sb.read(wb, pb);
+    ASSERT_EQ(pa.compass_heading_rad, pb.compass_heading_rad);
+    ASSERT_EQ(pa.odometry_distance_m, pb.odometry_distance_m);
+  }
+  EXPECT_NE(pa.sonar_m[0], pb.sonar_m[0]);
+}
+
+// ---------------------------------------------------------------- reflex
+
+TEST(Reflex, UnitCases) {
+  const ReflexParams rp;
+  std::array<double, 8> open{};
+  open.fill(3.0);
+  EXPECT_FALSE(avoidance_reflex(rp, open, 0.0, {true, 1.0}).command);  // nothing near: no override
+  // A wall ahead: sonar 0 at 0.25 m, the +-45 deg sonars at 0.35 m (0.25 sqrt 2).
+  auto wall = open;
+  wall[0] = 0.25;
+  wall[1] = wall[7] = 0.35;
+  EXPECT_FALSE(avoidance_reflex(rp, wall, 0.0, {false, 0.0}).command);  // standing still: never
+  // Command straight on: the push (0.69 + 2 x 0.34 cos 45 deg = 1.18, backwards) beats the
+  // command, the wanted direction is behind: turn left in place (capped at 90 deg, remembered).
+  auto r = avoidance_reflex(rp, wall, 0.0, {true, 0.0});
+  ASSERT_TRUE(r.command);
+  EXPECT_FALSE(r.command->translate);  // sonar 0 below front_stop_m
+  EXPECT_NEAR(r.command->heading_rad, kPi / 2, 1e-12);
+  EXPECT_EQ(r.next.turn_side, 1);
+  // Already turning right: keeps turning right.
+  r = avoidance_reflex(rp, wall, 0.0, {true, 0.0}, ReflexState{-1});
+  EXPECT_NEAR(r.command->heading_rad, -kPi / 2, 1e-12);
+  EXPECT_EQ(r.next.turn_side, -1);
+  // Allocentric: with the compass at 1 rad, the same turn asks for 1 + pi/2.
+  r = avoidance_reflex(rp, wall, 1.0, {true, 1.0});
+  EXPECT_NEAR(r.command->heading_rad, 1.0 + kPi / 2, 1e-12);
+  // A wall 0.30 m on the left, command 45 deg to the left: pushed to go forward-right,
+  // keeps moving. Push: 0.517 from sonar 2, 0.103 from sonars 1 and 3 (0.42 m).
+  auto left = open;
+  left[2] = 0.30;
+  left[1] = left[3] = 0.42;
+  r = avoidance_reflex(rp, left, 0.0, {true, kPi / 4});
+  ASSERT_TRUE(r.command);
+  EXPECT_TRUE(r.command->translate);
+  const double c2 = (0.45 - 0.30) / (0.45 - 0.16), c1 = (0.45 - 0.42) / (0.45 - 0.16);
+  const double dx = std::cos(kPi / 4), dy = std::sin(kPi / 4) - 2 * (c2 + 2 * c1 * std::sin(kPi / 4));
+  EXPECT_NEAR(r.command->heading_rad, std::atan2(dy, dx), 1e-12);
+  EXPECT_LT(r.command->heading_rad, 0.0);
+  // Push and command cancel: slide along the wall, on the command's side.
+  auto ahead = open;
+  ahead[0] = 0.45 - 0.5 * (0.45 - 0.16);  // push 0.5: 1 - 2 x 0.5 = 0
+  r = avoidance_reflex(rp, ahead, 0.0, {true, 0.0});
+  EXPECT_NEAR(r.command->heading_rad, kPi / 2, 1e-12);  // a tie: the left
+  r = avoidance_reflex(rp, ahead, 0.0, {true, 0.0}, ReflexState{-1});
+  EXPECT_NEAR(r.command->heading_rad, -kPi / 2, 1e-12);
+  // Nothing near, but the command points at an obstacle 0.46 m away on the right: head for
+  // the open sonar direction nearest to the command instead (sonar 7, -45 deg).
+  auto right = open;
+  right[6] = 0.46;  // beyond the push, below command_clear_m
+  r = avoidance_reflex(rp, right, 0.0, {true, -kPi / 2});
+  ASSERT_TRUE(r.command);
+  EXPECT_NEAR(r.command->heading_rad, -kPi / 4, 1e-12);
+}
+
+TEST(Reflex, KeepsTheAnimatFromGettingStuckInEveryScene) {
+  // 10 simulated minutes of random commanded headings (a new one every 1 to 10 s), world and
+  // senses at 20 Hz, noise on, the reflex overriding the command as the simulation does.
+  for (const char* n : kShipped) {
+    const Scene s = shipped(n);
+    World w(s);
+    Senses senses(s);
+    RandomStream rng(2024, n);
+    Perception p;
+    const double dt = 0.05;
+    double heading = s.start.heading_rad, next_change = 0, max_contact = 0;
+    std::vector<double> travelled;  // distance at every second
+    int overrides = 0;
+    ReflexState rs;
+    const FreeSpace inside(s, 0.05, 0.0);
+    for (int i = 0; i < 12000; ++i) {
+      if (w.time_s() >= next_change) {
+        heading = rng.uniform(-kPi, kPi);
+        next_change = w.time_s() + rng.uniform(1, 10);
+      }
+      senses.read(w, p);
+      const MotorCommand cmd{true, heading};
+      const auto r = avoidance_reflex(ReflexParams{}, p.sonar_m, p.compass_heading_rad, cmd, rs);
+      rs = r.next;
+      overrides += r.command.has_value();
+      w.step(dt, r.command ? *r.command : cmd);
+      max_contact = std::max(max_contact, w.contact_duration_s());
+      if (i % 20 == 19) travelled.push_back(w.distance_travelled_m());
+      ASSERT_TRUE(inside.free(w.position())) << n;  // inside the arena
+    }
+    EXPECT_LE(max_contact, 5.0) << n;
+    double worst = 1e9;
+    for (std::size_t k = 30; k < travelled.size(); ++k) worst = std::min(worst, travelled[k] - travelled[k - 30]);
+    EXPECT_GE(worst, 0.5) << n << ": moved only " << worst << " m in some 30 s";
+    EXPECT_GT(overrides, 0) << n;
+    RecordProperty(std::string(n) + "_max_contact_s", std::to_string(max_contact));
+    std::printf("%-16s max contact %.2f s, min 30 s travel %.2f m, reflex %d of 12000 steps\n", n, max_contact, worst,
+                overrides);
+  }
+}
