@@ -12,6 +12,7 @@
 #include "animat/reflex.hpp"
 #include "animat/senses.hpp"
 #include "core/random_stream.hpp"
+#include "test_util.hpp"
 #include "world/free_space.hpp"
 #include "world/scene.hpp"
 #include "world/world.hpp"
@@ -436,5 +437,69 @@ TEST(Reflex, KeepsTheAnimatFromGettingStuckInEveryScene) {
     RecordProperty(std::string(n) + "_max_contact_s", std::to_string(max_contact));
     std::printf("%-16s max contact %.2f s, min 30 s travel %.2f m, reflex %d of 12000 steps\n", n, max_contact, worst,
                 overrides);
+  }
+}
+
+// ---------------------------------------------------------------- animat sense
+
+TEST(SenseCommand, PrintsThePerceptionAsJson) {
+  const auto dir = test::scratch_dir("sense");
+  const std::string scene = std::string("'") + ANIMAT_SOURCE_DIR + "/scenes/exp1.json'";
+  const auto r = test::run_animat("sense " + scene + " --pose 1.8,1.0,0 --noise off", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["camera"].size(), 36u);
+  ASSERT_EQ(j["sonar"].size(), 8u);
+  for (const char* t : {"E", "Ep", "DA"}) {
+    ASSERT_EQ(j["prox"][t].size(), 36u);
+    EXPECT_TRUE(j["mprox"][t].is_number());
+    EXPECT_TRUE(j["usable"][t].is_boolean());
+  }
+  // E (at (1, 1), 0.8 m west) fills the sectors around 180 deg; not usable at 0.8 m.
+  EXPECT_EQ(j["camera"][18].get<int>(), 255);
+  EXPECT_FALSE(j["usable"]["E"].get<bool>());
+  EXPECT_GT(j["mprox"]["E"].get<double>(), 0.5);
+  EXPECT_EQ(j["mprox"]["Ep"].get<double>(), 0.0);
+  EXPECT_NEAR(j["sonar"][4].get<double>(), 1.8, 1e-12);  // west wall, straight behind
+  EXPECT_NEAR(j["sonar"][6].get<double>(), 1.0, 1e-12);  // south wall, to the right
+  EXPECT_EQ(j["compass_deg"].get<double>(), 0.0);
+  // Same as the library at that pose.
+  const Scene s = shipped("exp1");
+  World w(s);
+  w.set_pose({1.8, 1.0, 0});
+  Senses senses(s);
+  senses.set_noise(false);
+  Perception p;
+  senses.read(w, p);
+  for (int k = 0; k < 36; ++k) EXPECT_EQ(j["camera"][k].get<double>(), p.camera_gray[k]);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(j["sonar"][k].get<double>(), p.sonar_m[k]);
+  // With noise: deterministic for a seed, different for another.
+  const auto a = test::run_animat("sense " + scene + " --pose 1.8,1.0,30", dir);
+  const auto b = test::run_animat("sense " + scene + " --pose 1.8,1.0,30", dir);
+  const auto c = test::run_animat("sense " + scene + " --pose 1.8,1.0,30 --seed 9", dir);
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+}
+
+TEST(SenseCommand, BadArgumentsAreOneLineErrors) {
+  const auto dir = test::scratch_dir("sense_bad");
+  const std::string scene = std::string("'") + ANIMAT_SOURCE_DIR + "/scenes/exp1.json'";
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--pose 1,2", "--pose: expected X,Y,HEADING_DEG"},
+           {"--pose 1,2,x", "--pose: expected X,Y,HEADING_DEG"},
+           {"--pose 3,3.05,0", "--pose: the animat's 0.3 m disc at (3, 3.05) overlaps walls[9]"},
+           {"--pose 9,1,0", "--pose: the animat's disc at (9, 1) is not inside the arena"},
+           {"--pose 3.5,4.5,0", "--pose: (3.5,4.5,0) is not in the free space reachable from the scene's start"},
+           {"--pose 1,1.5,0 --noise maybe", "--noise: expected on or off"},
+           {"--pose 1,1.5,0 --phase later", "--phase: expected test or mapping"},
+       }) {
+    const auto r = test::run_animat("sense " + scene + " " + c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args;
+    EXPECT_EQ(test::count_lines(r.err), 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << c.args;
   }
 }
