@@ -1,0 +1,283 @@
+// Topological map: storage, matching, relaxation, grid, file format. Design note in map.hpp.
+#include "nav/map.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+
+namespace animat::nav {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kSonarStepRad = kTwoPi / kSonars;
+constexpr const char* kFormatName = "animat-navmap";
+}  // namespace
+
+int TopoMap::add_node(const Node& n) {
+  nodes_.push_back(n);
+  adj_.emplace_back();
+  const int i = size() - 1;
+  pending_.push_back(i);
+  if (pending_.size() > 32) rebuild_grid();
+  return i;
+}
+
+bool TopoMap::linked(int a, int b) const {
+  for (const auto& [j, l] : adj_[static_cast<std::size_t>(a)])
+    if (j == b) return true;
+  return false;
+}
+
+void TopoMap::add_link(int a, int b, double dx_m, double dy_m) {
+  if (a == b || linked(a, b)) return;
+  const int l = static_cast<int>(links_.size());
+  links_.push_back({a, b, dx_m, dy_m});
+  adj_[static_cast<std::size_t>(a)].push_back({b, l});
+  adj_[static_cast<std::size_t>(b)].push_back({a, l});
+}
+
+double TopoMap::node_sonar_at(int i, double dir_rad) const {
+  const Node& n = nodes_[static_cast<std::size_t>(i)];
+  double f = std::fmod(dir_rad - n.sonar_heading_rad, kTwoPi);
+  if (f < 0) f += kTwoPi;
+  f /= kSonarStepRad;  // fractional sonar index in [0, 8)
+  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
+  const double w = f - std::floor(f);
+  return (1.0 - w) * n.sonar_m[static_cast<std::size_t>(k0)] + w * n.sonar_m[static_cast<std::size_t>(k1)];
+}
+
+Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCameraSectors>& gray,
+                     const std::array<double, kSonars>& sonar_m, double heading_rad) const {
+  const Node& n = nodes_[static_cast<std::size_t>(i)];
+  double cam = 0.0;
+  for (std::size_t k = 0; k < kCameraSectors; ++k) cam += std::abs(gray[k] - n.gray[k]);
+  cam /= 255.0 * kCameraSectors;
+  // Every current sonar k sits at the same fractional offset f0 + k in the node's sonar ring.
+  double f0 = std::fmod(heading_rad - n.sonar_heading_rad, kTwoPi);
+  if (f0 < 0) f0 += kTwoPi;
+  f0 /= kSonarStepRad;
+  const int k0 = static_cast<int>(f0) % kSonars;
+  const double w = f0 - std::floor(f0);
+  double son = 0.0;
+  for (int k = 0; k < kSonars; ++k) {
+    const auto a = static_cast<std::size_t>((k0 + k) % kSonars), b = static_cast<std::size_t>((k0 + k + 1) % kSonars);
+    const double e = sonar_m[static_cast<std::size_t>(k)] - ((1.0 - w) * n.sonar_m[a] + w * n.sonar_m[b]);
+    // Interpolating across 45 deg is unreliable where the two readings differ: widen sigma.
+    const double spread = p.match_sonar_interp_gain * std::min(w, 1.0 - w) * std::abs(n.sonar_m[a] - n.sonar_m[b]);
+    son += e * e / (p.match_sonar_sigma_m * p.match_sonar_sigma_m + spread * spread);
+  }
+  Match m;
+  const double zc = cam / p.match_camera_sigma;
+  m.q = zc * zc + son / kSonars;
+  m.likelihood = std::exp(-0.5 * m.q);
+  return m;
+}
+
+void TopoMap::relax(const NavParams& p) {
+  if (p.relax_rate <= 0.0 || nodes_.size() < 2) return;
+  bool moved = false;
+  for (int sweep = 0; sweep < p.relax_sweeps_per_update; ++sweep) {
+    for (std::size_t i = 1; i < nodes_.size(); ++i) {  // node 0 pinned: it defines the frame
+      const auto& adj = adj_[i];
+      if (adj.empty()) continue;
+      double sx = 0.0, sy = 0.0;
+      for (const auto& [j, l] : adj) {
+        const Link& lk = links_[static_cast<std::size_t>(l)];
+        const Node& o = nodes_[static_cast<std::size_t>(j)];
+        // Link displacement is a -> b: pos_b = pos_a + d.
+        const double sgn = (lk.b == static_cast<int>(i)) ? 1.0 : -1.0;
+        sx += o.x_m + sgn * lk.dx_m;
+        sy += o.y_m + sgn * lk.dy_m;
+      }
+      const double inv = 1.0 / static_cast<double>(adj.size());
+      const double dx = p.relax_rate * (sx * inv - nodes_[i].x_m), dy = p.relax_rate * (sy * inv - nodes_[i].y_m);
+      if (std::abs(dx) > 1e-6 || std::abs(dy) > 1e-6) moved = true;
+      nodes_[i].x_m += dx;
+      nodes_[i].y_m += dy;
+    }
+  }
+  if (moved) rebuild_grid();
+}
+
+void TopoMap::rebuild_grid() {
+  pending_.clear();
+  if (nodes_.empty()) {
+    gnx_ = gny_ = 0;
+    return;
+  }
+  double x0 = nodes_[0].x_m, x1 = x0, y0 = nodes_[0].y_m, y1 = y0;
+  for (const Node& n : nodes_) {
+    x0 = std::min(x0, n.x_m), x1 = std::max(x1, n.x_m);
+    y0 = std::min(y0, n.y_m), y1 = std::max(y1, n.y_m);
+  }
+  gx0_ = x0, gy0_ = y0;
+  gnx_ = static_cast<int>((x1 - x0) / cell_m_) + 1;
+  gny_ = static_cast<int>((y1 - y0) / cell_m_) + 1;
+  const std::size_t cells = static_cast<std::size_t>(gnx_) * static_cast<std::size_t>(gny_);
+  grid_start_.assign(cells + 1, 0);
+  std::vector<int> cell_of(nodes_.size());
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int cx = std::min(gnx_ - 1, static_cast<int>((nodes_[i].x_m - gx0_) / cell_m_));
+    const int cy = std::min(gny_ - 1, static_cast<int>((nodes_[i].y_m - gy0_) / cell_m_));
+    cell_of[i] = cy * gnx_ + cx;
+    ++grid_start_[static_cast<std::size_t>(cell_of[i]) + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) grid_start_[c + 1] += grid_start_[c];
+  grid_items_.assign(nodes_.size(), 0);
+  std::vector<int> fill(grid_start_.begin(), grid_start_.end() - 1);
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    grid_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<int>(i);
+}
+
+double TopoMap::nearest_distance(double x_m, double y_m, double cap_m) const {
+  double best2 = cap_m * cap_m;
+  for_each_within(x_m, y_m, cap_m, [&](int, double d2) { best2 = std::min(best2, d2); });
+  return std::sqrt(best2);
+}
+
+// ---- File format ------------------------------------------------------------------------------
+
+std::string TopoMap::to_json_text() const {
+  using nlohmann::json;
+  json j;
+  j["format"] = kFormatName;
+  j["version"] = kMapFormatVersion;
+  json nodes = json::array();
+  for (const Node& n : nodes_) {
+    nodes.push_back({{"gray", n.gray},
+                     {"sonar_m", n.sonar_m},
+                     {"sonar_heading_rad", n.sonar_heading_rad},
+                     {"x_m", n.x_m},
+                     {"y_m", n.y_m},
+                     {"assoc", n.assoc},
+                     {"frontier", n.frontier}});
+  }
+  j["nodes"] = std::move(nodes);
+  json links = json::array();
+  for (const Link& l : links_) links.push_back({{"a", l.a}, {"b", l.b}, {"dx_m", l.dx_m}, {"dy_m", l.dy_m}});
+  j["links"] = std::move(links);
+  return j.dump() + "\n";
+}
+
+void TopoMap::save(const std::string& path) const {
+  AtomicFile f(path);
+  f.write(to_json_text());
+  f.commit();
+}
+
+namespace {
+
+using nlohmann::json;
+
+struct Reader {
+  std::string where;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(where + ": " + key, what);
+  }
+  const json& field(const json& obj, const std::string& path, const char* key) const {
+    auto it = obj.find(key);
+    if (it == obj.end()) fail(path.empty() ? key : path + "." + key, "missing required key");
+    return *it;
+  }
+  void only_keys(const json& obj, const std::string& path, std::initializer_list<const char*> keys) const {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      bool ok = false;
+      for (const char* k : keys) ok = ok || it.key() == k;
+      if (!ok) fail(path.empty() ? it.key() : path + "." + it.key(), "unknown key");
+    }
+  }
+  double number(const json& v, const std::string& path, double lo, double hi) const {
+    if (!v.is_number()) fail(path, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi)
+      fail(path, "expected a finite number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return x;
+  }
+  template <std::size_t N>
+  std::array<double, N> numbers(const json& v, const std::string& path, double lo, double hi) const {
+    if (!v.is_array() || v.size() != N) fail(path, "expected an array of " + std::to_string(N) + " numbers");
+    std::array<double, N> out{};
+    for (std::size_t k = 0; k < N; ++k) out[k] = number(v[k], path + "[" + std::to_string(k) + "]", lo, hi);
+    return out;
+  }
+};
+
+}  // namespace
+
+TopoMap TopoMap::from_json_text(const std::string& text, const std::string& where) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(where, std::string("not a valid JSON map file (") + e.what() + ")");
+  }
+  Reader r{where};
+  if (!j.is_object()) throw InputError(where, "expected a JSON object");
+  r.only_keys(j, "", {"format", "version", "nodes", "links"});
+  const json& fmt = r.field(j, "", "format");
+  if (!fmt.is_string() || fmt.get<std::string>() != kFormatName)
+    r.fail("format", std::string("expected \"") + kFormatName + "\"");
+  const json& ver = r.field(j, "", "version");
+  if (!ver.is_number_integer() || ver.get<long long>() != kMapFormatVersion)
+    r.fail("version", "unsupported map version (this build reads version " + std::to_string(kMapFormatVersion) + ")");
+  const json& nodes = r.field(j, "", "nodes");
+  if (!nodes.is_array()) r.fail("nodes", "expected an array");
+  const json& links = r.field(j, "", "links");
+  if (!links.is_array()) r.fail("links", "expected an array");
+  constexpr double kBig = 1e6;
+  TopoMap m;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string p = "nodes[" + std::to_string(i) + "]";
+    const json& o = nodes[i];
+    if (!o.is_object()) r.fail(p, "expected an object");
+    r.only_keys(o, p, {"gray", "sonar_m", "sonar_heading_rad", "x_m", "y_m", "assoc", "frontier"});
+    Node n;
+    n.gray = r.numbers<kCameraSectors>(r.field(o, p, "gray"), p + ".gray", 0.0, 255.0);
+    n.sonar_m = r.numbers<kSonars>(r.field(o, p, "sonar_m"), p + ".sonar_m", 0.0, kBig);
+    n.sonar_heading_rad = r.number(r.field(o, p, "sonar_heading_rad"), p + ".sonar_heading_rad", -kBig, kBig);
+    n.x_m = r.number(r.field(o, p, "x_m"), p + ".x_m", -kBig, kBig);
+    n.y_m = r.number(r.field(o, p, "y_m"), p + ".y_m", -kBig, kBig);
+    n.assoc = r.numbers<kResourceTypes>(r.field(o, p, "assoc"), p + ".assoc", 0.0, 1.0);
+    const json& fr = r.field(o, p, "frontier");
+    if (!fr.is_boolean()) r.fail(p + ".frontier", "expected true or false");
+    n.frontier = fr.get<bool>();
+    n.created_s = -std::numeric_limits<double>::infinity();  // a loaded map is known
+    m.nodes_.push_back(n);
+    m.adj_.emplace_back();
+  }
+  const auto count = static_cast<double>(m.nodes_.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string p = "links[" + std::to_string(i) + "]";
+    const json& o = links[i];
+    if (!o.is_object()) r.fail(p, "expected an object");
+    r.only_keys(o, p, {"a", "b", "dx_m", "dy_m"});
+    const json& ja = r.field(o, p, "a");
+    const json& jb = r.field(o, p, "b");
+    if (!ja.is_number_integer()) r.fail(p + ".a", "expected a node index");
+    if (!jb.is_number_integer()) r.fail(p + ".b", "expected a node index");
+    const double a = r.number(ja, p + ".a", 0, count - 1), b = r.number(jb, p + ".b", 0, count - 1);
+    if (a == b) r.fail(p + ".b", "a link must join two different nodes");
+    const double dx = r.number(r.field(o, p, "dx_m"), p + ".dx_m", -kBig, kBig);
+    const double dy = r.number(r.field(o, p, "dy_m"), p + ".dy_m", -kBig, kBig);
+    if (m.linked(static_cast<int>(a), static_cast<int>(b))) r.fail(p, "duplicate link");
+    m.add_link(static_cast<int>(a), static_cast<int>(b), dx, dy);
+  }
+  m.rebuild_grid();
+  return m;
+}
+
+TopoMap TopoMap::load(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, "cannot open map file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return from_json_text(ss.str(), path);
+}
+
+}  // namespace animat::nav

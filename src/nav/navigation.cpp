@@ -1,0 +1,491 @@
+// Topological navigation: localisation, map growth, D, resource memory, planning, Expl, BKA.
+// Design note (every choice and its parameter) in navigation.hpp; matching and file format in
+// map.hpp. Sections: helpers | construction | update | localisation | growth | D | memory |
+// planning | vectors | fusion.
+#include "nav/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+
+namespace animat::nav {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kSectorRad = kTwoPi / kCameraSectors;
+constexpr double kSonarStepRad = kTwoPi / kSonars;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double wrap_pi(double a) {
+  a = std::fmod(a + kPi, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  return a - kPi;
+}
+
+// Current sonar range interpolated at allocentric direction dir (sonar k at heading + k 45 deg).
+double sonar_at(const Perception& in, double dir_rad) {
+  double f = std::fmod(dir_rad - in.compass_heading_rad, kTwoPi);
+  if (f < 0) f += kTwoPi;
+  f /= kSonarStepRad;
+  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
+  const double w = f - std::floor(f);
+  return (1.0 - w) * in.sonar_m[static_cast<std::size_t>(k0)] + w * in.sonar_m[static_cast<std::size_t>(k1)];
+}
+}  // namespace
+
+// ---- Construction -----------------------------------------------------------------------------
+
+Navigation::Navigation(const NavParams& params, uint64_t seed) : params_(params), rng_(seed) {
+  std::uniform_real_distribution<double> u(-kPi, kPi);
+  rw_heading_rad_ = u(rng_);
+}
+
+bool Navigation::known(int i) const {
+  return t_s_ - map_.nodes()[static_cast<std::size_t>(i)].created_s >= params_.known_age_s;
+}
+
+void Navigation::set_map(TopoMap m) {
+  map_ = std::move(m);
+  for (Node& n : map_.nodes_mut()) n.created_s = -kInf;
+  post_.assign(static_cast<std::size_t>(map_.size()), map_.size() ? 1.0 / map_.size() : 0.0);
+  p0_.clear();
+  anchor_ = -1;
+  off_x_ = off_y_ = 0.0;
+  lost_ = map_.size() > 0;
+  d_ = 0.0;
+  frontier_cursor_ = 0;
+}
+
+void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)); }
+
+void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {
+  if (map_.size() == 0) return;
+  p0_.clear();
+  int best = -1;
+  double best2 = kInf;
+  const double s2 = std::max(sigma_m, 1e-3) * std::max(sigma_m, 1e-3);
+  for (int i = 0; i < map_.size(); ++i) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
+    const double d2 = (n.x_m - x_m) * (n.x_m - x_m) + (n.y_m - y_m) * (n.y_m - y_m);
+    if (d2 < best2) best2 = d2, best = i;
+    if (d2 <= 9.0 * s2) p0_.push_back({i, std::exp(-0.5 * d2 / s2)});
+  }
+  if (p0_.empty()) p0_.push_back({best, 1.0});
+  std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
+  if (static_cast<int>(p0_.size()) > params_.max_hypotheses) p0_.resize(static_cast<std::size_t>(params_.max_hypotheses));
+  anchor_ = best;
+  const Node& a = map_.nodes()[static_cast<std::size_t>(best)];
+  off_x_ = x_m - a.x_m, off_y_ = y_m - a.y_m;
+  lost_ = false;
+}
+
+// ---- Update -----------------------------------------------------------------------------------
+
+const NavOutput& Navigation::update(const Perception& in) {
+  const double dt = started_ ? std::max(0.0, in.t_s - t_prev_s_) : 0.0;
+  started_ = true;
+  t_prev_s_ = in.t_s;
+  t_s_ = in.t_s;
+  const double dx = in.odometry_distance_m * std::cos(in.compass_heading_rad);
+  const double dy = in.odometry_distance_m * std::sin(in.compass_heading_rad);
+  odo_x_ += dx, odo_y_ += dy;
+  out_.created = false;
+  if (!params_.use_map) {
+    update_no_map(in, dt);
+    return out_;
+  }
+  off_x_ += dx, off_y_ += dy;
+  if (map_.size() == 0) {  // the very first node: the start pose is the map's origin
+    Node n;
+    n.gray = in.camera_gray;
+    n.sonar_m = in.sonar_m;
+    n.sonar_heading_rad = in.compass_heading_rad;
+    n.x_m = off_x_, n.y_m = off_y_;
+    n.created_s = in.t_s;
+    anchor_ = map_.add_node(n);
+    off_x_ = off_y_ = 0.0;
+    p0_ = {{anchor_, 1.0}};
+    post_ = {1.0};
+    out_.created = true;
+  } else {
+    localise(in);
+    maybe_create(in);
+  }
+  map_.relax(params_);
+  update_d(in, dt);
+  update_memory(in, dt);
+  refresh_frontiers();
+  compute_vectors(in, dt);
+  return out_;
+}
+
+void Navigation::update_no_map(const Perception& in, double dt_s) {
+  out_ = NavOutput{};
+  out_.odo_x_m = odo_x_, out_.odo_y_m = odo_y_;
+  out_.x_m = odo_x_, out_.y_m = odo_y_;
+  random_walk(in, dt_s, out_.expl);
+}
+
+// ---- Localisation -----------------------------------------------------------------------------
+
+void Navigation::localise(const Perception& in) {
+  const auto n = static_cast<std::size_t>(map_.size());
+  scratch_.assign(n, 0.0);
+  const double off = std::hypot(off_x_, off_y_);
+  if (lost_) {
+    std::fill(scratch_.begin(), scratch_.end(), 1.0 / static_cast<double>(n));
+  } else {
+    const double s = params_.predict_sigma_base_m + params_.predict_sigma_per_m * off;
+    const double inv2s2 = 0.5 / (s * s);
+    double sum = 0.0;
+    for (const Hyp& h : p0_) {
+      const Node& a = map_.nodes()[static_cast<std::size_t>(h.node)];
+      map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, 3.0 * s, [&](int j, double d2) {
+        const double v = h.p * std::exp(-d2 * inv2s2);
+        scratch_[static_cast<std::size_t>(j)] += v;
+        sum += v;
+      });
+    }
+    const double fl = params_.predict_floor / static_cast<double>(n);
+    if (sum > 0.0) {
+      const double k = (1.0 - params_.predict_floor) / sum;
+      for (double& v : scratch_) v = v * k + fl;
+    } else {
+      std::fill(scratch_.begin(), scratch_.end(), 1.0 / static_cast<double>(n));
+    }
+  }
+  post_.resize(n);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double l = map_.match(params_, static_cast<int>(j), in.camera_gray, in.sonar_m, in.compass_heading_rad).likelihood;
+    post_[j] = scratch_[j] * (params_.outlier_likelihood + (1.0 - params_.outlier_likelihood) * l);
+    sum += post_[j];
+  }
+  if (sum > 1e-300) {
+    for (double& v : post_) v /= sum;
+  } else {
+    post_ = scratch_;  // the perception fits no node at all: keep the prediction
+  }
+  const int best = static_cast<int>(std::max_element(post_.begin(), post_.end()) - post_.begin());
+
+  auto rebuild_p0 = [&] {
+    p0_.clear();
+    const double pmax = post_[static_cast<std::size_t>(best)];
+    for (std::size_t j = 0; j < n; ++j)
+      if (post_[j] >= params_.prune_relative * pmax) p0_.push_back({static_cast<int>(j), post_[j]});
+    std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
+    if (static_cast<int>(p0_.size()) > params_.max_hypotheses) p0_.resize(static_cast<std::size_t>(params_.max_hypotheses));
+  };
+
+  if (lost_) {
+    anchor_ = best;
+    off_x_ = off_y_ = 0.0;
+    lost_ = false;
+    rebuild_p0();
+    return;
+  }
+  if (best == anchor_) return;
+  const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
+  const Node& b = map_.nodes()[static_cast<std::size_t>(best)];
+  const double rx = a.x_m + off_x_ - b.x_m, ry = a.y_m + off_y_ - b.y_m, r = std::hypot(rx, ry);
+  // The perception pulls the estimate toward the new best node by a fraction (a complementary
+  // filter: odometry for the short term, the map against drift); a residual beyond
+  // closure_residual_m is a perceptual re-localisation (loop closure).
+  const double keep = 1.0 - params_.anchor_pull;
+  if (r > params_.closure_residual_m) {
+    const double pb = post_[static_cast<std::size_t>(best)], pa = post_[static_cast<std::size_t>(anchor_)];
+    if (pb < params_.closure_min_prob || pb < params_.closure_ratio * pa) return;
+    const double nx = rx * keep, ny = ry * keep;
+    map_.add_link(anchor_, best, off_x_ - nx, off_y_ - ny);  // what the odometry measured
+    off_x_ = nx, off_y_ = ny;
+    ++closures_;
+  } else {
+    if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) <= params_.link_radius_m)
+      map_.add_link(anchor_, best, b.x_m - a.x_m, b.y_m - a.y_m);
+    off_x_ = rx * keep, off_y_ = ry * keep;
+  }
+  anchor_ = best;
+  rebuild_p0();
+}
+
+// ---- Map growth -------------------------------------------------------------------------------
+
+void Navigation::maybe_create(const Perception& in) {
+  const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
+  const double x = a.x_m + off_x_, y = a.y_m + off_y_;
+  if (map_.nearest_distance(x, y, params_.node_spacing_m) < params_.node_spacing_m) return;
+  bool matched = false;
+  map_.for_each_within(x, y, params_.match_radius_m, [&](int j, double) {
+    if (!matched && map_.match(params_, j, in.camera_gray, in.sonar_m, in.compass_heading_rad).q <= params_.match_q_max)
+      matched = true;
+  });
+  if (matched) return;
+  Node n;
+  n.gray = in.camera_gray;
+  n.sonar_m = in.sonar_m;
+  n.sonar_heading_rad = in.compass_heading_rad;
+  n.x_m = x, n.y_m = y;
+  n.created_s = in.t_s;
+  const int from = anchor_;
+  const double ox = off_x_, oy = off_y_;
+  const int id = map_.add_node(n);
+  map_.add_link(from, id, ox, oy);
+  map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double) {
+    if (j != id) {
+      const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+      map_.add_link(j, id, x - o.x_m, y - o.y_m);
+    }
+  });
+  map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
+  anchor_ = id;
+  off_x_ = off_y_ = 0.0;
+  p0_ = {{id, 1.0}};
+  post_.assign(static_cast<std::size_t>(map_.size()), 0.0);
+  post_[static_cast<std::size_t>(id)] = 1.0;
+  d_ += (1.0 - d_) * params_.d_rise_per_node;
+  out_.created = true;
+}
+
+// ---- Disorientation ---------------------------------------------------------------------------
+
+void Navigation::update_d(const Perception& in, double dt_s) {
+  if (out_.created || dt_s <= 0.0) return;
+  if (!known(anchor_)) return;
+  if (map_.match(params_, anchor_, in.camera_gray, in.sonar_m, in.compass_heading_rad).q > params_.match_q_max) return;
+  d_ *= std::exp(-dt_s / params_.d_fall_tau_s);
+}
+
+// ---- Resource memory --------------------------------------------------------------------------
+
+void Navigation::update_memory(const Perception& in, double dt_s) {
+  if (dt_s <= 0.0) return;
+  const double pmax = *std::max_element(post_.begin(), post_.end());
+  if (pmax <= 0.0) return;
+  auto& nodes = map_.nodes_mut();
+  auto learn = [&](int j) {
+    const double a = post_[static_cast<std::size_t>(j)] / pmax;
+    if (a < params_.hebb_active_min) return;
+    Node& n = nodes[static_cast<std::size_t>(j)];
+    for (int r = 0; r < kResourceTypes; ++r) {
+      const auto ri = static_cast<std::size_t>(r);
+      if (in.usable[ri]) {
+        n.assoc[ri] = 1.0 - (1.0 - n.assoc[ri]) * std::exp(-params_.hebb_learn_rate_per_s * a * dt_s);
+      } else if (in.mprox[ri] < params_.hebb_absent_mprox_max && n.assoc[ri] > 0.0) {
+        n.assoc[ri] *= std::exp(-params_.hebb_forget_rate_per_s * a * dt_s);
+      }
+    }
+  };
+  // Active nodes are among the propagated hypotheses (or the new node).
+  if (out_.created) {
+    learn(anchor_);
+  } else {
+    for (int j = 0; j < map_.size(); ++j)
+      if (post_[static_cast<std::size_t>(j)] >= params_.hebb_active_min * pmax) learn(j);
+  }
+}
+
+// ---- Frontiers --------------------------------------------------------------------------------
+
+bool Navigation::novel_direction_from_node(int i) const {
+  const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
+  constexpr int kDirs = 12;
+  for (int k = 0; k < kDirs; ++k) {
+    const double dir = k * kTwoPi / kDirs;
+    const double reach = std::min(params_.expl_range_m, map_.node_sonar_at(i, dir) - params_.expl_clearance_m);
+    const double c = std::cos(dir), s = std::sin(dir);
+    for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
+      if (map_.nearest_distance(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m) >= params_.expl_novel_full_m)
+        return true;
+  }
+  return false;
+}
+
+void Navigation::refresh_frontiers() {
+  const auto n = static_cast<std::size_t>(map_.size());
+  if (n == 0) return;
+  for (int k = 0; k < params_.frontier_refresh_per_update && k < static_cast<int>(n); ++k) {
+    frontier_cursor_ %= n;
+    const int i = static_cast<int>(frontier_cursor_++);
+    if (map_.nodes()[static_cast<std::size_t>(i)].frontier)  // only frontiers can stop being one
+      map_.nodes_mut()[static_cast<std::size_t>(i)].frontier = novel_direction_from_node(i);
+  }
+}
+
+// ---- Planning ---------------------------------------------------------------------------------
+
+void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const {
+  const auto n = static_cast<std::size_t>(map_.size());
+  dist.assign(n, kInf);
+  prev.assign(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  dist[static_cast<std::size_t>(source)] = 0.0;
+  q.push({0.0, source});
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, l] : map_.adjacent(u)) {
+      const Link& lk = map_.links()[static_cast<std::size_t>(l)];
+      const double nd = d + std::hypot(lk.dx_m, lk.dy_m);
+      if (nd < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = nd;
+        prev[static_cast<std::size_t>(v)] = u;
+        q.push({nd, v});
+      }
+    }
+  }
+}
+
+double Navigation::goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev,
+                                  double x_m, double y_m, bool& ok) const {
+  // Walk back from the goal to the first path node at least lookahead from the source.
+  int cur = goal;
+  while (prev[static_cast<std::size_t>(cur)] >= 0 &&
+         dist[static_cast<std::size_t>(prev[static_cast<std::size_t>(cur)])] >= params_.plan_lookahead_m)
+    cur = prev[static_cast<std::size_t>(cur)];
+  const Node& t = map_.nodes()[static_cast<std::size_t>(cur)];
+  double dx = t.x_m - x_m, dy = t.y_m - y_m;
+  if (std::hypot(dx, dy) < 0.05 && cur != goal) {  // on top of the waypoint: aim at the goal
+    const Node& g = map_.nodes()[static_cast<std::size_t>(goal)];
+    dx = g.x_m - x_m, dy = g.y_m - y_m;
+  }
+  ok = std::hypot(dx, dy) >= 0.05;
+  return std::atan2(dy, dx);
+}
+
+void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
+  const double inv2s2 = 0.5 / (params_.plan_bump_sigma_rad * params_.plan_bump_sigma_rad);
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double dth = wrap_pi(static_cast<double>(k) * kSectorRad - dir_rad);
+    v[k] = std::max(v[k], height * std::exp(-dth * dth * inv2s2));
+  }
+}
+
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m) const {
+  std::array<Vec36, kResourceTypes> p{};
+  if (node < 0 || node >= map_.size()) return p;
+  dijkstra(node, dist_, prev_);
+  for (int g = 0; g < map_.size(); ++g) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
+    if (dist_[static_cast<std::size_t>(g)] == kInf) continue;
+    for (std::size_t r = 0; r < kResourceTypes; ++r) {
+      if (n.assoc[r] < params_.plan_min_weight) continue;
+      bool ok = false;
+      const double dir = goal_direction(g, dist_, prev_, x_m, y_m, ok);
+      if (!ok) continue;
+      add_bump(p[r], dir, n.assoc[r] * std::exp(-dist_[static_cast<std::size_t>(g)] / params_.plan_decay_m));
+    }
+  }
+  return p;
+}
+
+// ---- Navigation vectors -----------------------------------------------------------------------
+
+void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out) {
+  std::normal_distribution<double> step(0.0, params_.random_walk_sigma_rad_per_sqrt_s * std::sqrt(dt_s));
+  rw_heading_rad_ = wrap_pi(rw_heading_rad_ + step(rng_));
+  if (sonar_at(in, rw_heading_rad_) < params_.random_walk_blocked_m) {
+    std::vector<double> free_dirs;
+    for (int k = 0; k < kCameraSectors; ++k)
+      if (sonar_at(in, k * kSectorRad) >= 2.0 * params_.random_walk_blocked_m) free_dirs.push_back(k * kSectorRad);
+    if (!free_dirs.empty()) {
+      std::uniform_int_distribution<std::size_t> pick(0, free_dirs.size() - 1);
+      rw_heading_rad_ = wrap_pi(free_dirs[pick(rng_)]);
+    }
+  }
+  out.fill(0.0);
+  add_bump(out, rw_heading_rad_, params_.expl_random_height);
+}
+
+void Navigation::compute_vectors(const Perception& in, double dt_s) {
+  const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
+  const double x = a.x_m + off_x_, y = a.y_m + off_y_;
+  out_.d = d_;
+  out_.node = anchor_;
+  out_.node_x_m = a.x_m, out_.node_y_m = a.y_m;
+  out_.x_m = x, out_.y_m = y;
+  out_.odo_x_m = odo_x_, out_.odo_y_m = odo_y_;
+  out_.node_count = map_.size();
+  out_.link_count = static_cast<int>(map_.links().size());
+  out_.closures = closures_;
+
+  out_.p = planner_from(anchor_, x, y);  // leaves dist_/prev_ from the anchor for BKA and Expl
+
+  // BKA: toward the nearest known node, unless already in a known place.
+  out_.bka.fill(0.0);
+  if (!known(anchor_)) {
+    int best = -1;
+    for (int g = 0; g < map_.size(); ++g)
+      if (known(g) && dist_[static_cast<std::size_t>(g)] < kInf &&
+          (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
+        best = g;
+    bool ok = false;
+    if (best >= 0) {
+      const double dir = goal_direction(best, dist_, prev_, x, y, ok);
+      if (ok) add_bump(out_.bka, dir, 1.0);
+    }
+  }
+
+  // Expl: local novelty along each direction, up to the obstacle the sonars see.
+  Vec36 raw{};
+  double raw_max = 0.0;
+  const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double dir = static_cast<double>(k) * kSectorRad;
+    const double reach = std::min(params_.expl_range_m, sonar_at(in, dir) - params_.expl_clearance_m);
+    const double c = std::cos(dir), s = std::sin(dir);
+    double best = 0.0;
+    for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
+      const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
+      best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
+    }
+    raw[k] = best;
+    raw_max = std::max(raw_max, best);
+  }
+  out_.expl.fill(0.0);
+  if (raw_max >= params_.expl_local_min) {
+    const int w = params_.expl_spread_channels;
+    for (int k = 0; k < kCameraSectors; ++k)
+      for (int j = -w; j <= w; ++j) {
+        const int src = ((k + j) % kCameraSectors + kCameraSectors) % kCameraSectors;
+        const double v = raw[static_cast<std::size_t>(src)] * (1.0 - std::abs(j) / static_cast<double>(w + 1));
+        out_.expl[static_cast<std::size_t>(k)] = std::max(out_.expl[static_cast<std::size_t>(k)], v);
+      }
+    return;
+  }
+  // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
+  map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
+  int best = -1;
+  for (int g = 0; g < map_.size(); ++g)
+    if (map_.nodes()[static_cast<std::size_t>(g)].frontier && dist_[static_cast<std::size_t>(g)] < kInf &&
+        (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
+      best = g;
+  if (best >= 0) {
+    bool ok = false;
+    const double dir = goal_direction(best, dist_, prev_, x, y, ok);
+    if (ok) {
+      add_bump(out_.expl, dir, params_.expl_frontier_height);
+      return;
+    }
+  }
+  random_walk(in, dt_s, out_.expl);
+}
+
+// ---- Plan fusion (MODEL.md §3) ----------------------------------------------------------------
+
+Vec36 fuse_plan(const std::array<Vec36, kResourceTypes>& p, const PlanMotivations& m) {
+  Vec36 out{};
+  const auto e = static_cast<std::size_t>(ResourceType::E), ep = static_cast<std::size_t>(ResourceType::Ep),
+             da = static_cast<std::size_t>(ResourceType::DA);
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double v = 1.0 - (1.0 - m.m_e * p[e][k]) * (1.0 - m.m_ep * p[ep][k]) - m.m_da * p[da][k];
+    out[k] = std::clamp(v, 0.0, 1.0);
+  }
+  return out;
+}
+
+}  // namespace animat::nav

@@ -1,0 +1,154 @@
+// Topological navigation (paper, section "Navigation", after Filliat 2001; MODEL.md §3 and §5).
+//
+// Sees only the animat's Perception (camera grays, sonars, odometric distance, compass): never
+// ground truth. One update() per sensor read. Pipeline of an update:
+//
+//   odometry  ->  prediction  ->  correction  ->  re-anchoring / loop closure  ->  node creation
+//     ->  relaxation  ->  D  ->  Hebbian resource memory  ->  Dijkstra  ->  P(res), BKA, Expl
+//
+// Position estimate (choices the paper leaves open; values in params.hpp):
+// - Dead reckoning: d = odometry_distance_m * (cos, sin)(compass_heading_rad), summed into
+//   `offset`, the displacement since the animat was last "anchored" at the most probable node.
+//   The continuous estimate is x = pos(anchor) + offset.
+// - Prediction: from the anchor distribution p0 (the posterior at the last change of the most
+//   probable node, pruned to max_hypotheses), each hypothesis i moves by the same offset:
+//   pred_j = sum_i p0_i exp(-|pos_j - pos_i - offset|^2 / 2 s^2), s = base + per_m * |offset|
+//   (node positions come from the links by relaxation, so this is odometry along the links);
+//   then pred = (1 - floor) pred + floor / N, so a kidnapped animat can re-localise.
+// - Correction: post_j = pred_j * (outlier + (1 - outlier) exp(-q_j / 2)), q_j the perception
+//   distance (map.hpp). The outlier term keeps a poor match near the prediction ahead of a
+//   good one far from it: re-localisation happens within the prediction's support.
+// - When the most probable node changes from i to j, the residual r = pos_i + offset - pos_j
+//   becomes the new offset, shrunk by anchor_pull: offset = (1 - pull) r. This is a
+//   complementary filter: odometry is kept for the short term and the map pulls the estimate
+//   against drift at every change of node, so that one noisy match moves it by little. If |r|
+//   exceeds closure_residual_m the change is a perceptual re-localisation: accepted only when
+//   post_j >= closure_min_prob and post_j >= closure_ratio post_i, it adds a loop-closure link
+//   i -> j carrying the odometric displacement, which the relaxation spreads over the map.
+// - A node is created at x when no node is nearer than node_spacing_m and no node within
+//   match_radius_m matches the perception (q <= match_q_max). It is linked to the anchor and to
+//   every node within link_radius_m; it becomes the anchor with probability 1.
+//
+// Disorientation D in [0, 1]: D += (1 - D) d_rise_per_node at each creation; D *= exp(-dt/tau)
+// while the most probable node is "known" (created at least known_age_s ago, or loaded) and
+// matches the perception; unchanged otherwise. So it rises in unmapped regions and only falls
+// in well-known ones (paper: "only decreases when it spends time in well known areas").
+//
+// Resource memory (Hebbian, per type E, Ep, DA), activity a_j = post_j / max post (nodes with
+// a >= hebb_active_min): while the resource is usable (A(res) = 1),
+//   w_j <- 1 - (1 - w_j) exp(-learn a_j dt);
+// while it is absent (not usable and mProx(res) < hebb_absent_mprox_max) at an associated node,
+//   w_j <- w_j exp(-forget a_j dt)          (forgetting; `forget` is the paper's gain).
+//
+// Planning: Dijkstra from the anchor over links (length = |odometric displacement|). For each
+// goal node g (w_g >= plan_min_weight), value v = w_g exp(-dist_g / plan_decay_m), direction
+// from x to the path node plan_lookahead_m along the shortest path (or g itself); P(res)_k =
+// max_g v exp(-dtheta_k^2 / 2 sigma^2), sector k = k * 10 deg allocentric. BKA: the same toward
+// the nearest known node (height 1), zero while the anchor is known. Expl: local novelty of
+// points along each direction, up to the sonar-measured obstacle (a point is novel when far
+// from every node), spread over neighbouring channels; with no local novelty, a bump toward the
+// nearest frontier node; with no frontier, a random-walk bump.
+//
+// Plan fusion (MODEL.md §3): Plan = clamp(1 - prod_{E, Ep}(1 - m(res) P(res)) - m(DA) P(DA), 0, 1).
+// No-map mode (condition B of experiment 1): no nodes, D = 0, BKA = 0, P = 0, Expl random walk.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "animat/perception.hpp"
+#include "nav/map.hpp"
+#include "nav/params.hpp"
+
+namespace animat::nav {
+
+using Vec36 = std::array<double, kCameraSectors>;
+
+struct NavOutput {
+  double d = 0.0;                             // disorientation D in [0, 1]
+  Vec36 expl{}, bka{};                        // in [0, 1]
+  std::array<Vec36, kResourceTypes> p{};      // P(E), P(Ep), P(DA) in [0, 1]
+  int node = -1;                              // most probable node (-1: no map)
+  double node_x_m = 0.0, node_y_m = 0.0;      // its position (map frame)
+  double x_m = 0.0, y_m = 0.0;                // continuous estimate: pos(anchor) + offset
+  double odo_x_m = 0.0, odo_y_m = 0.0;        // pure dead reckoning (for comparison only)
+  int node_count = 0, link_count = 0;
+  bool created = false;                       // a node was created by this update
+  int closures = 0;                           // loop closures so far (perceptual re-localisations)
+};
+
+// Motivations that weight the planning vectors (MODEL.md §3): m(E), m(Ep), m(DA) = F.
+struct PlanMotivations {
+  double m_e = 0.0, m_ep = 0.0, m_da = 0.0;
+};
+
+// Plan = clamp(1 - (1 - m(E) P(E)) (1 - m(Ep) P(Ep)) - m(DA) P(DA), 0, 1), per direction.
+Vec36 fuse_plan(const std::array<Vec36, kResourceTypes>& p, const PlanMotivations& m);
+
+class Navigation {
+ public:
+  Navigation(const NavParams& params, uint64_t seed);
+
+  const NavOutput& update(const Perception& in);
+  const NavOutput& output() const { return out_; }
+  Vec36 plan(const PlanMotivations& m) const { return fuse_plan(out_.p, m); }
+
+  const NavParams& params() const { return params_; }
+  const TopoMap& map() const { return map_; }
+  const std::vector<double>& probabilities() const { return post_; }  // one per node
+
+  // The planning vectors P(res) as seen from `node` with the animat at (x_m, y_m): a pure
+  // function of the map (the update uses it with the anchor and the estimate).
+  std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m) const;
+
+  // Replaces the map by a saved one: every node is known, D = 0, the position is unknown until
+  // the next update localises globally from the perception (or reset_pose() sets a prior).
+  void save_map(const std::string& path) const { map_.save(path); }
+  void load_map(const std::string& path);
+  void set_map(TopoMap m);
+  // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
+  void reset_pose(double x_m, double y_m, double sigma_m);
+
+ private:
+  struct Hyp {
+    int node;
+    double p;
+  };
+  void update_no_map(const Perception& in, double dt_s);
+  void localise(const Perception& in);
+  void maybe_create(const Perception& in);
+  void update_d(const Perception& in, double dt_s);
+  void update_memory(const Perception& in, double dt_s);
+  void refresh_frontiers();
+  bool novel_direction_from_node(int i) const;
+  void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
+  double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
+                        double y_m, bool& ok) const;
+  void compute_vectors(const Perception& in, double dt_s);
+  void random_walk(const Perception& in, double dt_s, Vec36& out);
+  void add_bump(Vec36& v, double dir_rad, double height) const;
+  bool known(int i) const;
+
+  NavParams params_;
+  std::mt19937_64 rng_;
+  TopoMap map_;
+  NavOutput out_;
+
+  bool started_ = false, lost_ = false;
+  double t_prev_s_ = 0.0, t_s_ = 0.0;
+  double odo_x_ = 0.0, odo_y_ = 0.0;
+  int anchor_ = -1;
+  double off_x_ = 0.0, off_y_ = 0.0;
+  std::vector<Hyp> p0_;
+  std::vector<double> post_, scratch_;
+  double d_ = 0.0;
+  int closures_ = 0;
+  double rw_heading_rad_ = 0.0;
+  std::size_t frontier_cursor_ = 0;
+  mutable std::vector<double> dist_;
+  mutable std::vector<int> prev_;
+};
+
+}  // namespace animat::nav

@@ -1,0 +1,87 @@
+// Parameters of the topological navigation (MODEL.md §5; paper, section "Navigation", after
+// Filliat 2001). The paper names the mechanisms (dense topological map, probability over nodes,
+// disorientation D, Expl, BKA, Hebbian resource memory with forgetting, planning vectors P(res))
+// but gives none of these numbers: every value below is this project's choice, documented in
+// src/nav/README.md and at the top of map.hpp / navigation.hpp. Units are in the names.
+#pragma once
+
+namespace animat::nav {
+
+struct NavParams {
+  // ---- Mode --------------------------------------------------------------------------------
+  // false: condition B of experiment 1 ("no map"): no nodes, D = 0, BKA = 0, P = 0 (so Plan = 0)
+  // and Expl is a random-walk bump.
+  bool use_map = true;
+
+  // ---- Perception matching (map.hpp, "Matching measure") ------------------------------------
+  // Camera term: mean absolute gray difference over the 36 sectors, as a fraction of 255.
+  double match_camera_sigma = 0.08;   // 0.08 = a mean difference of 20 gray levels is 1 sigma
+  // Sonar term: the 8 readings, each compared with the node's reading interpolated at the same
+  // allocentric direction, error e_k over sigma_k.
+  double match_sonar_sigma_m = 0.30;  // sonar noise is +-0.10 m; 0.3 m ~ 0.5 m of displacement
+  // A reading compared between two of the node's sonars (fraction w of the 45 deg step) gets
+  // sigma^2 + (gain * min(w, 1 - w) * |r_a - r_b|)^2: the interpolation is unreliable there.
+  double match_sonar_interp_gain = 2.0;
+  // q = (d_cam/sigma_cam)^2 + mean_k (e_k/sigma_k)^2; likelihood exp(-q/2).
+  // A node "matches" the current perception when q <= match_q_max.
+  double match_q_max = 4.0;
+
+  // ---- Map growth ---------------------------------------------------------------------------
+  double node_spacing_m = 0.5;        // create a node when no node is nearer than this to the estimate...
+  double match_radius_m = 1.0;        // ...and no node within this radius matches the perception
+  double link_radius_m = 0.8;         // a new node is linked to every node within this radius
+  double anchor_pull = 0.2;           // fraction of the residual to the new best node removed
+                                      // at each change of node (the map's pull against drift)
+  double closure_residual_m = 1.0;    // a change of node this far from the odometric estimate
+                                      // is a perceptual re-localisation (loop closure)...
+  double closure_min_prob = 0.6;      // ...accepted (and linked) only with this posterior
+  double closure_ratio = 2.0;         // ...and this many times the old anchor's posterior
+  double relax_rate = 0.5;            // relaxation step toward the links' mean (0 = no relaxation)
+  int relax_sweeps_per_update = 1;    // Gauss-Seidel sweeps over the whole map per update
+
+  // ---- Localisation (navigation.hpp, "Position estimate") -----------------------------------
+  double predict_sigma_base_m = 0.15;     // prediction kernel width at zero displacement
+  double predict_sigma_per_m = 0.15;      // ...growing with the displacement since the anchor
+  double predict_floor = 1e-4;            // probability mass spread uniformly over the nodes
+  // Observation model: L = outlier + (1 - outlier) exp(-q/2). The outlier term (a perception the
+  // map cannot explain: a passing resource, a removed one, aliasing) keeps a poor match at a
+  // predicted node ahead of a good match far from the prediction (only the floor's mass).
+  double outlier_likelihood = 0.01;
+  double prune_relative = 1e-3;           // hypotheses below this fraction of the best are dropped
+  int max_hypotheses = 32;                // at most this many anchors propagate
+
+  // ---- Disorientation D ---------------------------------------------------------------------
+  double d_rise_per_node = 0.05;     // D += (1 - D) * this, at every node creation
+  double d_fall_tau_s = 20.0;        // D *= exp(-dt / tau) while localised at a known node
+  double known_age_s = 60.0;         // a node is "known" this long after its creation
+
+  // ---- Expl and BKA -------------------------------------------------------------------------
+  double expl_range_m = 3.0;          // look this far along each direction (capped by the sonars)
+  double expl_step_m = 0.5;           // sampling step along a direction
+  double expl_clearance_m = 0.3;      // stop this short of the sonar-measured obstacle
+  double expl_novel_min_m = 0.5;      // a point this close to a node is mapped (novelty 0)...
+  double expl_novel_full_m = 1.0;     // ...this far from every node is unmapped (novelty 1)
+  int expl_spread_channels = 3;       // bump half-width (channels) of the direction profile
+  double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
+  double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
+  double expl_random_height = 0.5;    // height of the random-walk bump (no frontier, or no map)
+  double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk
+  double random_walk_blocked_m = 0.6;             // re-draw the walk's heading when the sonar
+                                                  // in that direction reads less than this
+  int frontier_refresh_per_update = 8;            // frontier flags recomputed per update (rolling)
+
+  // ---- Resource memory (Hebbian, per resource type) ----------------------------------------
+  double hebb_learn_rate_per_s = 2.0;     // w -> 1 at rate a * this while the resource is usable
+  double hebb_forget_rate_per_s = 0.02;   // the paper's "gain": w -> 0 at rate a * this while an
+                                          // associated node is active and the resource is absent
+  double hebb_absent_mprox_max = 0.3;     // "absent" = not usable and mProx below this
+  double hebb_active_min = 0.1;           // node activity a = p / max p; below this, no learning
+
+  // ---- Planning -----------------------------------------------------------------------------
+  double plan_min_weight = 0.05;      // nodes with a weaker association are not goals
+  double plan_decay_m = 8.0;          // proximity = w * exp(-path length / this)
+  double plan_lookahead_m = 1.0;      // head for the path node this far along the shortest path
+  double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of a goal's bump in P(res)
+};
+
+}  // namespace animat::nav
