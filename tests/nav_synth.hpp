@@ -37,6 +37,7 @@ struct World {
   double x = 0, y = 0, heading = 0;  // ground truth
   double t = 0;
   bool noise = true;
+  double odometry_scale = 1.0, compass_bias_rad = 0.0;  // systematic errors (stress cases)
   std::mt19937_64 rng{1};
   double radius_m = 0.15, speed_mps = 0.4, turn_rad_per_s = kPi / 2;
 
@@ -120,13 +121,13 @@ struct World {
       p.usable[ti] = p.usable[ti] || std::hypot(r.x - x, r.y - y) < 0.70;
       if (p.usable[ti]) p.mprox[ti] = 1.0;
     }
-    p.compass_heading_rad = heading + uni(10 * kPi / 180);
+    p.compass_heading_rad = heading + compass_bias_rad + uni(10 * kPi / 180);
     for (int k = 0; k < kSonars; ++k) {
       const double dir = p.compass_heading_rad + k * kPi / 4 + uni(5 * kPi / 180);
       const double d = cast(segs, x, y, dir).first + uni(0.10);
       p.sonar_m[static_cast<std::size_t>(k)] = std::clamp(d, 0.0, 5.0);
     }
-    p.odometry_distance_m = moved_m * (1.0 + uni(0.05));
+    p.odometry_distance_m = moved_m * odometry_scale * (1.0 + uni(0.05));
     return p;
   }
 
@@ -155,6 +156,13 @@ struct World {
     return d;
   }
 };
+
+// Direction of the largest component (nan if all zero).
+inline double peak(const std::array<double, kCameraSectors>& v) {
+  const auto it = std::max_element(v.begin(), v.end());
+  if (*it <= 0) return std::nan("");
+  return static_cast<double>(it - v.begin()) * kPi / 18;
+}
 
 // Direction of the vector sum of the channels of v above half its maximum (the ventral readout's
 // shape), or nan if v is all zero.
@@ -188,5 +196,97 @@ inline World arena(uint64_t seed) {
   w.x = 1.0, w.y = 1.0, w.heading = 0.0;
   return w;
 }
+
+
+// Ground-truth shortest paths for the disc: 8-connected Dijkstra on a grid of free cells.
+struct GridPaths {
+  double cell = 0.1, x0 = 0, y0 = 0;
+  int nx = 0, ny = 0;
+  std::vector<char> free;
+  GridPaths(const World& w, double width_m, double height_m, double clearance_m, double cell_m = 0.1)
+      : cell(cell_m) {
+    nx = static_cast<int>(width_m / cell) + 1, ny = static_cast<int>(height_m / cell) + 1;
+    free.assign(static_cast<std::size_t>(nx * ny), 0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) free[idx(i, j)] = w.free_at(i * cell, j * cell, clearance_m);
+  }
+  std::size_t idx(int i, int j) const { return static_cast<std::size_t>(j * nx + i); }
+  std::pair<int, int> cell_of(double x, double y) const {
+    return {std::clamp(static_cast<int>(std::lround(x / cell)), 0, nx - 1), std::clamp(static_cast<int>(std::lround(y / cell)), 0, ny - 1)};
+  }
+  // Distance field (m) to the free cell nearest (gx, gy).
+  std::vector<double> field(double gx, double gy) const {
+    std::vector<double> d(free.size(), 1e18);
+    auto [ci, cj] = cell_of(gx, gy);
+    using Item = std::pair<double, int>;
+    std::vector<Item> heap;
+    auto push = [&](double v, int k) { heap.push_back({-v, k}); std::push_heap(heap.begin(), heap.end()); };
+    d[idx(ci, cj)] = 0;
+    push(0, static_cast<int>(idx(ci, cj)));
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end());
+      auto [nv, k] = heap.back();
+      heap.pop_back();
+      const double v = -nv;
+      if (v > d[static_cast<std::size_t>(k)]) continue;
+      const int i = k % nx, j = k / nx;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny || !free[idx(a, b)]) continue;
+          if (di != 0 && dj != 0 && (!free[idx(i + di, j)] || !free[idx(i, j + dj)])) continue;
+          const double nvv = v + cell * std::hypot(di, dj);
+          if (nvv < d[idx(a, b)]) d[idx(a, b)] = nvv, push(nvv, static_cast<int>(idx(a, b)));
+        }
+    }
+    return d;
+  }
+  double at(const std::vector<double>& d, double x, double y) const {
+    auto [i, j] = cell_of(x, y);
+    return d[idx(i, j)];
+  }
+  bool free_point(double x, double y) const {
+    const int i = static_cast<int>(std::lround(x / cell)), j = static_cast<int>(std::lround(y / cell));
+    return i >= 0 && j >= 0 && i < nx && j < ny && free[idx(i, j)];
+  }
+  bool visible(double x0, double y0, double x1, double y1) const {
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    for (double r = 0; r <= len; r += 0.5 * cell)
+      if (!free_point(x0 + (x1 - x0) * r / len, y0 + (y1 - y0) * r / len)) return false;
+    return true;
+  }
+  // Euclidean shortest-path direction from (x, y): follow the grid field's descent up to
+  // `ahead_m`, then aim at the farthest point of that path in straight line of sight (string
+  // pulling removes the 45 deg bias of the 8-connected grid). nan if unreachable.
+  double direction(const std::vector<double>& d, double x, double y, double ahead_m) const {
+    auto [i, j] = cell_of(x, y);
+    if (d[idx(i, j)] >= 1e17) return std::nan("");
+    std::vector<std::pair<int, int>> path;
+    double travelled = 0;
+    while (travelled < ahead_m && d[idx(i, j)] > 0) {
+      int bi = i, bj = j;
+      double best_slope = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= nx || b >= ny || (di == 0 && dj == 0)) continue;
+          const double slope = (d[idx(i, j)] - d[idx(a, b)]) / std::hypot(di, dj);
+          if (slope > best_slope) best_slope = slope, bi = a, bj = b;
+        }
+      if (bi == i && bj == j) break;
+      travelled += cell * std::hypot(bi - i, bj - j);
+      i = bi, j = bj;
+      path.push_back({i, j});
+    }
+    if (path.empty()) return std::nan("");
+    auto target = path.front();
+    for (auto it = path.rbegin(); it != path.rend(); ++it)
+      if (visible(x, y, it->first * cell, it->second * cell)) {
+        target = *it;
+        break;
+      }
+    return std::atan2(target.second * cell - y, target.first * cell - x);
+  }
+};
 
 }  // namespace animat::synth

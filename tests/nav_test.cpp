@@ -117,6 +117,72 @@ std::vector<std::pair<double, double>> reachable_points(const synth::World& w, d
 
 Perception still_perception(synth::World& w) { return w.sense(0.0); }
 
+// Scripted motion along ground-truth shortest paths, one navigation update per 0.1 s read.
+struct Scripted {
+  synth::World& w;
+  Navigation& nav;
+  synth::GridPaths paths;
+  double moved = 0.0;
+  std::vector<std::pair<double, double>> node_places;  // true place of each node
+  Scripted(synth::World& world, Navigation& n) : w(world), nav(n), paths(world, 7.0, 9.0, 0.3) {}
+  const NavOutput& tick(double heading, bool move = true) {
+    const NavOutput& o = nav.update(w.sense(moved));
+    if (o.created) node_places.push_back({w.x, w.y});
+    if (move) {
+      moved = w.step(heading, 0.1);
+    } else {
+      w.t += 0.1;
+      moved = 0.0;
+    }
+    return o;
+  }
+  // Drives to (gx, gy); calls f(output) after every update.
+  template <class F>
+  void go_to(double gx, double gy, F&& f, double timeout_s = 300) {
+    const auto field = paths.field(gx, gy);
+    const double t_end = w.t + timeout_s;
+    double escape_until = -1, escape_dir = 0;
+    while (std::hypot(w.x - gx, w.y - gy) > 0.2 && w.t < t_end) {
+      double dir = paths.direction(field, w.x, w.y, 0.5);
+      if (std::isnan(dir)) dir = std::atan2(gy - w.y, gx - w.x);
+      if (w.t < escape_until) dir = escape_dir;
+      f(tick(dir));
+      if (moved == 0.0) {  // blocked against a corner: back off toward the most open direction
+        double best = -1;
+        for (int k = 0; k < 36; ++k)
+          if (const double c = w.clearance(k * kPi / 18); c > best) best = c, escape_dir = k * kPi / 18;
+        escape_until = w.t + 1.0;
+      }
+    }
+  }
+  void go_to(double gx, double gy) { go_to(gx, gy, [](const NavOutput&) {}); }
+  template <class F>
+  void stay(double seconds, F&& f) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / 0.1)); ++i) f(tick(w.heading, false));
+  }
+};
+
+NavParams env_params() {
+  NavParams p;
+  auto get = [](const char* k, double& v) { if (const char* e = std::getenv(k)) v = std::atof(e); };
+  get("P_PULL", p.anchor_pull);
+  get("P_SON", p.match_sonar_sigma_m);
+  get("P_CAM", p.match_camera_sigma);
+  get("P_OUT", p.outlier_likelihood);
+  get("P_QMAX", p.match_q_max);
+  get("P_PB", p.predict_sigma_base_m);
+  get("P_PM", p.predict_sigma_per_m);
+  get("P_INTERP", p.match_sonar_interp_gain);
+  get("P_LOOK", p.plan_lookahead_m);
+  get("P_STEP", p.plan_step_m);
+  get("P_HERE", p.plan_here_radius_m);
+  get("P_SHARP", p.plan_sharpness);
+  get("P_CORR", p.plan_corridor_m);
+  get("P_LINK", p.link_radius_m);
+  get("P_MATCHR", p.match_radius_m);
+  return p;
+}
+
 }  // namespace
 
 // ---- Matching --------------------------------------------------------------------------------
@@ -200,25 +266,11 @@ TEST(NavNoMap, RandomWalkOnlyAndSeeded) {
 
 // ---- Exploration, coverage, localisation, growth, D ---------------------------------------------
 
-NavParams env_params() {
-  NavParams p;
-  auto get = [](const char* k, double& v) { if (const char* e = std::getenv(k)) v = std::atof(e); };
-  get("P_PULL", p.anchor_pull);
-  get("P_SON", p.match_sonar_sigma_m);
-  get("P_CAM", p.match_camera_sigma);
-  get("P_OUT", p.outlier_likelihood);
-  get("P_QMAX", p.match_q_max);
-  get("P_PB", p.predict_sigma_base_m);
-  get("P_PM", p.predict_sigma_per_m);
-  get("P_INTERP", p.match_sonar_interp_gain);
-  return p;
-}
-
 TEST(NavSynth, ExplorationCoversLocalisesAndSaturates) {
   auto w = synth::arena(std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 5);
   Navigation nav(env_params(), 5);
   Driver drv;
-  const Trace tr = explore(w, nav, drv, 1200.0);
+  const Trace tr = explore(w, nav, drv, std::getenv("DUR") ? std::atof(std::getenv("DUR")) : 1200.0);
   const auto pts = reachable_points(w, 0.25, 0.2);
   int covered = 0;
   double worst = 0;
@@ -289,4 +341,174 @@ TEST(NavFile, CorruptMapsAreRejected) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
   }
+}
+
+// ---- D, growth saturation -----------------------------------------------------------------------
+
+TEST(NavSynth, DisorientationRisesInNewPlacesAndFallsAfterReturn) {
+  auto w = synth::arena(21);
+  Navigation nav(NavParams{}, 21);
+  Scripted s(w, nav);
+  // Map the bottom corridor, then circulate in it until it is known.
+  for (int k = 0; k < 8; ++k) s.go_to(k % 2 ? 1.0 : 6.0, 1.2);
+  s.go_to(3.0, 1.2);
+  const double d_known = nav.output().d;
+  const int nodes_known = nav.output().node_count;
+  // Enter the unmapped left side and the top.
+  double d_peak = 0;
+  int created = 0;
+  auto watch = [&](const NavOutput& o) { d_peak = std::max(d_peak, o.d), created += o.created; };
+  s.go_to(1.0, 5.0, watch);
+  s.go_to(2.0, 7.5, watch);
+  s.go_to(5.5, 7.5, watch);
+  // Back to the known corridor and circulate there.
+  double d_end = 0;
+  s.go_to(1.0, 1.2, [&](const NavOutput& o) { d_end = o.d; });
+  for (int k = 0; k < 4; ++k) s.go_to(k % 2 ? 1.0 : 6.0, 1.2, [&](const NavOutput& o) { d_end = o.d; });
+  std::printf("D known %.3f (%d nodes), peak in new region %.3f (%d nodes created), after return %.3f\n", d_known,
+              nodes_known, d_peak, created, d_end);
+  EXPECT_LT(d_known, 0.1);
+  EXPECT_GT(created, 10);
+  EXPECT_GT(d_peak, d_known + 0.3);
+  EXPECT_LT(d_end, 0.5 * d_peak);
+}
+
+TEST(NavSynth, NodeCountSaturatesWhileCirculating) {
+  auto w = synth::arena(22);
+  Navigation nav(NavParams{}, 22);
+  Scripted s(w, nav);
+  const double loop[4][2] = {{1.2, 1.5}, {5.5, 1.5}, {5.5, 7.5}, {1.2, 7.5}};  // around the block
+  auto lap = [&] {
+    for (auto& p : loop) s.go_to(p[0], p[1]);
+  };
+  std::vector<int> counts;
+  for (int k = 0; k < 8; ++k) {
+    lap();
+    counts.push_back(nav.output().node_count);
+  }
+  std::printf("nodes after each lap:");
+  for (int c : counts) std::printf(" %d", c);
+  std::printf("\n");
+  EXPECT_GT(counts[0], 20);
+  EXPECT_LE(counts.back() - counts[3], 3);  // laps 5..8 add (almost) nothing
+}
+
+// ---- Resource memory ----------------------------------------------------------------------------
+
+namespace {
+double max_assoc(const Navigation& nav, ResourceType r) {
+  double m = 0;
+  for (const Node& n : nav.map().nodes()) m = std::max(m, n.assoc[static_cast<std::size_t>(r)]);
+  return m;
+}
+
+struct ForgetRun {
+  double learnt = 0, before = 0, after = 0, ep = 0, present_after = 0;
+};
+
+ForgetRun forget_run(double gain) {
+  auto w = synth::arena(31);
+  NavParams p;
+  p.hebb_forget_rate_per_s = gain;
+  Navigation nav(p, 31);
+  Scripted s(w, nav);
+  s.go_to(1.0, 7.45);  // 0.55 m from E's centre: usable
+  ForgetRun r;
+  s.stay(10.0, [](const NavOutput&) {});
+  r.learnt = max_assoc(nav, ResourceType::E);
+  r.ep = max_assoc(nav, ResourceType::Ep);
+  s.stay(20.0, [](const NavOutput&) {});  // present: no forgetting
+  r.present_after = max_assoc(nav, ResourceType::E);
+  w.resources[0].present = false;  // E exhausted
+  r.before = max_assoc(nav, ResourceType::E);
+  s.stay(60.0, [](const NavOutput&) {});
+  r.after = max_assoc(nav, ResourceType::E);
+  return r;
+}
+}  // namespace
+
+TEST(NavMemory, LearnsWhereTheResourceIsAndForgetsAtTheGainsRate) {
+  const ForgetRun a = forget_run(0.02), b = forget_run(0.04);
+  const double ra = std::log(a.before / a.after) / 60.0, rb = std::log(b.before / b.after) / 60.0;
+  std::printf("learnt %.3f, Ep %.3f, present after 20 s %.3f; decay rate %.4f /s at gain 0.02, %.4f /s at gain 0.04\n",
+              a.learnt, a.ep, a.present_after, ra, rb);
+  EXPECT_GT(a.learnt, 0.9);
+  EXPECT_EQ(a.ep, 0.0);
+  EXPECT_GE(a.present_after, a.learnt);  // no forgetting while the resource is there
+  // w decays as exp(-gain * a * t) with the node's activity a in (0, 1]:
+  EXPECT_GT(ra, 0.5 * 0.02);
+  EXPECT_LE(ra, 0.02 * (1 + 1e-9));
+  EXPECT_NEAR(rb / ra, 2.0, 0.05);
+}
+
+// ---- Planning -----------------------------------------------------------------------------------
+
+namespace {
+// Maps the arena along a lawnmower tour, then learns E and Ep by visiting them.
+void map_and_learn(Scripted& s) {
+  const double rows[] = {1.0, 2.0, 3.0, 4.5, 6.0, 7.2, 8.3};
+  bool right = true;
+  for (double y : rows) {
+    s.go_to(right ? 0.8 : 6.2, y);
+    s.go_to(right ? 6.2 : 0.8, y);
+    right = !right;
+  }
+  s.go_to(1.0, 7.45);
+  s.stay(5.0, [](const NavOutput&) {});
+  s.go_to(6.2, 1.4);
+  s.stay(5.0, [](const NavOutput&) {});
+}
+}  // namespace
+
+TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
+  auto w = synth::arena(std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 41);
+  if (std::getenv("NONOISE")) w.noise = false;
+  if (std::getenv("BIAS")) w.compass_bias_rad = std::atof(std::getenv("BIAS")) * kPi / 180, w.odometry_scale = 1.03;
+  Navigation nav(env_params(), 41);
+  Scripted s(w, nav);
+  map_and_learn(s);
+  ASSERT_GT(max_assoc(nav, ResourceType::E), 0.9);
+  ASSERT_GT(max_assoc(nav, ResourceType::Ep), 0.9);
+  const auto field_e = s.paths.field(1.0, 8.0);
+  int samples = 0, good = 0;
+  std::vector<double> errs;
+  for (double y = 0.5; y < 9.0; y += 1.0)
+    for (double x = 0.5; x < 7.0; x += 1.0) {
+      if (!s.paths.free[s.paths.idx(s.paths.cell_of(x, y).first, s.paths.cell_of(x, y).second)]) continue;
+      s.go_to(x, y);
+      if (std::hypot(w.x - x, w.y - y) > 0.2) continue;  // not reached
+      const NavOutput& o = s.tick(w.heading, false);
+      if (w.sense(0.0).mprox[static_cast<std::size_t>(ResourceType::E)] > 0) continue;  // E visible
+      const double truth = s.paths.direction(field_e, w.x, w.y, 3.0);
+      const double got = synth::peak(o.p[static_cast<std::size_t>(ResourceType::E)]);
+      ++samples;
+      const double e = std::isnan(got) ? kPi : angdiff(got, truth);
+      errs.push_back(e * 180 / kPi);
+      if (std::getenv("NAV_DEBUG")) std::printf("at %.1f %.1f odo %.2f %.2f est %.2f %.2f node %d truth %.0f got %.0f maxP %.2f\n", w.x, w.y, o.odo_x_m + 1, o.odo_y_m + 1, o.x_m + 1, o.y_m + 1, o.node, truth * 180 / kPi, got * 180 / kPi, *std::max_element(o.p[0].begin(), o.p[0].end()));
+      good += e <= 20 * kPi / 180;
+    }
+  std::printf("P(E) within 20 deg of the shortest path at %d of %d sampled positions (median error %.1f deg)\n", good,
+              samples, median(errs));
+  EXPECT_GE(samples, 25);
+  EXPECT_GE(good, 0.8 * samples);
+
+  // Save, load: identical planner output from every node.
+  const auto dir = test::scratch_dir("nav_saveload");
+  const std::string path = (dir / "map.json").string();
+  nav.save_map(path);
+  if (std::getenv("NAV_DEBUG")) nav.save_map("/tmp/navdbg/map.json");
+  Navigation loaded(NavParams{}, 99);
+  loaded.load_map(path);
+  ASSERT_EQ(loaded.map().size(), nav.map().size());
+  ASSERT_EQ(loaded.map().links().size(), nav.map().links().size());
+  for (int j = 0; j < nav.map().size(); ++j) {
+    const Node& n = nav.map().nodes()[static_cast<std::size_t>(j)];
+    const auto a = nav.planner_from(j, n.x_m + 0.1, n.y_m - 0.1);
+    const auto b = loaded.planner_from(j, n.x_m + 0.1, n.y_m - 0.1);
+    ASSERT_EQ(a, b) << "node " << j;
+  }
+  // The loaded map localises the animat globally from its perception, then plans the same way.
+  const NavOutput& lo = loaded.update(w.sense(0.0));
+  EXPECT_LT(std::hypot(lo.node_x_m - nav.output().node_x_m, lo.node_y_m - nav.output().node_y_m), 1.0);
+  EXPECT_EQ(lo.d, 0.0);
 }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <queue>
+#include <tuple>
 
 namespace animat::nav {
 
@@ -35,6 +36,15 @@ double sonar_at(const Perception& in, double dir_rad) {
   return (1.0 - w) * in.sonar_m[static_cast<std::size_t>(k0)] + w * in.sonar_m[static_cast<std::size_t>(k1)];
 }
 }  // namespace
+
+double SonarView::at(double dir_rad) const {
+  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
+  if (f < 0) f += kTwoPi;
+  f /= kSonarStepRad;
+  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
+  const double w = f - std::floor(f);
+  return (1.0 - w) * range_m[static_cast<std::size_t>(k0)] + w * range_m[static_cast<std::size_t>(k1)];
+}
 
 // ---- Construction -----------------------------------------------------------------------------
 
@@ -194,18 +204,27 @@ void Navigation::localise(const Perception& in) {
   // The perception pulls the estimate toward the new best node by a fraction (a complementary
   // filter: odometry for the short term, the map against drift); a residual beyond
   // closure_residual_m is a perceptual re-localisation (loop closure).
-  const double keep = 1.0 - params_.anchor_pull;
   if (r > params_.closure_residual_m) {
     const double pb = post_[static_cast<std::size_t>(best)], pa = post_[static_cast<std::size_t>(anchor_)];
     if (pb < params_.closure_min_prob || pb < params_.closure_ratio * pa) return;
-    const double nx = rx * keep, ny = ry * keep;
+    const double nx = rx * (1.0 - params_.anchor_pull), ny = ry * (1.0 - params_.anchor_pull);
     map_.add_link(anchor_, best, off_x_ - nx, off_y_ - ny);  // what the odometry measured
     off_x_ = nx, off_y_ = ny;
     ++closures_;
   } else {
-    if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) <= params_.link_radius_m)
-      map_.add_link(anchor_, best, b.x_m - a.x_m, b.y_m - a.y_m);
-    off_x_ = rx * keep, off_y_ = ry * keep;
+    const double lx = b.x_m - a.x_m, ly = b.y_m - a.y_m, len = std::hypot(lx, ly);
+    if (len <= params_.link_switch_max_m) map_.add_link(anchor_, best, lx, ly);
+    // The change of best node says the animat is crossing the perceptual boundary between the
+    // two nodes: pull the estimate along their axis toward their midpoint. (Pulling toward the
+    // new node instead would push the estimate forward at every change: a bias.)
+    double ex = 0.0, ey = 0.0;
+    if (len > 1e-9) {
+      const double ux = lx / len, uy = ly / len;
+      const double mx = 0.5 * (a.x_m + b.x_m) - (a.x_m + off_x_), my = 0.5 * (a.y_m + b.y_m) - (a.y_m + off_y_);
+      const double e = params_.anchor_pull * (mx * ux + my * uy);
+      ex = e * ux, ey = e * uy;
+    }
+    off_x_ = rx + ex, off_y_ = ry + ey;
   }
   anchor_ = best;
   rebuild_p0();
@@ -233,11 +252,14 @@ void Navigation::maybe_create(const Perception& in) {
   const double ox = off_x_, oy = off_y_;
   const int id = map_.add_node(n);
   map_.add_link(from, id, ox, oy);
-  map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double) {
-    if (j != id) {
-      const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-      map_.add_link(j, id, x - o.x_m, y - o.y_m);
-    }
+  // Dense links: to every node within link_radius_m that both nodes' sonars see as reachable.
+  map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double d2) {
+    if (j == id) return;
+    const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+    const double dist = std::sqrt(d2), dir = std::atan2(y - o.y_m, x - o.x_m);
+    if (map_.node_sonar_at(j, dir) < dist + params_.link_free_margin_m) return;
+    if (map_.node_sonar_at(id, dir + kPi) < dist + params_.link_free_margin_m) return;
+    map_.add_link(j, id, x - o.x_m, y - o.y_m);
   });
   map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
   anchor_ = id;
@@ -341,17 +363,40 @@ void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int
 }
 
 double Navigation::goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev,
-                                  double x_m, double y_m, bool& ok) const {
-  // Walk back from the goal to the first path node at least lookahead from the source.
-  int cur = goal;
-  while (prev[static_cast<std::size_t>(cur)] >= 0 &&
-         dist[static_cast<std::size_t>(prev[static_cast<std::size_t>(cur)])] >= params_.plan_lookahead_m)
-    cur = prev[static_cast<std::size_t>(cur)];
-  const Node& t = map_.nodes()[static_cast<std::size_t>(cur)];
-  double dx = t.x_m - x_m, dy = t.y_m - y_m;
-  if (std::hypot(dx, dy) < 0.05 && cur != goal) {  // on top of the waypoint: aim at the goal
-    const Node& g = map_.nodes()[static_cast<std::size_t>(goal)];
-    dx = g.x_m - x_m, dy = g.y_m - y_m;
+                                  double x_m, double y_m, const SonarView& sonar, bool& ok) const {
+  // Path nodes from the source to the goal, then string pulling: aim at the farthest path node
+  // at most plan_lookahead_m along the path such that the straight line from the animat to it
+  // stays in mapped space (every point within plan_corridor_m of some node: the map's nodes are
+  // free places) and the sonars see its direction free that far (a thin wall between nodes).
+  // The first path node is the fallback.
+  path_.clear();
+  for (int cur = goal; cur >= 0; cur = prev[static_cast<std::size_t>(cur)]) path_.push_back(cur);
+  std::reverse(path_.begin(), path_.end());  // source .. goal
+  auto pos = [&](int i) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
+    return std::pair{n.x_m, n.y_m};
+  };
+  std::size_t last = 0;
+  while (last + 1 < path_.size() && dist[static_cast<std::size_t>(path_[last + 1])] <= params_.plan_lookahead_m) ++last;
+  int target = path_[std::min<std::size_t>(1, path_.size() - 1)];
+  for (std::size_t k = last; k >= 1; --k) {
+    const auto [tx, ty] = pos(path_[k]);
+    const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
+    if (len < 0.05) continue;
+    if (sonar.at(std::atan2(ly, lx)) < len + params_.link_free_margin_m) continue;
+    bool mapped = true;
+    for (double r = 0.25; r < len && mapped; r += 0.25)
+      mapped = map_.nearest_distance(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m) < params_.plan_corridor_m;
+    if (mapped) {
+      target = path_[k];
+      break;
+    }
+  }
+  auto [tx, ty] = pos(target);
+  double dx = tx - x_m, dy = ty - y_m;
+  if (std::hypot(dx, dy) < 0.05) {  // on top of it: aim at the goal
+    std::tie(tx, ty) = pos(goal);
+    dx = tx - x_m, dy = ty - y_m;
   }
   ok = std::hypot(dx, dy) >= 0.05;
   return std::atan2(dy, dx);
@@ -366,19 +411,80 @@ void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
 }
 
 std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m) const {
+  if (node < 0 || node >= map_.size()) return {};
+  const Node& n = map_.nodes()[static_cast<std::size_t>(node)];
+  return planner_from(node, x_m, y_m, SonarView{n.sonar_m, n.sonar_heading_rad});
+}
+
+void Navigation::goal_field(std::size_t r, std::vector<double>& phi) const {
+  // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
+  // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay).
+  const auto n = static_cast<std::size_t>(map_.size());
+  phi.assign(n, kInf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  for (std::size_t g = 0; g < n; ++g) {
+    const double w = map_.nodes()[g].assoc[r];
+    if (w < params_.plan_min_weight) continue;
+    phi[g] = -params_.plan_decay_m * std::log(w);
+    q.push({phi[g], static_cast<int>(g)});
+  }
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (d > phi[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, l] : map_.adjacent(u)) {
+      const Link& lk = map_.links()[static_cast<std::size_t>(l)];
+      const double nd = d + std::hypot(lk.dx_m, lk.dy_m);
+      if (nd < phi[static_cast<std::size_t>(v)]) {
+        phi[static_cast<std::size_t>(v)] = nd;
+        q.push({nd, v});
+      }
+    }
+  }
+}
+
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar) const {
   std::array<Vec36, kResourceTypes> p{};
   if (node < 0 || node >= map_.size()) return p;
-  dijkstra(node, dist_, prev_);
-  for (int g = 0; g < map_.size(); ++g) {
-    const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
-    if (dist_[static_cast<std::size_t>(g)] == kInf) continue;
-    for (std::size_t r = 0; r < kResourceTypes; ++r) {
-      if (n.assoc[r] < params_.plan_min_weight) continue;
-      bool ok = false;
-      const double dir = goal_direction(g, dist_, prev_, x_m, y_m, ok);
-      if (!ok) continue;
-      add_bump(p[r], dir, n.assoc[r] * std::exp(-dist_[static_cast<std::size_t>(g)] / params_.plan_decay_m));
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+    goal_field(r, phi_);
+    // Field at a point: through the best node near it (straight line to the node, then the graph).
+    auto field_at = [&](double qx, double qy, double radius, bool check_sonar) {
+      double best = kInf;
+      map_.for_each_within(qx, qy, radius, [&](int j, double d2) {
+        const double f = phi_[static_cast<std::size_t>(j)];
+        if (f == kInf) return;
+        const double d = std::sqrt(d2);
+        if (check_sonar && d > 0.05) {
+          const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+          if (sonar.at(std::atan2(o.y_m - qy, o.x_m - qx)) < d) return;  // behind an obstacle
+        }
+        best = std::min(best, d + f);
+      });
+      return best;
+    };
+    double here = field_at(x_m, y_m, params_.plan_here_radius_m, true);
+    if (here == kInf) {
+      const Node& a = map_.nodes()[static_cast<std::size_t>(node)];
+      const double f = phi_[static_cast<std::size_t>(node)];
+      if (f == kInf) continue;  // no goal of this type reachable
+      here = f + std::hypot(a.x_m - x_m, a.y_m - y_m);
     }
+    const double value = std::exp(-here / params_.plan_decay_m);
+    Vec36 descent{};
+    double top = 0.0;
+    for (std::size_t k = 0; k < kCameraSectors; ++k) {
+      const double dir = static_cast<double>(k) * kSectorRad;
+      const double step = std::min(params_.plan_step_m, sonar.at(dir) - params_.link_free_margin_m);
+      if (step < params_.plan_step_min_m) continue;  // blocked
+      const double there = field_at(x_m + step * std::cos(dir), y_m + step * std::sin(dir), params_.plan_corridor_m, false);
+      if (there == kInf) continue;  // unmapped
+      descent[k] = std::max(0.0, (here - there) / step);
+      top = std::max(top, descent[k]);
+    }
+    if (top <= 0.0) continue;
+    for (std::size_t k = 0; k < kCameraSectors; ++k) p[r][k] = value * std::pow(descent[k] / top, params_.plan_sharpness);
   }
   return p;
 }
@@ -413,7 +519,9 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   out_.link_count = static_cast<int>(map_.links().size());
   out_.closures = closures_;
 
-  out_.p = planner_from(anchor_, x, y);  // leaves dist_/prev_ from the anchor for BKA and Expl
+  const SonarView sonar{in.sonar_m, in.compass_heading_rad};
+  out_.p = planner_from(anchor_, x, y, sonar);
+  dijkstra(anchor_, dist_, prev_);  // from the anchor, for BKA and the frontiers
 
   // BKA: toward the nearest known node, unless already in a known place.
   out_.bka.fill(0.0);
@@ -425,7 +533,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
         best = g;
     bool ok = false;
     if (best >= 0) {
-      const double dir = goal_direction(best, dist_, prev_, x, y, ok);
+      const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
       if (ok) add_bump(out_.bka, dir, 1.0);
     }
   }
@@ -466,7 +574,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
       best = g;
   if (best >= 0) {
     bool ok = false;
-    const double dir = goal_direction(best, dist_, prev_, x, y, ok);
+    const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
     if (ok) {
       add_bump(out_.expl, dir, params_.expl_frontier_height);
       return;

@@ -79,6 +79,14 @@ struct NavOutput {
   int closures = 0;                           // loop closures so far (perceptual re-localisations)
 };
 
+// 8 sonar ranges with the allocentric direction of sonar 0; range at any direction by linear
+// interpolation between the two nearest sonars.
+struct SonarView {
+  std::array<double, kSonars> range_m{};
+  double heading_rad = 0.0;
+  double at(double dir_rad) const;
+};
+
 // Motivations that weight the planning vectors (MODEL.md §3): m(E), m(Ep), m(DA) = F.
 struct PlanMotivations {
   double m_e = 0.0, m_ep = 0.0, m_da = 0.0;
@@ -101,7 +109,10 @@ class Navigation {
 
   // The planning vectors P(res) as seen from `node` with the animat at (x_m, y_m): a pure
   // function of the map (the update uses it with the anchor and the estimate).
+  // Obstacle ranges seen from there (for the string pulling) are the node's stored sonars, or
+  // the given ones (update() passes the current readings).
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m) const;
+  std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar) const;
 
   // Replaces the map by a saved one: every node is known, D = 0, the position is unknown until
   // the next update localises globally from the perception (or reset_pose() sets a prior).
@@ -125,7 +136,7 @@ class Navigation {
   bool novel_direction_from_node(int i) const;
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
   double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
-                        double y_m, bool& ok) const;
+                        double y_m, const SonarView& sonar, bool& ok) const;
   void compute_vectors(const Perception& in, double dt_s);
   void random_walk(const Perception& in, double dt_s, Vec36& out);
   void add_bump(Vec36& v, double dir_rad, double height) const;
@@ -147,8 +158,9 @@ class Navigation {
   int closures_ = 0;
   double rw_heading_rad_ = 0.0;
   std::size_t frontier_cursor_ = 0;
-  mutable std::vector<double> dist_;
-  mutable std::vector<int> prev_;
+  void goal_field(std::size_t r, std::vector<double>& phi) const;
+  mutable std::vector<double> dist_, phi_;
+  mutable std::vector<int> prev_, path_;
 };
 
 }  // namespace animat::nav

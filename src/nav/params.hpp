@@ -29,8 +29,11 @@ struct NavParams {
   // ---- Map growth ---------------------------------------------------------------------------
   double node_spacing_m = 0.5;        // create a node when no node is nearer than this to the estimate...
   double match_radius_m = 1.0;        // ...and no node within this radius matches the perception
-  double link_radius_m = 0.8;         // a new node is linked to every node within this radius
-  double anchor_pull = 0.2;           // fraction of the residual to the new best node removed
+  double link_radius_m = 1.5;         // a new node is linked to every node within this radius...
+  double link_switch_max_m = 0.8;     // a change of best node between nodes this close links them
+  double link_free_margin_m = 0.2;    // ...whose direction both nodes' sonars see free this far
+                                      // beyond it (no link through a wall)
+  double anchor_pull = 0.05;          // fraction of the residual to the new best node removed
                                       // at each change of node (the map's pull against drift)
   double closure_residual_m = 1.0;    // a change of node this far from the odometric estimate
                                       // is a perceptual re-localisation (loop closure)...
@@ -80,7 +83,17 @@ struct NavParams {
   // ---- Planning -----------------------------------------------------------------------------
   double plan_min_weight = 0.05;      // nodes with a weaker association are not goals
   double plan_decay_m = 8.0;          // proximity = w * exp(-path length / this)
-  double plan_lookahead_m = 1.0;      // head for the path node this far along the shortest path
+  double plan_lookahead_m = 3.0;      // BKA and frontiers: aim at most this far along the path,
+                                      // at the farthest path node whose straight line from the animat
+  double plan_corridor_m = 0.6;       // stays within this of some node and is sonar-free
+  // P(res): the goal field phi (graph distance to the goals) is read at the animat (nodes within
+  // plan_here_radius_m that the sonars see) and plan_step_m ahead in each direction (nodes within
+  // plan_corridor_m); P_k = exp(-phi_here / decay) * clamp(descent_k, 0, 1)^sharpness with
+  // descent_k = (phi_here - phi_k) / step (1 = straight down the shortest path).
+  double plan_step_m = 1.0;
+  double plan_step_min_m = 0.3;       // a direction with less free sonar range than this is blocked
+  double plan_here_radius_m = 1.0;
+  double plan_sharpness = 2.0;
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of a goal's bump in P(res)
 };
 
