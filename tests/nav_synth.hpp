@@ -1,5 +1,5 @@
 // A small synthetic world for the navigation tests and benchmark: gray wall segments, resource
-// squares, a disc animat with noisy odometry (+-5 %), compass (+-10 deg) and sonars
+// squares (zones: seen by the camera, not by the sonars, no collision, as in src/world), a disc animat with noisy odometry (+-5 %), compass (+-10 deg) and sonars
 // (+-5 deg, +-0.10 m, 5 m range), producing animat::Perception exactly as the senses do
 // (camera sector k = allocentric k * 10 deg, sonar k at measured heading + k * 45 deg). It lets
 // src/nav be tested without the Box2D world; ground truth stays on this side.
@@ -124,7 +124,7 @@ struct World {
     p.compass_heading_rad = heading + compass_bias_rad + uni(10 * kPi / 180);
     for (int k = 0; k < kSonars; ++k) {
       const double dir = p.compass_heading_rad + k * kPi / 4 + uni(5 * kPi / 180);
-      const double d = cast(segs, x, y, dir).first + uni(0.10);
+      const double d = cast(walls, x, y, dir).first + uni(0.10);  // resources are zones: no echo
       p.sonar_m[static_cast<std::size_t>(k)] = std::clamp(d, 0.0, 5.0);
     }
     p.odometry_distance_m = moved_m * odometry_scale * (1.0 + uni(0.05));

@@ -59,9 +59,9 @@ struct Trace {
 };
 
 // Runs `seconds` of exploration (Expl readout, plus BKA weighted by D as the saliences do).
-Trace explore(synth::World& w, Navigation& nav, Driver& drv, double seconds, double dt = 0.1) {
+// (x0, y0): the true start position, origin of the map frame.
+Trace explore(synth::World& w, Navigation& nav, Driver& drv, double seconds, double x0, double y0, double dt = 0.1) {
   Trace tr;
-  const double x0 = w.x, y0 = w.y;
   double moved = 0.0;
   const int steps = static_cast<int>(std::lround(seconds / dt));
   for (int i = 0; i < steps; ++i) {
@@ -73,13 +73,6 @@ Trace explore(synth::World& w, Navigation& nav, Driver& drv, double seconds, dou
       tr.err_odo.push_back(std::hypot(o.odo_x_m + x0 - w.x, o.odo_y_m + y0 - w.y));
       tr.node_count.push_back(o.node_count);
       tr.d.push_back(o.d);
-      if (std::getenv("NAV_DEBUG") && i % 300 == 0 && o.node >= 0 && o.node < static_cast<int>(tr.node_places.size()))
-        std::printf("   topo err %.2f\n", std::hypot(tr.node_places[static_cast<std::size_t>(o.node)].first - w.x, tr.node_places[static_cast<std::size_t>(o.node)].second - w.y));
-      if (std::getenv("NAV_DEBUG") && i % 300 == 0)
-        std::printf("pos %.2f %.2f hd %.2f expl %.2f max %.2f bka %.2f cmd %.2f\n", w.x, w.y, w.heading, synth::readout(o.expl), *std::max_element(o.expl.begin(), o.expl.end()), synth::readout(o.bka), drv.cmd);
-      if (std::getenv("NAV_DEBUG") && i % 300 == 0)
-        std::printf("t %6.0f nodes %4d links %4d err node %.2f est %.2f odo %.2f D %.2f p %.2f\n", w.t, o.node_count, o.link_count,
-                    tr.err_node.back(), tr.err_est.back(), tr.err_odo.back(), o.d, nav.probabilities()[static_cast<std::size_t>(o.node)]);
     }
     Vec36 drive{};
     for (int k = 0; k < 36; ++k) drive[static_cast<std::size_t>(k)] = o.expl[static_cast<std::size_t>(k)] * 0.3 + 0.4 * o.d * o.bka[static_cast<std::size_t>(k)];
@@ -161,27 +154,6 @@ struct Scripted {
     for (int i = 0; i < static_cast<int>(std::lround(seconds / 0.1)); ++i) f(tick(w.heading, false));
   }
 };
-
-NavParams env_params() {
-  NavParams p;
-  auto get = [](const char* k, double& v) { if (const char* e = std::getenv(k)) v = std::atof(e); };
-  get("P_PULL", p.anchor_pull);
-  get("P_SON", p.match_sonar_sigma_m);
-  get("P_CAM", p.match_camera_sigma);
-  get("P_OUT", p.outlier_likelihood);
-  get("P_QMAX", p.match_q_max);
-  get("P_PB", p.predict_sigma_base_m);
-  get("P_PM", p.predict_sigma_per_m);
-  get("P_INTERP", p.match_sonar_interp_gain);
-  get("P_LOOK", p.plan_lookahead_m);
-  get("P_STEP", p.plan_step_m);
-  get("P_HERE", p.plan_here_radius_m);
-  get("P_SHARP", p.plan_sharpness);
-  get("P_CORR", p.plan_corridor_m);
-  get("P_LINK", p.link_radius_m);
-  get("P_MATCHR", p.match_radius_m);
-  return p;
-}
 
 }  // namespace
 
@@ -267,10 +239,14 @@ TEST(NavNoMap, RandomWalkOnlyAndSeeded) {
 // ---- Exploration, coverage, localisation, growth, D ---------------------------------------------
 
 TEST(NavSynth, ExplorationCoversLocalisesAndSaturates) {
-  auto w = synth::arena(std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 5);
-  Navigation nav(env_params(), 5);
+  // Two simulated hours of exploration with the paper's noise (odometry +-5 %, compass +-10 deg,
+  // sonars +-5 deg / +-0.10 m): coverage after 20 min; localisation error of the estimate versus
+  // pure dead reckoning, at 10-20 min and at 100-120 min; node count growth.
+  auto w = synth::arena(5);
+  Navigation nav(NavParams{}, 5);
   Driver drv;
-  const Trace tr = explore(w, nav, drv, std::getenv("DUR") ? std::atof(std::getenv("DUR")) : 1200.0);
+  const double x0 = w.x, y0 = w.y;
+  Trace tr = explore(w, nav, drv, 1200.0, x0, y0);
   const auto pts = reachable_points(w, 0.25, 0.2);
   int covered = 0;
   double worst = 0;
@@ -280,15 +256,25 @@ TEST(NavSynth, ExplorationCoversLocalisesAndSaturates) {
     covered += best <= 1.0;
     worst = std::max(worst, best);
   }
-  const auto half = tr.err_node.size() / 2;
-  std::vector<double> en(tr.err_node.begin() + static_cast<long>(half), tr.err_node.end());
-  std::vector<double> ee(tr.err_est.begin() + static_cast<long>(half), tr.err_est.end());
-  std::vector<double> eo(tr.err_odo.begin() + static_cast<long>(half), tr.err_odo.end());
-  std::printf("nodes %d links %d covered %d/%zu worst %.2f m; median err node %.3f est %.3f odo %.3f (last 10 min); "
-              "nodes at 5/10/15/20 min %d %d %d %d\n",
-              nav.map().size(), static_cast<int>(nav.map().links().size()), covered, pts.size(), worst, median(en),
-              median(ee), median(eo), tr.node_count[300], tr.node_count[600], tr.node_count[900], tr.node_count.back());
+  auto window = [](const std::vector<double>& v, std::size_t a, std::size_t b) {
+    return median(std::vector<double>(v.begin() + static_cast<long>(a), v.begin() + static_cast<long>(std::min(b, v.size()))));
+  };
+  const double est20 = window(tr.err_est, 600, 1200), odo20 = window(tr.err_odo, 600, 1200);
+  const double node20 = window(tr.err_node, 600, 1200);
+  const int n15 = tr.node_count[900], n20 = tr.node_count.back();
+  const Trace late = explore(w, nav, drv, 6000.0, x0, y0);
+  const double est120 = window(late.err_est, 4800, 6000), odo120 = window(late.err_odo, 4800, 6000);
+  std::printf("covered %d/%zu reachable points (worst %.2f m); median error 10-20 min: estimate %.3f m, most probable "
+              "node %.3f m, odometry %.3f m; 100-120 min: estimate %.3f m, odometry %.3f m; nodes at 15/20/120 min "
+              "%d %d %d\n",
+              covered, pts.size(), worst, est20, node20, odo20, est120, odo120, n15, n20, nav.map().size());
   EXPECT_EQ(covered, static_cast<int>(pts.size()));
+  EXPECT_LT(est20, 0.3);    // measured 0.12-0.15 m over seeds 5-8 (odometry alone 0.14-0.38 m)
+  EXPECT_LT(node20, 0.5);   // + the node spacing
+  EXPECT_LT(est120, 0.3);   // the map keeps it bounded (0.11-0.21 m)...
+  EXPECT_LT(est120, odo120);  // ...while dead reckoning drifts (measured 0.30-1.9 m at 2 h)
+  EXPECT_LE(n20 - n15, 5);
+  EXPECT_LE(nav.map().size(), n20 + n20 / 4);  // 100 more minutes add little
 }
 
 // ---- Save / load ------------------------------------------------------------------------------
@@ -461,10 +447,8 @@ void map_and_learn(Scripted& s) {
 }  // namespace
 
 TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
-  auto w = synth::arena(std::getenv("SEED") ? std::atoi(std::getenv("SEED")) : 41);
-  if (std::getenv("NONOISE")) w.noise = false;
-  if (std::getenv("BIAS")) w.compass_bias_rad = std::atof(std::getenv("BIAS")) * kPi / 180, w.odometry_scale = 1.03;
-  Navigation nav(env_params(), 41);
+  auto w = synth::arena(41);
+  Navigation nav(NavParams{}, 41);
   Scripted s(w, nav);
   map_and_learn(s);
   ASSERT_GT(max_assoc(nav, ResourceType::E), 0.9);
@@ -472,9 +456,13 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
   const auto field_e = s.paths.field(1.0, 8.0);
   int samples = 0, good = 0;
   std::vector<double> errs;
+  // The sampled positions on a 1 m grid: a first tour completes the map, the second measures.
+  std::vector<std::pair<double, double>> sample_points;
   for (double y = 0.5; y < 9.0; y += 1.0)
-    for (double x = 0.5; x < 7.0; x += 1.0) {
-      if (!s.paths.free[s.paths.idx(s.paths.cell_of(x, y).first, s.paths.cell_of(x, y).second)]) continue;
+    for (double x = 0.5; x < 7.0; x += 1.0)
+      if (s.paths.free_point(x, y)) sample_points.push_back({x, y}), s.go_to(x, y);
+  for (auto [x, y] : sample_points)
+    {
       s.go_to(x, y);
       if (std::hypot(w.x - x, w.y - y) > 0.2) continue;  // not reached
       const NavOutput& o = s.tick(w.heading, false);
@@ -484,7 +472,6 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
       ++samples;
       const double e = std::isnan(got) ? kPi : angdiff(got, truth);
       errs.push_back(e * 180 / kPi);
-      if (std::getenv("NAV_DEBUG")) std::printf("at %.1f %.1f odo %.2f %.2f est %.2f %.2f node %d truth %.0f got %.0f maxP %.2f\n", w.x, w.y, o.odo_x_m + 1, o.odo_y_m + 1, o.x_m + 1, o.y_m + 1, o.node, truth * 180 / kPi, got * 180 / kPi, *std::max_element(o.p[0].begin(), o.p[0].end()));
       good += e <= 20 * kPi / 180;
     }
   std::printf("P(E) within 20 deg of the shortest path at %d of %d sampled positions (median error %.1f deg)\n", good,
@@ -496,17 +483,19 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
   const auto dir = test::scratch_dir("nav_saveload");
   const std::string path = (dir / "map.json").string();
   nav.save_map(path);
-  if (std::getenv("NAV_DEBUG")) nav.save_map("/tmp/navdbg/map.json");
   Navigation loaded(NavParams{}, 99);
   loaded.load_map(path);
   ASSERT_EQ(loaded.map().size(), nav.map().size());
   ASSERT_EQ(loaded.map().links().size(), nav.map().links().size());
+  int nonzero = 0;
   for (int j = 0; j < nav.map().size(); ++j) {
     const Node& n = nav.map().nodes()[static_cast<std::size_t>(j)];
     const auto a = nav.planner_from(j, n.x_m + 0.1, n.y_m - 0.1);
     const auto b = loaded.planner_from(j, n.x_m + 0.1, n.y_m - 0.1);
     ASSERT_EQ(a, b) << "node " << j;
+    nonzero += *std::max_element(a[0].begin(), a[0].end()) > 0;
   }
+  EXPECT_GT(nonzero, nav.map().size() / 2);
   // The loaded map localises the animat globally from its perception, then plans the same way.
   const NavOutput& lo = loaded.update(w.sense(0.0));
   EXPECT_LT(std::hypot(lo.node_x_m - nav.output().node_x_m, lo.node_y_m - nav.output().node_y_m), 1.0);

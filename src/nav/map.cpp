@@ -25,6 +25,7 @@ int TopoMap::add_node(const Node& n) {
   const int i = size() - 1;
   pending_.push_back(i);
   if (pending_.size() > 32) rebuild_grid();
+  relaxed_ = false;
   return i;
 }
 
@@ -38,6 +39,7 @@ void TopoMap::add_link(int a, int b, double dx_m, double dy_m) {
   if (a == b || linked(a, b)) return;
   const int l = static_cast<int>(links_.size());
   links_.push_back({a, b, dx_m, dy_m});
+  relaxed_ = false;
   adj_[static_cast<std::size_t>(a)].push_back({b, l});
   adj_[static_cast<std::size_t>(b)].push_back({a, l});
 }
@@ -79,13 +81,19 @@ Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCamera
   return m;
 }
 
-void TopoMap::relax(const NavParams& p) {
-  if (p.relax_rate <= 0.0 || nodes_.size() < 2) return;
+bool TopoMap::relax(const NavParams& p) {
+  if (p.relax_rate <= 0.0 || nodes_.size() < 2 || relaxed_) return false;
+  // Jacobi sweeps: every new position from the old ones; a sweep whose largest move is below
+  // 1 um is not applied (converged), so that positions only change when they really move.
   bool moved = false;
+  relax_x_.resize(nodes_.size());
+  relax_y_.resize(nodes_.size());
   for (int sweep = 0; sweep < p.relax_sweeps_per_update; ++sweep) {
-    for (std::size_t i = 1; i < nodes_.size(); ++i) {  // node 0 pinned: it defines the frame
+    double biggest = 0.0;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      relax_x_[i] = nodes_[i].x_m, relax_y_[i] = nodes_[i].y_m;
       const auto& adj = adj_[i];
-      if (adj.empty()) continue;
+      if (i == 0 || adj.empty()) continue;  // node 0 pinned: it defines the frame
       double sx = 0.0, sy = 0.0;
       for (const auto& [j, l] : adj) {
         const Link& lk = links_[static_cast<std::size_t>(l)];
@@ -97,12 +105,18 @@ void TopoMap::relax(const NavParams& p) {
       }
       const double inv = 1.0 / static_cast<double>(adj.size());
       const double dx = p.relax_rate * (sx * inv - nodes_[i].x_m), dy = p.relax_rate * (sy * inv - nodes_[i].y_m);
-      if (std::abs(dx) > 1e-6 || std::abs(dy) > 1e-6) moved = true;
-      nodes_[i].x_m += dx;
-      nodes_[i].y_m += dy;
+      relax_x_[i] += dx, relax_y_[i] += dy;
+      biggest = std::max({biggest, std::abs(dx), std::abs(dy)});
     }
+    if (biggest < 1e-6) {
+      relaxed_ = true;  // converged: nothing to do until a node or a link is added
+      break;
+    }
+    for (std::size_t i = 0; i < nodes_.size(); ++i) nodes_[i].x_m = relax_x_[i], nodes_[i].y_m = relax_y_[i];
+    moved = true;
   }
   if (moved) rebuild_grid();
+  return moved;
 }
 
 void TopoMap::rebuild_grid() {
@@ -133,6 +147,29 @@ void TopoMap::rebuild_grid() {
   std::vector<int> fill(grid_start_.begin(), grid_start_.end() - 1);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     grid_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<int>(i);
+}
+
+bool TopoMap::any_within(double x_m, double y_m, double r_m) const {
+  const double r2 = r_m * r_m;
+  auto near = [&](int i) {
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    const double dx = n.x_m - x_m, dy = n.y_m - y_m;
+    return dx * dx + dy * dy <= r2;
+  };
+  for (int i : pending_)
+    if (near(i)) return true;
+  if (gnx_ == 0 || x_m + r_m < gx0_ || y_m + r_m < gy0_) return false;
+  const int cx0 = std::max(0, static_cast<int>((x_m - r_m - gx0_) / cell_m_));
+  const int cy0 = std::max(0, static_cast<int>((y_m - r_m - gy0_) / cell_m_));
+  const int cx1 = std::min(gnx_ - 1, static_cast<int>((x_m + r_m - gx0_) / cell_m_));
+  const int cy1 = std::min(gny_ - 1, static_cast<int>((y_m + r_m - gy0_) / cell_m_));
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const auto c = static_cast<std::size_t>(cy * gnx_ + cx);
+      for (int k = grid_start_[c]; k < grid_start_[c + 1]; ++k)
+        if (near(grid_items_[static_cast<std::size_t>(k)])) return true;
+    }
+  return false;
 }
 
 double TopoMap::nearest_distance(double x_m, double y_m, double cap_m) const {

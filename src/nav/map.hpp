@@ -18,8 +18,9 @@
 //   every node within link_radius_m (displacement = the position difference) and to the node
 //   they were reached from (displacement = the odometry since it); a perceptual re-localisation
 //   onto an unlinked node adds a loop-closure link carrying the odometric displacement.
-// - Node positions are the solution of the link constraints by relaxation (Gauss-Seidel sweeps,
-//   node 0 pinned at the origin): pos_i <- pos_i + rate * (mean_j (pos_j -/+ d_ij) - pos_i).
+// - Node positions are the solution of the link constraints by relaxation (Jacobi sweeps, node 0
+//   pinned at the origin): pos_i <- pos_i + rate * (mean_j (pos_j -/+ d_ij) - pos_i); a sweep
+//   whose largest move is under 1 um is not applied (converged).
 //   Links made from position differences are already satisfied; only loop closures move nodes.
 // - Spatial queries use a dense grid (cell = node spacing) rebuilt in O(N) when positions move.
 //
@@ -65,6 +66,7 @@ class TopoMap {
  public:
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Link>& links() const { return links_; }
+  // Mutable access for associations and frontier flags (not positions: relax() owns them).
   std::vector<Node>& nodes_mut() { return nodes_; }
   int size() const { return static_cast<int>(nodes_.size()); }
   // Adjacency: for node i, the (neighbour, link index) pairs.
@@ -80,12 +82,15 @@ class TopoMap {
   // Node i's sonar reading interpolated at allocentric direction dir_rad.
   double node_sonar_at(int i, double dir_rad) const;
 
-  // Gauss-Seidel relaxation of positions against the links; rebuilds the grid if anything moved.
-  void relax(const NavParams& p);
+  // Gauss-Seidel relaxation of positions against the links; rebuilds the grid if anything moved
+  // (and then returns true).
+  bool relax(const NavParams& p);
 
   // Grid queries. Calls f(index, squared distance) for every node within r_m of (x, y).
   template <class F>
   void for_each_within(double x_m, double y_m, double r_m, F&& f) const;
+  // Whether some node lies within r_m of (x, y) (stops at the first one found).
+  bool any_within(double x_m, double y_m, double r_m) const;
   // Distance to the nearest node, capped at cap_m (returns cap_m if none is nearer).
   double nearest_distance(double x_m, double y_m, double cap_m) const;
 
@@ -107,6 +112,8 @@ class TopoMap {
   int gnx_ = 0, gny_ = 0;
   std::vector<int> grid_start_, grid_items_;
   std::vector<int> pending_;  // nodes added since the last rebuild (scanned linearly)
+  std::vector<double> relax_x_, relax_y_;
+  bool relaxed_ = false;
 };
 
 template <class F>

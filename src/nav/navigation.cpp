@@ -53,6 +53,20 @@ Navigation::Navigation(const NavParams& params, uint64_t seed) : params_(params)
   rw_heading_rad_ = u(rng_);
 }
 
+void Navigation::refresh_link_lengths() const {
+  // Path lengths use the relaxed node positions, not only the link's raw displacement: a wrong
+  // loop closure (a short displacement between far-apart nodes) must not become a shortcut.
+  const auto& links = map_.links();
+  link_len_.resize(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    const Link& l = links[k];
+    const Node& a = map_.nodes()[static_cast<std::size_t>(l.a)];
+    const Node& b = map_.nodes()[static_cast<std::size_t>(l.b)];
+    const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+    link_len_[k] = std::sqrt(std::max(l.dx_m * l.dx_m + l.dy_m * l.dy_m, dx * dx + dy * dy));
+  }
+}
+
 bool Navigation::known(int i) const {
   return t_s_ - map_.nodes()[static_cast<std::size_t>(i)].created_s >= params_.known_age_s;
 }
@@ -67,6 +81,7 @@ void Navigation::set_map(TopoMap m) {
   lost_ = map_.size() > 0;
   d_ = 0.0;
   frontier_cursor_ = 0;
+  ++version_;
 }
 
 void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)); }
@@ -108,6 +123,8 @@ const NavOutput& Navigation::update(const Perception& in) {
     return out_;
   }
   off_x_ += dx, off_y_ += dy;
+  const int nodes_before = map_.size();
+  const std::size_t links_before = map_.links().size();
   if (map_.size() == 0) {  // the very first node: the start pose is the map's origin
     Node n;
     n.gray = in.camera_gray;
@@ -124,9 +141,11 @@ const NavOutput& Navigation::update(const Perception& in) {
     localise(in);
     maybe_create(in);
   }
-  map_.relax(params_);
+  bool changed = map_.relax(params_);
+  changed = (map_.size() != nodes_before || map_.links().size() != links_before) || changed;
   update_d(in, dt);
-  update_memory(in, dt);
+  changed = update_memory(in, dt) || changed;
+  if (changed) ++version_;
   refresh_frontiers();
   compute_vectors(in, dt);
   return out_;
@@ -169,8 +188,14 @@ void Navigation::localise(const Perception& in) {
   }
   post_.resize(n);
   double sum = 0.0;
+  // Nodes that only hold the floor's mass cannot become the best one (their posterior is at
+  // most floor / N); they get the likelihood's upper bound 1 instead of a match computation.
+  // When lost, every node is matched.
+  const double floor_mass = params_.predict_floor / static_cast<double>(n);
   for (std::size_t j = 0; j < n; ++j) {
-    const double l = map_.match(params_, static_cast<int>(j), in.camera_gray, in.sonar_m, in.compass_heading_rad).likelihood;
+    double l = 1.0;
+    if (lost_ || scratch_[j] > 2.0 * floor_mass)
+      l = map_.match(params_, static_cast<int>(j), in.camera_gray, in.sonar_m, in.compass_heading_rad).likelihood;
     post_[j] = scratch_[j] * (params_.outlier_likelihood + (1.0 - params_.outlier_likelihood) * l);
     sum += post_[j];
   }
@@ -235,7 +260,7 @@ void Navigation::localise(const Perception& in) {
 void Navigation::maybe_create(const Perception& in) {
   const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
   const double x = a.x_m + off_x_, y = a.y_m + off_y_;
-  if (map_.nearest_distance(x, y, params_.node_spacing_m) < params_.node_spacing_m) return;
+  if (map_.any_within(x, y, params_.node_spacing_m)) return;
   bool matched = false;
   map_.for_each_within(x, y, params_.match_radius_m, [&](int j, double) {
     if (!matched && map_.match(params_, j, in.camera_gray, in.sonar_m, in.compass_heading_rad).q <= params_.match_q_max)
@@ -282,10 +307,11 @@ void Navigation::update_d(const Perception& in, double dt_s) {
 
 // ---- Resource memory --------------------------------------------------------------------------
 
-void Navigation::update_memory(const Perception& in, double dt_s) {
-  if (dt_s <= 0.0) return;
+bool Navigation::update_memory(const Perception& in, double dt_s) {
+  if (dt_s <= 0.0) return false;
   const double pmax = *std::max_element(post_.begin(), post_.end());
-  if (pmax <= 0.0) return;
+  if (pmax <= 0.0) return false;
+  bool changed = false;
   auto& nodes = map_.nodes_mut();
   auto learn = [&](int j) {
     const double a = post_[static_cast<std::size_t>(j)] / pmax;
@@ -293,11 +319,13 @@ void Navigation::update_memory(const Perception& in, double dt_s) {
     Node& n = nodes[static_cast<std::size_t>(j)];
     for (int r = 0; r < kResourceTypes; ++r) {
       const auto ri = static_cast<std::size_t>(r);
+      const double before = n.assoc[ri];
       if (in.usable[ri]) {
         n.assoc[ri] = 1.0 - (1.0 - n.assoc[ri]) * std::exp(-params_.hebb_learn_rate_per_s * a * dt_s);
       } else if (in.mprox[ri] < params_.hebb_absent_mprox_max && n.assoc[ri] > 0.0) {
         n.assoc[ri] *= std::exp(-params_.hebb_forget_rate_per_s * a * dt_s);
       }
+      changed = changed || std::abs(n.assoc[ri] - before) > 1e-9;
     }
   };
   // Active nodes are among the propagated hypotheses (or the new node).
@@ -307,6 +335,7 @@ void Navigation::update_memory(const Perception& in, double dt_s) {
     for (int j = 0; j < map_.size(); ++j)
       if (post_[static_cast<std::size_t>(j)] >= params_.hebb_active_min * pmax) learn(j);
   }
+  return changed;
 }
 
 // ---- Frontiers --------------------------------------------------------------------------------
@@ -319,8 +348,7 @@ bool Navigation::novel_direction_from_node(int i) const {
     const double reach = std::min(params_.expl_range_m, map_.node_sonar_at(i, dir) - params_.expl_clearance_m);
     const double c = std::cos(dir), s = std::sin(dir);
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
-      if (map_.nearest_distance(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m) >= params_.expl_novel_full_m)
-        return true;
+      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
   }
   return false;
 }
@@ -351,8 +379,7 @@ void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int
     q.pop();
     if (d > dist[static_cast<std::size_t>(u)]) continue;
     for (const auto& [v, l] : map_.adjacent(u)) {
-      const Link& lk = map_.links()[static_cast<std::size_t>(l)];
-      const double nd = d + std::hypot(lk.dx_m, lk.dy_m);
+      const double nd = d + link_len_[static_cast<std::size_t>(l)];
       if (nd < dist[static_cast<std::size_t>(v)]) {
         dist[static_cast<std::size_t>(v)] = nd;
         prev[static_cast<std::size_t>(v)] = u;
@@ -362,44 +389,14 @@ void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int
   }
 }
 
-double Navigation::goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev,
-                                  double x_m, double y_m, const SonarView& sonar, bool& ok) const {
-  // Path nodes from the source to the goal, then string pulling: aim at the farthest path node
-  // at most plan_lookahead_m along the path such that the straight line from the animat to it
-  // stays in mapped space (every point within plan_corridor_m of some node: the map's nodes are
-  // free places) and the sonars see its direction free that far (a thin wall between nodes).
-  // The first path node is the fallback.
+double Navigation::goal_direction(int goal, const std::vector<double>&, const std::vector<int>& prev, double x_m,
+                                  double y_m, const SonarView& sonar, bool& ok) const {
   path_.clear();
   for (int cur = goal; cur >= 0; cur = prev[static_cast<std::size_t>(cur)]) path_.push_back(cur);
   std::reverse(path_.begin(), path_.end());  // source .. goal
-  auto pos = [&](int i) {
-    const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
-    return std::pair{n.x_m, n.y_m};
-  };
-  std::size_t last = 0;
-  while (last + 1 < path_.size() && dist[static_cast<std::size_t>(path_[last + 1])] <= params_.plan_lookahead_m) ++last;
-  int target = path_[std::min<std::size_t>(1, path_.size() - 1)];
-  for (std::size_t k = last; k >= 1; --k) {
-    const auto [tx, ty] = pos(path_[k]);
-    const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
-    if (len < 0.05) continue;
-    if (sonar.at(std::atan2(ly, lx)) < len + params_.link_free_margin_m) continue;
-    bool mapped = true;
-    for (double r = 0.25; r < len && mapped; r += 0.25)
-      mapped = map_.nearest_distance(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m) < params_.plan_corridor_m;
-    if (mapped) {
-      target = path_[k];
-      break;
-    }
-  }
-  auto [tx, ty] = pos(target);
-  double dx = tx - x_m, dy = ty - y_m;
-  if (std::hypot(dx, dy) < 0.05) {  // on top of it: aim at the goal
-    std::tie(tx, ty) = pos(goal);
-    dx = tx - x_m, dy = ty - y_m;
-  }
-  ok = std::hypot(dx, dy) >= 0.05;
-  return std::atan2(dy, dx);
+  const double dir = pull_string(path_, x_m, y_m, sonar);
+  ok = !std::isnan(dir);
+  return dir;
 }
 
 void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
@@ -416,11 +413,21 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   return planner_from(node, x_m, y_m, SonarView{n.sonar_m, n.sonar_heading_rad});
 }
 
-void Navigation::goal_field(std::size_t r, std::vector<double>& phi) const {
+void Navigation::ensure_plan_cache() const {
+  if (cache_version_ == version_) return;
+  refresh_link_lengths();
+  for (std::size_t r = 0; r < kResourceTypes; ++r) goal_field(r, phi_c_[r], next_c_[r]);
+  cache_version_ = version_;
+  anchor_field_node_ = -1;
+}
+
+void Navigation::goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const {
   // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
-  // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay).
+  // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay); next_j is the neighbour of j on
+  // its best path toward a goal.
   const auto n = static_cast<std::size_t>(map_.size());
   phi.assign(n, kInf);
+  next.assign(n, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
   for (std::size_t g = 0; g < n; ++g) {
@@ -434,57 +441,82 @@ void Navigation::goal_field(std::size_t r, std::vector<double>& phi) const {
     q.pop();
     if (d > phi[static_cast<std::size_t>(u)]) continue;
     for (const auto& [v, l] : map_.adjacent(u)) {
-      const Link& lk = map_.links()[static_cast<std::size_t>(l)];
-      const double nd = d + std::hypot(lk.dx_m, lk.dy_m);
+      const double nd = d + link_len_[static_cast<std::size_t>(l)];
       if (nd < phi[static_cast<std::size_t>(v)]) {
         phi[static_cast<std::size_t>(v)] = nd;
+        next[static_cast<std::size_t>(v)] = u;
         q.push({nd, v});
       }
     }
   }
 }
 
+double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const {
+  // Aim at the farthest path node (path[0] is the start, at most plan_lookahead_m along the
+  // path) whose straight line from the animat stays in mapped space (every point within
+  // plan_corridor_m of some node: nodes are free places) and which the sonars see free that far
+  // (a thin wall between nodes). The first path node beyond 0.05 m is the fallback.
+  auto pos = [&](int i) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
+    return std::pair{n.x_m, n.y_m};
+  };
+  double along = 0.0;
+  std::size_t last = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const auto [ax, ay] = pos(path[k - 1]);
+    const auto [bx, by] = pos(path[k]);
+    along += std::hypot(bx - ax, by - ay);
+    if (along > params_.plan_lookahead_m) break;
+    last = k;
+  }
+  for (std::size_t k = last + 1; k-- > 0;) {
+    const auto [tx, ty] = pos(path[k]);
+    const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
+    if (len < 0.05) continue;
+    bool ok = sonar.at(std::atan2(ly, lx)) >= len + params_.link_free_margin_m || k == 0;
+    for (double r = 0.25; r < len && ok; r += 0.25)
+      ok = map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m);
+    if (ok || k == 0) return std::atan2(ly, lx);
+  }
+  // Every path node is on top of the animat: head along the path's last segment.
+  if (path.size() >= 2) {
+    const auto [ax, ay] = pos(path[path.size() - 2]);
+    const auto [bx, by] = pos(path.back());
+    return std::atan2(by - ay, bx - ax);
+  }
+  return std::nan("");
+}
+
 std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar) const {
   std::array<Vec36, kResourceTypes> p{};
   if (node < 0 || node >= map_.size()) return p;
+  ensure_plan_cache();
   for (std::size_t r = 0; r < kResourceTypes; ++r) {
-    goal_field(r, phi_);
-    // Field at a point: through the best node near it (straight line to the node, then the graph).
-    auto field_at = [&](double qx, double qy, double radius, bool check_sonar) {
-      double best = kInf;
-      map_.for_each_within(qx, qy, radius, [&](int j, double d2) {
-        const double f = phi_[static_cast<std::size_t>(j)];
-        if (f == kInf) return;
-        const double d = std::sqrt(d2);
-        if (check_sonar && d > 0.05) {
-          const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-          if (sonar.at(std::atan2(o.y_m - qy, o.x_m - qx)) < d) return;  // behind an obstacle
-        }
-        best = std::min(best, d + f);
-      });
-      return best;
-    };
-    double here = field_at(x_m, y_m, params_.plan_here_radius_m, true);
-    if (here == kInf) {
+    const std::vector<double>& phi_ = phi_c_[r];
+    const std::vector<int>& next_ = next_c_[r];
+    // Start: the node near the animat (seen by the sonars) with the shortest way to a goal.
+    int start = -1;
+    double here = kInf;
+    map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
+      const double f = phi_[static_cast<std::size_t>(j)];
+      if (f == kInf) return;
+      const double d = std::sqrt(d2);
+      const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+      if (d > 0.05 && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+      if (d + f < here) here = d + f, start = j;
+    });
+    if (start < 0) {
+      if (phi_[static_cast<std::size_t>(node)] == kInf) continue;  // no goal of this type reachable
+      start = node;
       const Node& a = map_.nodes()[static_cast<std::size_t>(node)];
-      const double f = phi_[static_cast<std::size_t>(node)];
-      if (f == kInf) continue;  // no goal of this type reachable
-      here = f + std::hypot(a.x_m - x_m, a.y_m - y_m);
+      here = phi_[static_cast<std::size_t>(node)] + std::hypot(a.x_m - x_m, a.y_m - y_m);
     }
-    const double value = std::exp(-here / params_.plan_decay_m);
-    Vec36 descent{};
-    double top = 0.0;
-    for (std::size_t k = 0; k < kCameraSectors; ++k) {
-      const double dir = static_cast<double>(k) * kSectorRad;
-      const double step = std::min(params_.plan_step_m, sonar.at(dir) - params_.link_free_margin_m);
-      if (step < params_.plan_step_min_m) continue;  // blocked
-      const double there = field_at(x_m + step * std::cos(dir), y_m + step * std::sin(dir), params_.plan_corridor_m, false);
-      if (there == kInf) continue;  // unmapped
-      descent[k] = std::max(0.0, (here - there) / step);
-      top = std::max(top, descent[k]);
-    }
-    if (top <= 0.0) continue;
-    for (std::size_t k = 0; k < kCameraSectors; ++k) p[r][k] = value * std::pow(descent[k] / top, params_.plan_sharpness);
+    path_.clear();
+    for (int cur = start; cur >= 0 && path_.size() < static_cast<std::size_t>(map_.size()); cur = next_[static_cast<std::size_t>(cur)])
+      path_.push_back(cur);
+    const double dir = pull_string(path_, x_m, y_m, sonar);
+    if (std::isnan(dir)) continue;
+    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m));
   }
   return p;
 }
@@ -520,12 +552,19 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   out_.closures = closures_;
 
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
-  out_.p = planner_from(anchor_, x, y, sonar);
-  dijkstra(anchor_, dist_, prev_);  // from the anchor, for BKA and the frontiers
+  out_.p = planner_from(anchor_, x, y, sonar);  // refreshes the cache if the map changed
+  // Paths from the anchor, for BKA and the frontiers: computed only when one of them needs it.
+  auto paths_from_anchor = [&] {
+    if (anchor_field_node_ != anchor_) {
+      dijkstra(anchor_, dist_, prev_);
+      anchor_field_node_ = anchor_;
+    }
+  };
 
   // BKA: toward the nearest known node, unless already in a known place.
   out_.bka.fill(0.0);
   if (!known(anchor_)) {
+    paths_from_anchor();
     int best = -1;
     for (int g = 0; g < map_.size(); ++g)
       if (known(g) && dist_[static_cast<std::size_t>(g)] < kInf &&
@@ -548,6 +587,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     const double c = std::cos(dir), s = std::sin(dir);
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
+      if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
       const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
       best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
     }
@@ -567,6 +607,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   }
   // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
   map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
+  paths_from_anchor();
   int best = -1;
   for (int g = 0; g < map_.size(); ++g)
     if (map_.nodes()[static_cast<std::size_t>(g)].frontier && dist_[static_cast<std::size_t>(g)] < kInf &&

@@ -27,7 +27,9 @@
 //   i -> j carrying the odometric displacement, which the relaxation spreads over the map.
 // - A node is created at x when no node is nearer than node_spacing_m and no node within
 //   match_radius_m matches the perception (q <= match_q_max). It is linked to the anchor and to
-//   every node within link_radius_m; it becomes the anchor with probability 1.
+//   every node within link_radius_m whose direction both nodes' sonars see free; it becomes the
+//   anchor with probability 1. Likelihoods are computed for the nodes the prediction reaches
+//   (the others, holding only the floor's mass, cannot become the best node).
 //
 // Disorientation D in [0, 1]: D += (1 - D) d_rise_per_node at each creation; D *= exp(-dt/tau)
 // while the most probable node is "known" (created at least known_age_s ago, or loaded) and
@@ -40,14 +42,23 @@
 // while it is absent (not usable and mProx(res) < hebb_absent_mprox_max) at an associated node,
 //   w_j <- w_j exp(-forget a_j dt)          (forgetting; `forget` is the paper's gain).
 //
-// Planning: Dijkstra from the anchor over links (length = |odometric displacement|). For each
-// goal node g (w_g >= plan_min_weight), value v = w_g exp(-dist_g / plan_decay_m), direction
-// from x to the path node plan_lookahead_m along the shortest path (or g itself); P(res)_k =
-// max_g v exp(-dtheta_k^2 / 2 sigma^2), sector k = k * 10 deg allocentric. BKA: the same toward
-// the nearest known node (height 1), zero while the anchor is known. Expl: local novelty of
-// points along each direction, up to the sonar-measured obstacle (a point is novel when far
-// from every node), spread over neighbouring channels; with no local novelty, a bump toward the
-// nearest frontier node; with no frontier, a random-walk bump.
+// Planning, per resource type: a goal field phi by multi-source Dijkstra from the associated
+// nodes (w >= plan_min_weight, each starting at -plan_decay_m ln w), over the links (length: the
+// larger of the odometric displacement and the relaxed position difference, so a wrong loop
+// closure is no shortcut). The path starts at the node near the animat (within
+// plan_here_radius_m, seen by the sonars) with the smallest |x - node| + phi; its direction is
+// given by string pulling: the farthest path node at most plan_lookahead_m along the path whose
+// straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
+// is free for the current sonars. P(res) is a bump of width plan_bump_sigma_rad at that
+// direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
+// proximity of the resource (sector k = allocentric k * 10 deg). Goal fields are cached and
+// recomputed only when nodes, links, positions or associations change.
+// BKA: the same string pulling along the shortest path from the anchor to the nearest known
+// node (height 1), zero while the anchor is known. Expl: local novelty of points along each
+// direction, up to the sonar-measured obstacle (a point is novel when far from every node),
+// spread over neighbouring channels; with no local novelty, a bump toward the nearest frontier
+// node (a node from which its own sonars saw a free, unmapped direction); with no frontier, a
+// random-walk bump.
 //
 // Plan fusion (MODEL.md §3): Plan = clamp(1 - prod_{E, Ep}(1 - m(res) P(res)) - m(DA) P(DA), 0, 1).
 // No-map mode (condition B of experiment 1): no nodes, D = 0, BKA = 0, P = 0, Expl random walk.
@@ -131,7 +142,7 @@ class Navigation {
   void localise(const Perception& in);
   void maybe_create(const Perception& in);
   void update_d(const Perception& in, double dt_s);
-  void update_memory(const Perception& in, double dt_s);
+  bool update_memory(const Perception& in, double dt_s);  // true if an association changed
   void refresh_frontiers();
   bool novel_direction_from_node(int i) const;
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
@@ -141,6 +152,8 @@ class Navigation {
   void random_walk(const Perception& in, double dt_s, Vec36& out);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   bool known(int i) const;
+  void refresh_link_lengths() const;
+  void ensure_plan_cache() const;
 
   NavParams params_;
   std::mt19937_64 rng_;
@@ -158,9 +171,17 @@ class Navigation {
   int closures_ = 0;
   double rw_heading_rad_ = 0.0;
   std::size_t frontier_cursor_ = 0;
-  void goal_field(std::size_t r, std::vector<double>& phi) const;
-  mutable std::vector<double> dist_, phi_;
+  void goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const;
+  double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const;
+  mutable std::vector<double> dist_, link_len_;
   mutable std::vector<int> prev_, path_;
+  // Planning cache: goal fields per resource type, valid while version_ (bumped whenever nodes,
+  // links, positions or associations change) equals cache_version_.
+  uint64_t version_ = 0;
+  mutable uint64_t cache_version_ = ~uint64_t{0};
+  mutable std::array<std::vector<double>, kResourceTypes> phi_c_;
+  mutable std::array<std::vector<int>, kResourceTypes> next_c_;
+  mutable int anchor_field_node_ = -1;
 };
 
 }  // namespace animat::nav

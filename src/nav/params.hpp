@@ -40,7 +40,7 @@ struct NavParams {
   double closure_min_prob = 0.6;      // ...accepted (and linked) only with this posterior
   double closure_ratio = 2.0;         // ...and this many times the old anchor's posterior
   double relax_rate = 0.5;            // relaxation step toward the links' mean (0 = no relaxation)
-  int relax_sweeps_per_update = 1;    // Gauss-Seidel sweeps over the whole map per update
+  int relax_sweeps_per_update = 1;    // Jacobi sweeps over the whole map per update (until converged)
 
   // ---- Localisation (navigation.hpp, "Position estimate") -----------------------------------
   double predict_sigma_base_m = 0.15;     // prediction kernel width at zero displacement
@@ -80,21 +80,14 @@ struct NavParams {
   double hebb_absent_mprox_max = 0.3;     // "absent" = not usable and mProx below this
   double hebb_active_min = 0.1;           // node activity a = p / max p; below this, no learning
 
-  // ---- Planning -----------------------------------------------------------------------------
+  // ---- Planning (navigation.hpp, "Planning") -----------------------------------------------
   double plan_min_weight = 0.05;      // nodes with a weaker association are not goals
   double plan_decay_m = 8.0;          // proximity = w * exp(-path length / this)
-  double plan_lookahead_m = 3.0;      // BKA and frontiers: aim at most this far along the path,
-                                      // at the farthest path node whose straight line from the animat
-  double plan_corridor_m = 0.6;       // stays within this of some node and is sonar-free
-  // P(res): the goal field phi (graph distance to the goals) is read at the animat (nodes within
-  // plan_here_radius_m that the sonars see) and plan_step_m ahead in each direction (nodes within
-  // plan_corridor_m); P_k = exp(-phi_here / decay) * clamp(descent_k, 0, 1)^sharpness with
-  // descent_k = (phi_here - phi_k) / step (1 = straight down the shortest path).
-  double plan_step_m = 1.0;
-  double plan_step_min_m = 0.3;       // a direction with less free sonar range than this is blocked
-  double plan_here_radius_m = 1.0;
-  double plan_sharpness = 2.0;
-  double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of a goal's bump in P(res)
+  double plan_here_radius_m = 1.0;    // the path starts at a node this close (seen by the sonars)
+  double plan_lookahead_m = 3.0;      // string pulling: aim at most this far along the path, at
+                                      // the farthest path node whose straight line from the
+  double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
+  double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA
 };
 
 }  // namespace animat::nav

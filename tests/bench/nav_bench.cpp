@@ -1,0 +1,97 @@
+// Benchmark of one navigation update (issue 4) with maps of 100 and 1,000 nodes.
+// The map is a 0.5 m grid of nodes in a square arena of the synthetic test world
+// (tests/nav_synth.hpp), each node storing the noiseless perception of its place, linked to its
+// 8 grid neighbours; the animat then drives a circle through the map with the paper's noise.
+// Two cases: "steady" (known map, no resource in reach: the planning cache stays valid, the
+// usual case) and "learning" (a resource usable at every read: associations change, so the
+// three goal fields are recomputed at every update: the worst case).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "nav/navigation.hpp"
+#include "../nav_synth.hpp"
+
+using namespace animat;
+using namespace animat::nav;
+
+namespace {
+
+struct Setup {
+  TopoMap map;
+  std::vector<Perception> reads;
+};
+
+Setup make(int side) {
+  const double spacing = 0.5, size = spacing * (side + 1);
+  synth::World w;
+  w.rng.seed(3);
+  w.walls.push_back({0, 0, size, 0, 60});
+  w.walls.push_back({size, 0, size, size, 100});
+  w.walls.push_back({size, size, 0, size, 160});
+  w.walls.push_back({0, size, 0, 0, 210});
+  for (int k = 1; k < 4; ++k) w.walls.push_back({k * size / 4, size / 2 - 0.3, k * size / 4 + 0.4, size / 2 + 0.3, 40.0 + 50 * k});
+  Setup s;
+  w.noise = false;
+  const double x0 = spacing, y0 = spacing;  // map frame origin = first node
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i) {
+      w.x = spacing * (i + 1), w.y = spacing * (j + 1), w.heading = 0.0;
+      const Perception p = w.sense(0.0);
+      Node n;
+      n.gray = p.camera_gray, n.sonar_m = p.sonar_m, n.sonar_heading_rad = p.compass_heading_rad;
+      n.x_m = w.x - x0, n.y_m = w.y - y0;
+      if (i >= side - 2 && j >= side - 2) n.assoc[static_cast<std::size_t>(ResourceType::E)] = 1.0;
+      if (i < 2 && j >= side - 2) n.assoc[static_cast<std::size_t>(ResourceType::Ep)] = 1.0;
+      s.map.add_node(n);
+    }
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i)
+      for (auto [di, dj] : {std::pair{1, 0}, {0, 1}, {1, 1}, {1, -1}}) {
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= side || b >= side) continue;
+        s.map.add_link(j * side + i, b * side + a, di * spacing, dj * spacing);
+      }
+  s.map.rebuild_grid();
+  // A circle of radius size/4 around the centre, 0.04 m per read (0.4 m/s at 10 Hz).
+  w.noise = true;
+  const double cx = size / 2, cy = size / 4, r = size / 6;
+  const int n = static_cast<int>(2 * synth::kPi * r / 0.04);
+  w.x = cx + r, w.y = cy, w.heading = synth::kPi / 2;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * synth::kPi * (k + 1) / n;
+    w.x = cx + r * std::cos(a), w.y = cy + r * std::sin(a), w.heading = a + synth::kPi / 2;
+    s.reads.push_back(w.sense(2 * synth::kPi * r / n));
+  }
+  return s;
+}
+
+void run(benchmark::State& state, bool learning) {
+  const int side = static_cast<int>(state.range(0));
+  const Setup s = make(side);
+  Navigation nav(NavParams{}, 1);
+  nav.set_map(s.map);
+  const double size = 0.5 * (side + 1);
+  nav.reset_pose(size / 2 + size / 6 - 0.5, size / 4 - 0.5, 0.3);
+  std::size_t k = 0;
+  double t = 0.0;
+  for (auto _ : state) {
+    Perception p = s.reads[k];
+    p.t_s = t;
+    if (learning) p.usable[static_cast<std::size_t>(ResourceType::DA)] = true;
+    benchmark::DoNotOptimize(nav.update(p).p[0].data());
+    k = (k + 1) % s.reads.size();
+    t += 0.1;
+  }
+  state.counters["nodes"] = nav.map().size();
+  state.counters["links"] = static_cast<double>(nav.map().links().size());
+}
+
+void BM_NavUpdateSteady(benchmark::State& state) { run(state, false); }
+void BM_NavUpdateLearning(benchmark::State& state) { run(state, true); }
+
+}  // namespace
+
+// side 10 -> 100 nodes, side 32 -> 1,024 nodes (a 16.5 m square).
+BENCHMARK(BM_NavUpdateSteady)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NavUpdateLearning)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
