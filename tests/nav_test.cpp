@@ -501,3 +501,308 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
   EXPECT_LT(std::hypot(lo.node_x_m - nav.output().node_x_m, lo.node_y_m - nav.output().node_y_m), 1.0);
   EXPECT_EQ(lo.d, 0.0);
 }
+
+// =================================================================================================
+// Scene tests: the shipped exp1.json with the real World, Senses (noise on, seeded) and the
+// avoidance reflex. Ground truth (world pose, FreeSpace shortest paths) stays on the test side.
+// =================================================================================================
+
+#include "animat/reflex.hpp"
+#include "animat/senses.hpp"
+#include "world/free_space.hpp"
+#include "world/world.hpp"
+
+namespace {
+
+using world::FreeSpace;
+using world::MotorCommand;
+using world::Vec2;
+
+constexpr double kWorldDt = 0.05;  // world step (s)
+constexpr int kStepsPerRead = 2;   // navigation at 10 Hz
+
+world::Scene exp1() { return world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json"); }
+
+// Shortest-path directions in the scene's free space (the FreeSpace grid, string-pulled).
+struct TruePaths {
+  FreeSpace fs;
+  explicit TruePaths(const world::Scene& s) : fs(s, 0.1, 0.25) {}
+  bool visible(Vec2 a, Vec2 b) const {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    for (double r = 0; r <= len; r += 0.05)
+      if (!fs.free(Vec2{a.x + (b.x - a.x) * r / len, a.y + (b.y - a.y) * r / len})) return false;
+    return true;
+  }
+  // Direction of the Euclidean shortest path from p toward the field's source: follow the
+  // grid descent up to ahead_m, aim at the farthest point of it in line of sight.
+  double direction(const std::vector<double>& d, Vec2 p, double ahead_m) const {
+    int c = fs.index_of(p);
+    if (!(d[static_cast<std::size_t>(c)] < 1e300)) return std::nan("");
+    std::vector<int> path;
+    double travelled = 0;
+    const int nx = fs.nx(), ny = fs.ny();
+    while (travelled < ahead_m && d[static_cast<std::size_t>(c)] > 0) {
+      const int i = c % nx, j = c / nx;
+      int best = c;
+      double best_slope = 0;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx || b >= ny) continue;
+          const int k = b * nx + a;
+          const double slope = (d[static_cast<std::size_t>(c)] - d[static_cast<std::size_t>(k)]) / std::hypot(di, dj);
+          if (slope > best_slope) best_slope = slope, best = k;
+        }
+      if (best == c) break;
+      travelled += fs.cell_m() * std::hypot(best % nx - i, best / nx - j);
+      c = best;
+      path.push_back(c);
+    }
+    if (path.empty()) return std::nan("");
+    Vec2 target = fs.centre_of(path.front());
+    for (auto it = path.rbegin(); it != path.rend(); ++it)
+      if (visible(p, fs.centre_of(*it))) {
+        target = fs.centre_of(*it);
+        break;
+      }
+    return std::atan2(target.y - p.y, target.x - p.x);
+  }
+};
+
+// One animat in exp1: world, senses, reflex, navigation; drives at 20 Hz, navigation at 10 Hz.
+struct SceneRun {
+  world::Scene scene;
+  world::World w;
+  Senses senses;
+  Navigation nav;
+  ReflexState rs;
+  Perception p;
+  Vec2 start;
+  TruePaths truth;
+  std::vector<Vec2> node_places;  // true position where each node was made
+  int step_count = 0;
+  explicit SceneRun(uint64_t seed)
+      : scene(exp1()), w(scene), senses(scene, seed), nav(NavParams{}, seed), start(w.position()), truth(scene) {
+    senses.read(w, p);
+    after_read(nav.update(p));
+  }
+  void after_read(const NavOutput& o) {
+    if (o.created) node_places.push_back(w.position());
+  }
+  // One world step toward `heading` (translate) or standing still; returns true when a
+  // navigation update happened.
+  int turn_side = 1;
+  RandomStream escape_rng{5, "test driver"};
+  bool step(double heading, bool translate = true) {
+    // A command nearly behind is turned to on a fixed side (else a command flickering across
+    // the back would turn the body left and right in turn and never round).
+    const double err = std::remainder(heading - w.pose().heading_rad, 2 * kPi);
+    if (std::abs(err) > 150 * kPi / 180)
+      heading = w.pose().heading_rad + turn_side * kPi / 2;
+    else if (std::abs(err) > 0.05)
+      turn_side = err > 0 ? 1 : -1;
+    MotorCommand cmd{translate, heading, translate};
+    const auto r = avoidance_reflex(ReflexParams{}, p.sonar_m, p.compass_heading_rad, cmd, rs);
+    rs = r.next;
+    w.step(kWorldDt, r.command ? *r.command : cmd);
+    if (++step_count % kStepsPerRead) return false;
+    senses.read(w, p);
+    after_read(nav.update(p));
+    return true;
+  }
+  const NavOutput& out() const { return nav.output(); }
+  double err_est() const { return std::hypot(out().x_m + start.x - w.position().x, out().y_m + start.y - w.position().y); }
+  double err_node() const {
+    return std::hypot(out().node_x_m + start.x - w.position().x, out().node_y_m + start.y - w.position().y);
+  }
+  double err_odo() const { return std::hypot(out().odo_x_m + start.x - w.position().x, out().odo_y_m + start.y - w.position().y); }
+  // Exploration: follow Expl (plus BKA weighted by D, as the saliences do) for `seconds`.
+  template <class F>
+  void explore(double seconds, F&& each_read) {
+    const int steps = static_cast<int>(std::lround(seconds / kWorldDt));
+    double heading = w.pose().heading_rad;
+    // Stuck (less than 0.1 m in 5 s, e.g. the reflex and a command behind it cancelling): a
+    // random heading for 3 s.
+    Vec2 last_pos = w.position();
+    double last_check = w.time_s(), escape_until = -1;
+    for (int i = 0; i < steps; ++i) {
+      if (step(heading)) {
+        const NavOutput& o = out();
+        Vec36 drive{};
+        for (std::size_t k = 0; k < 36; ++k) drive[k] = 0.3 * o.expl[k] + 0.4 * o.d * o.bka[k];
+        const double dir = synth::readout(drive);
+        if (!std::isnan(dir) && w.time_s() >= escape_until) heading = dir;
+        if (w.time_s() - last_check >= 5.0) {
+          if (std::hypot(w.position().x - last_pos.x, w.position().y - last_pos.y) < 0.1) {
+            heading = escape_rng.uniform(-kPi, kPi);
+            escape_until = w.time_s() + 3.0;
+          }
+          last_pos = w.position(), last_check = w.time_s();
+        }
+        each_read(o);
+      }
+    }
+  }
+  // Drive along the true shortest path to `goal` (within 0.25 m or timeout).
+  template <class F>
+  bool go_to(Vec2 goal, F&& each_read, double timeout_s = 240) {
+    const auto d = truth.fs.distances_from(goal);
+    const double t_end = w.time_s() + timeout_s;
+    while (std::hypot(w.position().x - goal.x, w.position().y - goal.y) > 0.25 && w.time_s() < t_end) {
+      double dir = truth.direction(d, w.position(), 0.6);
+      if (std::isnan(dir)) dir = std::atan2(goal.y - w.position().y, goal.x - w.position().x);
+      if (step(dir)) each_read(out());
+    }
+    return std::hypot(w.position().x - goal.x, w.position().y - goal.y) <= 0.25;
+  }
+  bool go_to(Vec2 goal) { return go_to(goal, [](const NavOutput&) {}); }
+  void stay(double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / kWorldDt)); ++i) step(w.pose().heading_rad, false);
+  }
+};
+
+}  // namespace
+
+TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
+  // 20 min of Expl-driven exploration: coverage and localisation; then on to 2 h: the estimate
+  // stays bounded while dead reckoning drifts, and the map stops growing.
+  SceneRun run(11);
+  std::vector<double> en, ee, eo, ee_late, eo_late;
+  double t_read = 0;
+  std::vector<int> counts;
+  auto record = [&](const NavOutput& o) {
+    if (run.w.time_s() < t_read) return;
+    t_read += 1.0;
+    counts.push_back(o.node_count);
+    const double t = run.w.time_s();
+    if (t >= 600 && t < 1200) en.push_back(run.err_node()), ee.push_back(run.err_est()), eo.push_back(run.err_odo());
+    if (t >= 6000) ee_late.push_back(run.err_est()), eo_late.push_back(run.err_odo());
+  };
+  run.explore(1200.0, record);
+  // Coverage of every reachable point (0.25 m grid, reachable from the start).
+  const FreeSpace fs(run.scene, 0.25, 0.2);
+  const auto reach = fs.distances_from(run.start);
+  int points = 0, covered = 0;
+  double worst = 0;
+  for (int c = 0; c < fs.cells(); ++c) {
+    if (!(reach[static_cast<std::size_t>(c)] < 1e300)) continue;
+    const Vec2 q = fs.centre_of(c);
+    double best = 1e9;
+    for (const Vec2& n : run.node_places) best = std::min(best, std::hypot(n.x - q.x, n.y - q.y));
+    ++points, covered += best <= 1.0, worst = std::max(worst, best);
+  }
+  const int n20 = run.out().node_count;
+  run.explore(6000.0, record);
+  std::printf("exp1: covered %d/%d reachable points after 20 min (worst %.2f m); median error 10-20 min: estimate "
+              "%.3f m, most probable node %.3f m, odometry %.3f m; 100-120 min: estimate %.3f m, odometry %.3f m; "
+              "nodes at 10/20/60/90/120 min %d %d %d %d %d, %d loop closures\n",
+              covered, points, worst, median(ee), median(en), median(eo), median(ee_late), median(eo_late), counts[600],
+              n20, counts[3600], counts[5400], run.out().node_count, run.out().closures);
+  EXPECT_EQ(covered, points);
+  EXPECT_LT(median(ee), 0.4);    // measured 0.21 m (odometry alone: 0.36 m)
+  EXPECT_LT(median(en), 0.6);    // + the node spacing
+  EXPECT_LT(median(ee_late), 0.4);  // bounded (measured 0.2-0.3 m from 10 min to 2 h)...
+  EXPECT_LT(median(ee_late), median(eo_late));  // ...while odometry drifts (0.65 m at 2 h)
+  EXPECT_LE(run.out().node_count - counts[5400], 5);  // the last 30 min add (almost) nothing
+}
+
+TEST(NavScene, Exp1DisorientationAndGrowthWhileCirculating) {
+  SceneRun run(12);
+  const Vec2 lap[] = {{2.4, 3.5}, {4.6, 3.5}, {4.6, 5.5}, {2.4, 5.5}};  // around the corridor's pillar
+  std::vector<int> counts;
+  for (int k = 0; k < 8; ++k) {
+    for (const Vec2& p : lap) run.go_to(p);
+    counts.push_back(run.out().node_count);
+  }
+  run.go_to({2.0, 4.5});
+  const double d_known = run.out().d;
+  // Into the unmapped top room (west gap of the upper wall), then back to the corridor.
+  double d_peak = 0;
+  int created = 0;
+  auto watch = [&](const NavOutput& o) { d_peak = std::max(d_peak, o.d), created += o.created; };
+  for (const Vec2& p : {Vec2{1.0, 5.5}, Vec2{1.0, 7.0}, Vec2{3.0, 8.3}, Vec2{5.5, 8.3}, Vec2{6.0, 6.8}}) run.go_to(p, watch);
+  for (const Vec2& p : {Vec2{3.0, 8.3}, Vec2{1.0, 7.0}, Vec2{1.0, 5.5}}) run.go_to(p);
+  for (int k = 0; k < 3; ++k)
+    for (const Vec2& p : lap) run.go_to(p);
+  const double d_end = run.out().d;
+  std::printf("exp1: nodes after each lap of the pillar:");
+  for (int c : counts) std::printf(" %d", c);
+  std::printf("; D there %.3f, peak in the top room %.3f (%d nodes created), after return %.3f\n", d_known, d_peak,
+              created, d_end);
+  EXPECT_LE(counts.back() - counts[3], 3);
+  EXPECT_LT(d_known, 0.1);
+  EXPECT_GT(created, 10);
+  EXPECT_GT(d_peak, d_known + 0.3);
+  EXPECT_LT(d_end, 0.5 * d_peak);
+}
+
+TEST(NavScene, Exp1PlanningForgettingAndSaveLoad) {
+  SceneRun run(13);
+  run.explore(1200.0, [](const NavOutput&) {});
+  const Vec2 e_centre = run.scene.resources[0].centre, ep_centre = run.scene.resources[1].centre;
+  ASSERT_EQ(run.scene.resources[0].type, ResourceType::E);
+  ASSERT_TRUE(run.go_to({e_centre.x + 0.3, e_centre.y + 0.3}));
+  run.stay(5.0);
+  ASSERT_TRUE(run.go_to({ep_centre.x - 0.3, ep_centre.y - 0.3}));
+  run.stay(5.0);
+  ASSERT_GT(max_assoc(run.nav, ResourceType::E), 0.9);
+  ASSERT_GT(max_assoc(run.nav, ResourceType::Ep), 0.9);
+  // Sampled reachable positions on a 1 m grid; a first tour, then the measuring one.
+  const auto to_e = run.truth.fs.distances_from(e_centre);
+  std::vector<Vec2> pts;
+  for (double y = 0.5; y < 9; y += 1.0)
+    for (double x = 0.5; x < 7; x += 1.0)
+      if (to_e[static_cast<std::size_t>(run.truth.fs.index_of({x, y}))] < 1e300) pts.push_back({x, y});
+  for (const Vec2& q : pts) run.go_to(q);
+  int samples = 0, good = 0;
+  std::vector<double> errs;
+  for (const Vec2& q : pts) {
+    if (!run.go_to(q)) continue;
+    run.stay(0.2);
+    const NavOutput& o = run.out();
+    if (run.p.mprox[static_cast<std::size_t>(ResourceType::E)] > 0) continue;  // E visible: taxon's job
+    const double truth = run.truth.direction(to_e, run.w.position(), 3.0);
+    const double got = synth::peak(o.p[static_cast<std::size_t>(ResourceType::E)]);
+    const double e = std::isnan(got) ? kPi : angdiff(got, truth);
+    ++samples, good += e <= 20 * kPi / 180;
+    errs.push_back(e * 180 / kPi);
+  }
+  std::printf("exp1: P(E) within 20 deg of the true shortest path at %d of %d sampled positions (%.0f %%, median "
+              "error %.1f deg)\n",
+              good, samples, 100.0 * good / std::max(samples, 1), median(errs));
+  EXPECT_GE(samples, 30);
+  EXPECT_GE(good, 0.8 * samples);
+
+  // Save then load: identical planner output from every node.
+  const auto dir = test::scratch_dir("nav_scene_map");
+  const std::string path = (dir / "exp1_map.json").string();
+  run.nav.save_map(path);
+  Navigation loaded(NavParams{}, 1);
+  loaded.load_map(path);
+  int nonzero = 0;
+  for (int j = 0; j < run.nav.map().size(); ++j) {
+    const Node& n = run.nav.map().nodes()[static_cast<std::size_t>(j)];
+    const auto a = run.nav.planner_from(j, n.x_m, n.y_m), b = loaded.planner_from(j, n.x_m, n.y_m);
+    ASSERT_EQ(a, b) << "node " << j;
+    nonzero += *std::max_element(a[0].begin(), a[0].end()) > 0;
+  }
+  EXPECT_GT(nonzero, run.nav.map().size() / 2);
+
+  // Forgetting: E removed while the animat waits where it was; its association decays at a
+  // rate set by the gain (times the node's activity, <= 1).
+  ASSERT_TRUE(run.go_to({e_centre.x + 0.3, e_centre.y + 0.3}));
+  run.stay(3.0);
+  run.w.set_removed(0, true);
+  run.stay(1.0);
+  const int here = run.out().node;  // the node where E is expected
+  auto assoc_here = [&] { return run.nav.map().nodes()[static_cast<std::size_t>(here)].assoc[0]; };
+  const double before = assoc_here();
+  run.stay(60.0);
+  const double after = assoc_here();
+  EXPECT_EQ(run.out().node, here);
+  const double rate = std::log(before / after) / 60.0, gain = NavParams{}.hebb_forget_rate_per_s;
+  std::printf("exp1: E removed: association %.3f -> %.3f in 60 s, rate %.4f /s (gain %.3f /s)\n", before, after, rate,
+              gain);
+  EXPECT_GT(rate, 0.5 * gain);
+  EXPECT_LE(rate, gain * (1 + 1e-9));
+}
