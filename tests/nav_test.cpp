@@ -359,6 +359,20 @@ TEST(NavSynth, DisorientationRisesInNewPlacesAndFallsAfterReturn) {
   EXPECT_LT(d_end, 0.5 * d_peak);
 }
 
+TEST(NavSynth, SameSeedSameMapBitForBit) {
+  auto run = [](uint64_t seed) {
+    auto w = synth::arena(seed);
+    Navigation nav(NavParams{}, seed);
+    Scripted s(w, nav);
+    s.go_to(6.0, 1.2);
+    s.go_to(6.0, 8.0);
+    return nav.map().to_json_text() + std::to_string(nav.output().x_m) + std::to_string(nav.output().d);
+  };
+  const std::string a = run(3), b = run(3), c = run(4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
 TEST(NavSynth, NodeCountSaturatesWhileCirculating) {
   auto w = synth::arena(22);
   Navigation nav(NavParams{}, 22);
@@ -721,6 +735,15 @@ TEST(NavScene, Exp1DisorientationAndGrowthWhileCirculating) {
   int created = 0;
   auto watch = [&](const NavOutput& o) { d_peak = std::max(d_peak, o.d), created += o.created; };
   for (const Vec2& p : {Vec2{1.0, 5.5}, Vec2{1.0, 7.0}, Vec2{3.0, 8.3}, Vec2{5.5, 8.3}, Vec2{6.0, 6.8}}) run.go_to(p, watch);
+  // Far into the new region: BKA points back along the way to the known corridor.
+  const double bka_dir = synth::peak(run.out().bka);
+  const double back = run.truth.direction(run.truth.fs.distances_from({1.0, 5.5}), run.w.position(), 3.0);
+  std::printf("exp1: BKA at (%.1f, %.1f): %.0f deg, true way back %.0f deg\n", run.w.position().x, run.w.position().y,
+              bka_dir * 180 / kPi, back * 180 / kPi);
+  EXPECT_FALSE(std::isnan(bka_dir));
+  if (!std::isnan(bka_dir)) {
+    EXPECT_LT(angdiff(bka_dir, back), 45 * kPi / 180);  // measured 28 deg (the way back is 3 m wide)
+  }
   for (const Vec2& p : {Vec2{3.0, 8.3}, Vec2{1.0, 7.0}, Vec2{1.0, 5.5}}) run.go_to(p);
   for (int k = 0; k < 3; ++k)
     for (const Vec2& p : lap) run.go_to(p);
