@@ -22,7 +22,9 @@ ReflexOutput avoidance_reflex(const ReflexParams& p, const std::array<double, kS
     const int off = std::min(i, kSonars - i);  // sonars 0, +-45, +-90 deg: the front half
     front = front || off <= 2;
   }
-  const bool toward = s[k_cmd] < p.command_clear_m;
+  // Hysteresis: once overriding, the command needs release_m of room to take over again.
+  const double room = previous.active ? p.release_m : p.command_clear_m;
+  const bool toward = s[k_cmd] < room;
   if (!front && !toward) return {};
 
   // Desired direction: the command plus the weighted repulsion; when they cancel, slide
@@ -47,8 +49,10 @@ ReflexOutput avoidance_reflex(const ReflexParams& p, const std::array<double, kS
     // the most room that is nearest to the command.
     int best = 0;
     double best_gap = 1e9;
+    for (int i = 1; i < kSonars; ++i)
+      if (s[i] > s[best]) best = i;  // if none has room: the longest reading
     for (int i = 0; i < kSonars; ++i) {
-      if (s[i] < p.command_clear_m) continue;
+      if (s[i] < room) continue;
       const double gap = std::abs(world::wrap_pi(i * step - rel));
       // Ties: the direction nearer to straight ahead (less turning).
       const bool tie = std::abs(gap - best_gap) < 1e-9 && std::min(i, kSonars - i) < std::min(best, kSonars - best);
@@ -58,9 +62,10 @@ ReflexOutput avoidance_reflex(const ReflexParams& p, const std::array<double, kS
   }
   double beta = std::atan2(d.y, d.x);
   ReflexOutput out;
-  if (std::abs(beta) > world::kPi / 2) {
+  out.next.active = true;
+  if (std::abs(beta) > p.turn_cap_rad) {
     const int side = previous.turn_side != 0 ? previous.turn_side : (beta >= 0 ? 1 : -1);
-    beta = side * world::kPi / 2;
+    beta = side * p.turn_cap_rad;
     out.next.turn_side = side;
   }
   world::MotorCommand c;
