@@ -339,3 +339,24 @@ TEST(Metabolism, ReloadingNeedsAUsableResourceAndRespectsLimits) {
   Metabolism cap(p, 1.0, 0.0);
   EXPECT_NEAR(cap.step(1.0, ConsummatoryAct::ReloadEp, true, 0.02), 0.02, 1e-15);
 }
+
+TEST(Metabolism, StepsWithTheWorldsResourcesAndDepletesThem) {
+  json j = box();
+  j["resources"] = {{{"type", "Ep"}, {"centre_m", {1, 1}}, {"capacity", 0.12}}, {{"type", "E"}, {"centre_m", {3.4, 1}}}};
+  World w(parse_scene(j.dump(), "s"));
+  Metabolism m(MetabolismParams{}, 0.5, 0.0);
+  EXPECT_EQ(step_metabolism(w, m, 1.0, ConsummatoryAct::ReloadEp), -1);  // at (2, 2): 1.41 m away
+  EXPECT_EQ(m.state().Ep, 0.0);
+  w.set_pose({1.5, 1.0, 0});
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(step_metabolism(w, m, 1.0, ConsummatoryAct::ReloadEp), 0);
+  EXPECT_NEAR(m.state().Ep, 0.12, 1e-15);  // 0.05 + 0.05 + the 0.02 left
+  EXPECT_EQ(w.resources()[0].state, ResourceState::Exhausted);
+  EXPECT_EQ(step_metabolism(w, m, 1.0, ConsummatoryAct::ReloadEp), -1);
+  EXPECT_EQ(step_metabolism(w, m, 1.0, ConsummatoryAct::ReloadE), -1);  // E is 1.9 m away
+  w.set_pose({2.9, 1.0, 0});
+  const double e0 = m.state().E;
+  EXPECT_EQ(step_metabolism(w, m, 1.0, ConsummatoryAct::ReloadE), 1);
+  EXPECT_NEAR(m.state().E, e0 + 0.05 - 1.0 / 1980, 1e-15);
+  EXPECT_NEAR(m.state().Ep, 0.07, 1e-15);
+  EXPECT_TRUE(std::isinf(w.resources()[1].remaining));
+}

@@ -168,4 +168,14 @@ void World::move_resource(int i, Vec2 centre) {
   update_resource_states(true);
 }
 
+int step_metabolism(World& w, Metabolism& m, double dt_s, ConsummatoryAct act) {
+  int used = -1;
+  if (act == ConsummatoryAct::ReloadEp) used = w.usable_resource(ResourceType::Ep);
+  if (act == ConsummatoryAct::ReloadE) used = w.usable_resource(ResourceType::E);
+  const double available = used >= 0 ? w.resources()[static_cast<std::size_t>(used)].remaining : 0.0;
+  const double taken = m.step(dt_s, act, used >= 0, available);
+  if (used >= 0 && taken > 0) w.consume(used, taken);
+  return used;
+}
+
 }  // namespace animat::world

@@ -122,4 +122,10 @@ class World {
   unsigned long visual_version_ = 0;
 };
 
+// One metabolism step with the world's resources: `act` uses the nearest usable resource of
+// its type (E_P for ReloadEp, E for ReloadE), limited by what that resource still holds, and
+// depletes it by what was taken. Returns the index of the resource used (-1: none usable, the
+// act did nothing; E still falls).
+int step_metabolism(World& world, Metabolism& m, double dt_s, ConsummatoryAct act);
+
 }  // namespace animat::world
