@@ -398,15 +398,19 @@ TEST(Reflex, UnitCases) {
   ASSERT_TRUE(r.command);
   EXPECT_NEAR(r.command->heading_rad, -kPi / 4, 1e-12);
   EXPECT_TRUE(r.next.active);
-  // Hysteresis: 0.7 m of room in the commanded direction is enough to hand over, but not to
-  // take back the control from an active override (release_m = 1 m).
+  // Hysteresis (off by default; release_m = 1 m here): 0.7 m of room in the commanded
+  // direction is enough not to override, but not to take back the control from an active
+  // override.
+  ReflexParams hy;
+  hy.release_m = 1.0;
   right[6] = 0.7;
-  EXPECT_FALSE(avoidance_reflex(rp, right, 0.0, {true, -kPi / 2}).command);
-  r = avoidance_reflex(rp, right, 0.0, {true, -kPi / 2}, ReflexState{0, true});
+  EXPECT_FALSE(avoidance_reflex(hy, right, 0.0, {true, -kPi / 2}).command);
+  EXPECT_FALSE(avoidance_reflex(rp, right, 0.0, {true, -kPi / 2}, ReflexState{0, true}).command);
+  r = avoidance_reflex(hy, right, 0.0, {true, -kPi / 2}, ReflexState{0, true});
   ASSERT_TRUE(r.command);
   EXPECT_NEAR(r.command->heading_rad, -kPi / 4, 1e-12);
   right[6] = 1.2;
-  EXPECT_FALSE(avoidance_reflex(rp, right, 0.0, {true, -kPi / 2}, ReflexState{0, true}).command);
+  EXPECT_FALSE(avoidance_reflex(hy, right, 0.0, {true, -kPi / 2}, ReflexState{0, true}).command);
 }
 
 namespace {
