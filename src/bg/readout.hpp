@@ -25,7 +25,7 @@ struct ReadoutParams {
   // >= 0.32 under any dorsal drive of 0.3 or more (MODEL.md §2, reproduced in
   // tests/bg_test.cpp); unselected directions sit at 0.6-0.84. 0.26 lets the rest winner
   // move the animat and stops it while a dorsal act is driven.
-  double ventral_threshold = 0.26;
+  double ventral_threshold = 0.30;
 };
 
 // Index of the executed dorsal channel, or -1.

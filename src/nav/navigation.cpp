@@ -595,6 +595,27 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     raw_max = std::max(raw_max, best);
   }
   out_.expl.fill(0.0);
+  if (raw_max >= params_.expl_local_min && params_.expl_focus) {
+    // One direction, not a novelty landscape: the ventral GPR cannot select a broad, flat
+    // profile (README, "Saturation of the ventral loop": a flat salience of 0.25 leaves every
+    // EP/SNr output above the readout threshold). Among the directions at least half as novel
+    // as the most novel one, the one nearest the previous exploration direction (turning costs
+    // expl_focus_turn_cost per pi radians of novelty), so the animat commits to a way. The bump
+    // has height 1: Expl enters the salience as 0.25 Expl, and anything much lower cannot
+    // disinhibit a ventral channel at all.
+    int best_k = -1;
+    double best_score = -1e300;
+    for (int k = 0; k < kCameraSectors; ++k) {
+      const double v = raw[static_cast<std::size_t>(k)];
+      if (v < 0.5 * raw_max) continue;
+      const double turn = std::abs(wrap_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
+      const double score = v - params_.expl_focus_turn_cost * turn;
+      if (score > best_score) best_score = score, best_k = k;
+    }
+    expl_dir_rad_ = best_k * kSectorRad;
+    add_bump(out_.expl, expl_dir_rad_, 1.0);  // a direction to take: full height (see above)
+    return;
+  }
   if (raw_max >= params_.expl_local_min) {
     const int w = params_.expl_spread_channels;
     for (int k = 0; k < kCameraSectors; ++k)

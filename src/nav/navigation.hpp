@@ -170,6 +170,7 @@ class Navigation {
   double d_ = 0.0;
   int closures_ = 0;
   double rw_heading_rad_ = 0.0;
+  double expl_dir_rad_ = 0.0;  // last focused exploration direction (expl_focus)
   std::size_t frontier_cursor_ = 0;
   void goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const;

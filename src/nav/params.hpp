@@ -65,6 +65,12 @@ struct NavParams {
   double expl_novel_min_m = 0.5;      // a point this close to a node is mapped (novelty 0)...
   double expl_novel_full_m = 1.0;     // ...this far from every node is unmapped (novelty 1)
   int expl_spread_channels = 3;       // bump half-width (channels) of the direction profile
+  // Focus (navigation.cpp): Expl as one bump of height 1 toward the chosen novel direction
+  // instead of the spread novelty profile. Off here (the navigation tests drive with the
+  // profile); the simulation turns it on (sim/simulation.hpp), since the ventral GPR cannot
+  // select a broad profile.
+  bool expl_focus = false;
+  double expl_focus_turn_cost = 0.3;  // novelty a half-turn away from the previous choice costs
   double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
   double expl_random_height = 0.5;    // height of the random-walk bump (no frontier, or no map)

@@ -1,0 +1,256 @@
+// `animat experiment NAME`, `animat reproduce`, `animat merge DIR...`: the paper's protocols
+// over seeded runs (see sim/experiment.hpp).
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "sim/experiment.hpp"
+#include "sim/plot.hpp"
+
+namespace animat::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+
+// "[exp1] runs  7/20 [#######.............]  35%" on stderr, redrawn in place.
+sim::Progress progress_bar(const std::string& what) {
+  return [what](int done, int total) {
+    const int width = 30, filled = total ? done * width / total : width;
+    std::fprintf(stderr, "\r[%s] %3d/%-3d [%s%s] %3d%%", what.c_str(), done, total, std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), total ? 100 * done / total : 100);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
+struct ExpArgs {
+  std::string name, out, scenes = "scenes", shard;
+  int runs = 0;  // 0: the paper's counts
+  bool runs_given = false;
+  double runs_scale = 1.0;
+  int jobs = 0;
+};
+
+int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+std::pair<int, int> parse_shard(const std::string& s) {
+  int k = 0, n = 0;
+  char slash = 0, extra = 0;
+  std::istringstream in(s);
+  if (!(in >> k >> slash >> n) || slash != '/' || (in >> extra) || n < 1 || k < 1 || k > n)
+    throw InputError("--shard", "expected K/N with 1 <= K <= N, got '" + s + "'");
+  return {k - 1, n};
+}
+
+void check_args(const ExpArgs& a) {
+  if (a.runs_given && a.runs <= 0) throw InputError("--runs", "expected a positive number of runs per row, got " + std::to_string(a.runs));
+  if (!(a.runs_scale > 0)) throw InputError("--runs-scale", "expected a positive factor");
+  if (a.jobs < 0) throw InputError("--jobs", "expected a positive number of worker threads");
+}
+
+struct Outcome {
+  sim::ExperimentPlan plan;
+  std::vector<sim::RunRow> rows;
+  sim::Analysis analysis;
+};
+
+// Runs one experiment into out_dir.
+Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
+  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir);
+  const int jobs = a.jobs > 0 ? a.jobs : default_jobs();
+  auto [shard, shards] = a.shard.empty() ? std::pair{0, 1} : parse_shard(a.shard);
+  // Probe the output directory before hours of work.
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
+  { AtomicFile probe((fs::path(out_dir) / ".probe").string()); }
+  if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(name + " maps"));
+  const std::atomic<bool>& interrupt = install_sigint();
+  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &interrupt, progress_bar(name + " runs"));
+  restore_sigint();
+  nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
+                                 {"scenes", a.scenes}, {"shard", shard + 1}, {"shards", shards},
+                                 {"total_runs", plan.runs.size()}};
+  const sim::Analysis an = sim::analyse(name, rows, plan);
+  sim::write_experiment_outputs(out_dir, rows, an);
+  AtomicFile m((fs::path(out_dir) / "shard.json").string());
+  m.write(meta.dump(2) + "\n");
+  m.commit();
+  if (interrupted()) std::fprintf(stderr, "interrupted: runs after Ctrl-C ended early (end_cause interrupted)\n");
+  return {plan, rows, an};
+}
+
+// Fraction of rows of `row` whose choice is `c` (NaN for an empty row).
+double share(const std::vector<sim::RunRow>& rows, int row, const std::string& c) {
+  int n = 0, k = 0;
+  for (const auto& r : rows)
+    if (r.row == row) ++n, k += r.choice == c;
+  return n ? static_cast<double>(k) / n : std::nan("");
+}
+
+// The report's figures; returns Markdown image lines.
+std::string plots(const std::string& out, const std::vector<std::pair<std::string, Outcome>>& done) {
+  std::string md;
+  const sim::Rgb ours{31, 119, 180}, paper{160, 160, 160};
+  for (const auto& [name, o] : done) {
+    if (name == "exp1") {
+      std::vector<std::vector<double>> v(2);
+      for (const auto& r : o.rows) v[r.row].push_back(r.survival_s);
+      sim::strip_chart((fs::path(out) / "exp1_survival.png").string(), "Experiment 1: survival time per run",
+                       "survival (s)", {"A: taxon + planning", "B: taxon only"}, v, {14431.5, 4908.0});
+      md += "![Experiment 1 survival](exp1_survival.png)\n\n";
+      // E and E_P of a typical run: the first condition-A run, replayed.
+      const sim::RunSpec& spec = o.plan.runs.front();
+      sim::Simulation s(o.plan.scenes[spec.scene], spec.params);
+      sim::Series e{"E", {}, {}, {214, 39, 40}}, ep{"E_P", {}, {}, {31, 119, 180}};
+      sim::run_to_end(s, spec.rule, nullptr, nullptr, [&](const sim::Simulation& sm) {
+        if (sm.state().tick % 200 == 0) {
+          e.x.push_back(sm.state().t_s), e.y.push_back(sm.state().internal.energy);
+          ep.x.push_back(sm.state().t_s), ep.y.push_back(sm.state().internal.potential_energy);
+        }
+      });
+      sim::line_chart((fs::path(out) / "exp1_energy.png").string(), "Experiment 1, condition A, run 0: E and E_P",
+                      "time (s)", "level", {e, ep}, 0.0, 1.0);
+      md += "![E and E_P of a typical run](exp1_energy.png)\n\n";
+    } else if (name == "exp2_new" || name == "exp3_danger" || name == "exp3_tmaze") {
+      std::vector<std::string> cats;
+      sim::Series p{"paper", {}, {}, paper}, w{"ours", {}, {}, ours};
+      const auto& pj = o.analysis.results["paper"];
+      for (std::size_t row = 0; row < o.plan.row_labels.size(); ++row) {
+        const std::string& label = o.plan.row_labels[row];
+        cats.push_back(label);
+        w.y.push_back(share(o.rows, static_cast<int>(row), "Ep1"));
+        double pv = std::nan("");
+        if (pj.contains(label)) {
+          const std::string a = pj[label][0], b = pj[label][1];
+          if (a == "all") pv = 1.0;
+          else pv = std::stod(a) / (std::stod(a) + std::stod(b));
+        }
+        p.y.push_back(pv);
+      }
+      const std::string file = name + "_choices.png";
+      sim::bar_chart((fs::path(out) / file).string(),
+                     name == "exp3_tmaze" ? "Experiment 3.2: share choosing the left branch (E_P only)"
+                                          : "Share of runs choosing E_P1",
+                     "share", cats, {p, w});
+      md += "![" + name + " choices](" + file + ")\n\n";
+    }
+  }
+  return md;
+}
+
+void add_experiment_command(CLI::App& app, Action& run) {
+  auto a = std::make_shared<ExpArgs>();
+  CLI::App* sub = app.add_subcommand("experiment", "Run one of the paper's experiments over seeded runs");
+  sub->add_option("NAME", a->name, "exp1 | exp2_new | exp2_exhausted | exp3_danger | exp3_tmaze")->required();
+  sub->add_option("--runs", a->runs, "runs per row (default: the paper's)")->each([a](const std::string&) { a->runs_given = true; });
+  sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
+  sub->add_option("--out", a->out, "output directory (default: out/NAME)");
+  sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
+  sub->add_option("--shard", a->shard, "K/N: run only the K-th of N shares of the runs (combine with animat merge)");
+  sub->callback([a, &run] {
+    run = [a]() {
+      check_args(*a);
+      const std::string out = a->out.empty() ? "out/" + a->name : a->out;
+      const std::string md = run_one(*a, a->name, out).analysis.markdown;
+      std::printf("%s\nanimat experiment: results in %s/ (runs.csv, results.json, results.md)\n", md.c_str(), out.c_str());
+      return 0;
+    };
+  });
+}
+
+void add_reproduce_command(CLI::App& app, Action& run) {
+  auto a = std::make_shared<ExpArgs>();
+  CLI::App* sub = app.add_subcommand("reproduce", "Run all five experiments and write one report");
+  sub->add_option("--runs-scale", a->runs_scale, "multiply the paper's run counts by K")->capture_default_str();
+  sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
+  sub->add_option("--out", a->out, "output directory")->default_str("out/reproduce");
+  sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
+  sub->callback([a, &run] {
+    run = [a]() {
+      check_args(*a);
+      const std::string out = a->out.empty() ? "out/reproduce" : a->out;
+      std::string report = "# Reproduction of Girard et al. (2005)\n\nGenerated by `animat reproduce --runs-scale " +
+                           std::to_string(a->runs_scale) + "`. Paper numbers from MODEL.md §6.\n\n";
+      std::vector<std::pair<std::string, Outcome>> done;
+      for (const auto& name : sim::experiment_names()) {
+        done.emplace_back(name, run_one(*a, name, (fs::path(out) / name).string()));
+        report += done.back().second.analysis.markdown + "\n";
+        if (interrupted()) break;
+      }
+      report += "## Figures\n\n" + plots(out, done);
+      AtomicFile f((fs::path(out) / "report.md").string());
+      f.write(report);
+      f.commit();
+      std::printf("animat reproduce: report in %s/report.md\n", out.c_str());
+      return 0;
+    };
+  });
+}
+
+void add_merge_command(CLI::App& app, Action& run) {
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("out/merged");
+  CLI::App* sub = app.add_subcommand("merge", "Combine shard outputs of one experiment into its results");
+  sub->add_option("DIR", *dirs, "shard output directories")->required();
+  sub->add_option("--out", *out, "output directory")->capture_default_str();
+  sub->callback([dirs, out, &run] {
+    run = [dirs, out]() {
+      nlohmann::json first;
+      std::vector<sim::RunRow> rows;
+      std::set<int> seen;
+      for (const auto& d : *dirs) {
+        const std::string mp = (fs::path(d) / "shard.json").string(), rp = (fs::path(d) / "runs.csv").string();
+        std::ifstream mf(mp), rf(rp);
+        if (!mf) throw InputError(mp, "cannot open (is this an `animat experiment --shard` output directory?)");
+        if (!rf) throw InputError(rp, "cannot open");
+        nlohmann::json meta;
+        try {
+          meta = nlohmann::json::parse(mf);
+        } catch (const std::exception& e) {
+          throw InputError(mp, std::string("not valid JSON: ") + e.what());
+        }
+        for (const char* k : {"experiment", "runs", "runs_scale", "scenes", "shards", "total_runs"})
+          if (!meta.contains(k)) throw InputError(mp, std::string("missing key '") + k + "'");
+        if (first.is_null()) first = meta;
+        for (const char* k : {"experiment", "runs", "runs_scale", "shards", "total_runs"})
+          if (meta[k] != first[k]) throw InputError(mp + ": " + k, "differs from the first shard's (" + first[k].dump() + ")");
+        std::stringstream ss;
+        ss << rf.rdbuf();
+        for (auto& r : sim::parse_rows_csv(ss.str(), rp)) {
+          if (!seen.insert(r.index).second) throw InputError(rp, "run " + std::to_string(r.index) + " appears in two shards");
+          rows.push_back(r);
+        }
+      }
+      const std::string name = first["experiment"];
+      const sim::ExperimentPlan plan = sim::plan_experiment(name, first["scenes"], first["runs"], first["runs_scale"], *out);
+      if (rows.size() != plan.runs.size())
+        throw InputError("merge", "the shards hold " + std::to_string(rows.size()) + " of the " +
+                                      std::to_string(plan.runs.size()) + " runs of " + name + "; a shard is missing");
+      std::sort(rows.begin(), rows.end(), [](auto& x, auto& y) { return x.index < y.index; });
+      const sim::Analysis an = sim::analyse(name, rows, plan);
+      sim::write_experiment_outputs(*out, rows, an);
+      std::printf("%s\nanimat merge: results in %s/\n", an.markdown.c_str(), out->c_str());
+      return 0;
+    };
+  });
+}
+
+const Registrar r1{"experiment", add_experiment_command};
+const Registrar r2{"reproduce", add_reproduce_command};
+const Registrar r3{"merge", add_merge_command};
+
+}  // namespace
+}  // namespace animat::app

@@ -1,0 +1,50 @@
+// `animat run SCENE`: one headless simulation, as fast as the machine allows, recorded into
+// DIR (trace.csv, events.csv, summary.json; see sim/runner.hpp). Ctrl-C stops it cleanly with
+// complete files up to that moment.
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "app/run_options.hpp"
+#include "core/errors.hpp"
+#include "core/units.hpp"
+#include "sim/runner.hpp"
+#include "world/scene.hpp"
+
+namespace animat::app {
+namespace {
+
+
+void add_run_command(CLI::App& app, Action& run) {
+  auto a = std::make_shared<RunArgs>();
+  CLI::App* sub = app.add_subcommand("run", "Run one headless simulation of a scene");
+  add_run_options(sub, *a);
+  sub->add_option("--out", a->out, "output directory")->capture_default_str();
+  sub->add_option("--sample", a->sample, "trace sample period (e.g. 0.1s)")->capture_default_str();
+  sub->add_flag("--channels", a->channels, "add every dorsal and ventral EP/SNr output to trace.csv");
+  sub->add_option("--map-out", a->map_out, "save the topological map here at the end");
+  sub->callback([a, &run] { run = [a]() {
+    RunSetup setup = make_run_setup(*a);
+    const double sample_s = parse_duration_s(a->sample, "--sample");
+    if (!(sample_s > 0)) throw InputError("--sample", "expected a positive duration");
+    sim::Recorder rec(a->out, sample_s, a->channels);
+    sim::Simulation simulation(setup.scene, setup.params);
+    const std::atomic<bool>& interrupt = install_sigint();
+    const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &interrupt);
+    restore_sigint();
+    rec.finish(s);
+    if (!a->map_out.empty()) simulation.save_map(a->map_out);
+    std::printf("animat run: %s seed %llu condition %s: %s at t = %.1f s (%.0fx real time); output in %s/\n",
+                s.scene.c_str(), static_cast<unsigned long long>(s.seed), s.condition.c_str(),
+                sim::end_cause_name(s.cause), s.survival_s, s.sim_to_wall, a->out.c_str());
+    return s.cause == sim::EndCause::NonFinite ? 1 : 0;
+  }; });
+}
+
+const Registrar registrar{"run", add_run_command};
+
+}  // namespace
+}  // namespace animat::app

@@ -1,0 +1,14 @@
+// Ctrl-C for long commands: SIGINT sets a flag that the run loops poll, so they stop cleanly
+// and finalise their files. One flag for the whole program.
+#pragma once
+#include <atomic>
+
+namespace animat::app {
+
+// Installs the handler (idempotent) and returns the flag it sets.
+const std::atomic<bool>& install_sigint();
+void restore_sigint();
+// Whether Ctrl-C was pressed since the program started.
+bool interrupted();
+
+}  // namespace animat::app

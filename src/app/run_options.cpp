@@ -1,0 +1,63 @@
+#include "app/run_options.hpp"
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "core/units.hpp"
+
+namespace animat::app {
+
+void add_run_options(CLI::App* sub, RunArgs& a) {
+  sub->add_option("SCENE", a.scene, "scene file (scenes/*.json)")->required();
+  sub->add_option("--condition", a.condition, "A: taxon + planning (map); B: taxon only (no map)")->capture_default_str();
+  sub->add_option("--seed", a.seed, "random seed (default: the scene's)");
+  sub->add_option("--duration", a.duration, "maximum simulated time, e.g. 4h, 30min, 90s (default: the scene protocol's)");
+  sub->add_option("--tick", a.tick, "world/senses/navigation step")->capture_default_str();
+  sub->add_option("--phase", a.phase, "mapping | test: which resource presence of the scene applies")->capture_default_str();
+  sub->add_option("--map-in", a.map_in, "start from this saved topological map");
+  sub->add_option("--E", a.E, "initial Energy in [0, 1] (default: the scene's)");
+  sub->add_option("--Ep", a.Ep, "initial Potential Energy in [0, 1] (default: the scene's)");
+  sub->add_option("--fear", a.fear, "Fear, >= 0 (default: the scene's)");
+  sub->add_option("--w-plan", a.w_plan, "W_plan of the ventral saliences (default: the scene's)");
+  sub->add_option("--w-taxon-ep", a.w_taxon_ep, "W_taxon^Ep of the ventral saliences (default: the scene's)");
+  sub->add_option("--stand-while-consuming", a.stand_while_consuming, "true: a selected dorsal act stops translation (our variant); false: the paper's shunt alone")->capture_default_str();
+  sub->add_flag("--stop-on-reload-ep", a.stop_on_reload_ep, "end the run when ReloadE_P is activated (experiments 2, 3)");
+}
+
+RunSetup make_run_setup(const RunArgs& a) {
+  RunSetup r;
+  if (a.condition != "A" && a.condition != "B")
+    throw InputError("--condition", "expected A or B, got '" + a.condition + "'");
+  if (a.phase != "mapping" && a.phase != "test")
+    throw InputError("--phase", "expected mapping or test, got '" + a.phase + "'");
+  auto unit = [](const std::optional<double>& v, const char* opt) {
+    if (v && !(*v >= 0.0 && *v <= 1.0)) throw InputError(opt, "expected a number in [0, 1], got " + std::to_string(*v));
+  };
+  unit(a.E, "--E");
+  unit(a.Ep, "--Ep");
+  if (a.fear && !(*a.fear >= 0.0 && std::isfinite(*a.fear))) throw InputError("--fear", "expected a number >= 0");
+  for (auto [v, opt] : {std::pair{a.w_plan, "--w-plan"}, std::pair{a.w_taxon_ep, "--w-taxon-ep"}})
+    if (v && !(std::isfinite(*v) && *v >= 0)) throw InputError(opt, "expected a finite weight >= 0");
+  r.params.tick_s = parse_duration_s(a.tick, "--tick");
+  if (!(r.params.tick_s > 0) || r.params.tick_s > 1.0) throw InputError("--tick", "expected a step in (0, 1] s");
+  const long sub = std::lround(r.params.tick_s / r.params.bg_dt_s);
+  if (sub < 1 || std::abs(sub * r.params.bg_dt_s - r.params.tick_s) > 1e-9)
+    throw InputError("--tick", "expected a whole number of milliseconds (the BG step)");
+  r.scene = world::load_scene(a.scene);
+  r.params.condition = a.condition == "A" ? sim::Condition::A : sim::Condition::B;
+  r.params.seed = a.seed.value_or(r.scene.seed);
+  r.params.phase = a.phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
+  r.params.map_in = a.map_in;
+  r.params.E = a.E;
+  r.params.Ep = a.Ep;
+  r.params.fear = a.fear;
+  r.params.w_plan = a.w_plan;
+  r.params.w_taxon_ep = a.w_taxon_ep;
+  r.rule.max_duration_s = a.duration.empty() ? r.scene.protocol.max_duration_s : parse_duration_s(a.duration, "--duration");
+  if (!(r.rule.max_duration_s > 0)) throw InputError("--duration", "expected a positive duration");
+  r.rule.stop_on_reload_ep = a.stop_on_reload_ep;
+  r.params.stand_while_consuming = a.stand_while_consuming;
+  return r;
+}
+
+}  // namespace animat::app

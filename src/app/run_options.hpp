@@ -1,0 +1,42 @@
+// Options shared by every subcommand that simulates a scene (run, view, experiment runs):
+// the scene, condition, seed, duration and overrides of the scene's initial state.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "sim/runner.hpp"
+#include "world/scene.hpp"
+
+namespace animat::app {
+
+struct RunArgs {
+  std::string scene;
+  std::string condition = "A";
+  std::optional<std::uint64_t> seed;
+  std::string duration;  // empty: the scene protocol's max_duration_s
+  std::string tick = "0.05s";
+  std::string phase = "test";
+  std::string map_in;
+  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  bool stop_on_reload_ep = false;
+  bool stand_while_consuming = true;
+  // run-only
+  std::string out = "out/run";
+  std::string sample = "0.1s";
+  bool channels = false;
+  std::string map_out;
+};
+
+void add_run_options(CLI::App* sub, RunArgs& a);
+
+struct RunSetup {
+  world::Scene scene;
+  sim::SimParams params;
+  sim::StopRule rule;
+};
+
+// Validates everything (InputError naming the option or the scene key) before anything runs.
+RunSetup make_run_setup(const RunArgs& a);
+
+}  // namespace animat::app

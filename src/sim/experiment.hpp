@@ -1,0 +1,93 @@
+// The paper's experiments as protocols (section "Experiments"; MODEL.md §6), run over seeded
+// runs on J worker threads. Results do not depend on J: every run's seed derives from the
+// scene seed, the row and the replicate index, and rows are stored by run index.
+//
+//   exp1            exp1.json, conditions A (taxon + planning) and B (taxon only), 10 runs
+//                   each, E = E_P = 1, 4 h cap, a run ends at death. Mann-Whitney U, exact p.
+//   exp2_new        exp2_new.json: map built with E_P2 absent (mapping phase), then 15 tests
+//                   per (W_plan, W_taxon) row of Table 2 and 10 control tests without E_P2;
+//                   E = 1, E_P = 0.5; a test stops at ReloadE_P. Counts of E_P1 / E_P2.
+//   exp2_exhausted  exp2_exhausted.json: map built with E_P2 present, E_P2 removed in 15 tests;
+//                   forgetting time = test duration - duration of the most direct path from
+//                   the start to E_P1 via E_P2 (the paper: 46 s; ours measured by driving it).
+//   exp3_danger     exp3_danger.json: 20 tests per row E_P = 0.5 and 0.1, F = 0.2, and the
+//                   control exp3_nodanger.json (no DA). Fisher's exact test.
+//   exp3_tmaze      exp3_tmaze_{1,1.5,2}.json: 15 tests per ratio, E = E_P = 0.5; left (Ep1)
+//                   versus right (Ep2 beside E).
+// The pre-built map of experiments 2 and 3: one mapping run per scene (Phase::Mapping,
+// condition A, E = E_P = 1 so that nothing but exploration drives it, for the protocol's
+// mapping_duration_s), saved and loaded by every test.
+#pragma once
+#include <atomic>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sim/runner.hpp"
+
+namespace animat::sim {
+
+std::vector<std::string> experiment_names();
+
+struct RunSpec {
+  int index = 0;      // position in the experiment's run list
+  int row = 0;        // row of the table (condition, weight row, ratio, control)
+  std::string row_label;
+  int replicate = 0;
+  int scene = 0;      // index into ExperimentPlan::scenes
+  SimParams params;
+  StopRule rule;
+};
+
+struct MappingSpec {
+  int scene = 0;
+  std::uint64_t seed = 0;
+  double duration_s = 0;
+  std::string map_path;
+};
+
+struct ExperimentPlan {
+  std::string name;
+  std::vector<world::Scene> scenes;
+  std::vector<std::string> scene_paths;
+  std::vector<MappingSpec> mappings;
+  std::vector<RunSpec> runs;
+  std::vector<std::string> row_labels;
+};
+
+// runs_override > 0 replaces every row's run count; runs_scale multiplies the paper's counts
+// (rounded, at least 1). Map files go to out_dir/maps/.
+ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
+                               double runs_scale, const std::string& out_dir);
+
+struct RunRow {
+  int index = 0, row = 0, replicate = 0;
+  std::string row_label, scene, condition, end_cause, choice, first_reload;
+  std::uint64_t seed = 0;
+  double survival_s = 0, distance_m = 0, wall_s = 0;
+};
+
+using Progress = std::function<void(int done, int total)>;
+
+// Builds the maps the plan needs (skipping any already on disk from an identical plan).
+void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress);
+// Runs the runs with index % shard_count == shard_index (all runs: 0 / 1).
+std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int shard_index, int shard_count,
+                                   const std::atomic<bool>* interrupt, const Progress& progress);
+
+// Per-run rows as CSV and back (for `animat merge`).
+std::string rows_csv(const std::vector<RunRow>& rows);
+std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& file);
+
+struct Analysis {
+  nlohmann::ordered_json results;  // results.json
+  std::string markdown;            // the table, paper beside ours, and the test
+};
+// `extra` carries experiment-level measurements (exp2_exhausted: direct_path_s).
+Analysis analyse(const std::string& name, const std::vector<RunRow>& rows, const ExperimentPlan& plan);
+
+// Writes runs.csv, results.json and results.md into out_dir (atomically).
+void write_experiment_outputs(const std::string& out_dir, const std::vector<RunRow>& rows, const Analysis& a);
+
+}  // namespace animat::sim

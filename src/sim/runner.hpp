@@ -1,0 +1,70 @@
+// Running one simulation to its end and recording it (`animat run`, experiments).
+//
+// Files of a recorded run (all written through AtomicFile: complete or absent):
+//   trace.csv    one row per sample period (at t = k * sample, k >= 1): t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,
+//                m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex
+//                [, dorsal.ep.K ..., ventral.ep.K ... with channels]
+//   events.csv   t,event,detail
+//   summary.json scene, seed, condition, survival time, end cause, first resource reloaded
+//                from, distance, wall time, simulated-to-wall ratio
+// est_x_m/est_y_m are the navigation's estimate moved into the world frame (the map's frame is
+// the start position with the compass axes); heading_cmd_deg is empty when the animat does
+// not translate; dorsal_act is ReloadE, ReloadEp or none.
+#pragma once
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/csv.hpp"
+#include "sim/simulation.hpp"
+
+namespace animat::sim {
+
+struct StopRule {
+  double max_duration_s = 14400;   // paper: four hours
+  bool stop_on_reload_ep = false;  // experiments 2 and 3: stop when ReloadE_P is activated
+};
+
+struct RunSummary {
+  std::string scene;
+  std::uint64_t seed = 0;
+  std::string condition;  // "A" or "B"
+  double survival_s = 0;  // simulated time at the end
+  EndCause cause = EndCause::None;
+  std::string first_reload_resource;  // empty: never reloaded
+  std::string reload_ep_resource;     // stop_on_reload_ep: label of the usable E_P, "none" if out of reach
+  double distance_m = 0;
+  double wall_s = 0;
+  double sim_to_wall = 0;
+  long ticks = 0;
+  int map_nodes = 0;
+  std::string error;  // NonFinite: the message
+};
+
+class Recorder {
+ public:
+  // Creates DIR if needed; throws InputError if it cannot be written.
+  Recorder(const std::string& dir, double sample_s, bool channels);
+  ~Recorder();
+  void record(const Simulation& sim);  // after each tick
+  void finish(const RunSummary& summary);  // writes summary.json and commits every file
+
+ private:
+  std::string dir_;
+  double sample_s_, next_sample_s_ = 0.0;
+  bool channels_;
+  std::unique_ptr<AtomicFile> trace_, events_;
+  std::string buf_, ebuf_;
+  void row(const Simulation& sim);
+};
+
+// Runs until death, the stop rule or `interrupt` becomes true. `on_tick` (optional) is called
+// after every tick with the simulation (capture, progress). Non-finite state ends the run
+// with cause NonFinite and the message in summary.error.
+RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, const std::atomic<bool>* interrupt,
+                      const std::function<void(const Simulation&)>& on_tick = {});
+
+std::string summary_json(const RunSummary& s);
+
+}  // namespace animat::sim

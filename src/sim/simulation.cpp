@@ -1,0 +1,204 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace animat::sim {
+
+const char* end_cause_name(EndCause c) {
+  switch (c) {
+    case EndCause::None: return "none";
+    case EndCause::Death: return "death";
+    case EndCause::MaxDuration: return "max_duration";
+    case EndCause::ReloadEp: return "reload_Ep";
+    case EndCause::Interrupted: return "interrupted";
+    case EndCause::NonFinite: return "non_finite";
+  }
+  return "?";
+}
+
+std::uint64_t derive_seed(std::uint64_t seed, const char* stream) {
+  // FNV-1a of the name, mixed with the seed by SplitMix64's finaliser.
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char* c = stream; *c; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (h | 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+bg::CoupledModel make_bg_model(const bg::BgPreset& p, double dt) {
+  return {bg::LoopModel(p.gpr, bg::LateralShape::Uniform, control::kDorsalChannels, dt),
+          bg::LoopModel(p.gpr, bg::LateralShape::Circular, control::kVentralChannels, dt)};
+}
+
+control::SalienceWeights make_weights(const world::Scene& s, const SimParams& p) {
+  control::SalienceWeights w = control::salience_preset(s.saliences.preset);
+  if (s.saliences.w_plan) w.ventral.plan = *s.saliences.w_plan;
+  if (s.saliences.w_taxon_ep) w.ventral.taxon_ep = *s.saliences.w_taxon_ep;
+  if (p.w_plan) w.ventral.plan = *p.w_plan;
+  if (p.w_taxon_ep) w.ventral.taxon_ep = *p.w_taxon_ep;
+  return w;
+}
+
+bool finite_state(const SimState& s) {
+  if (!std::isfinite(s.pose.x_m) || !std::isfinite(s.pose.y_m) || !std::isfinite(s.internal.energy)) return false;
+  for (int n = 0; n < bg::kNucleusCount; ++n)
+    if (!s.bg.dorsal.y[n].allFinite() || !s.bg.ventral.y[n].allFinite()) return false;
+  return true;
+}
+
+const char* act_name(int act) {
+  return act == control::kReloadE ? "ReloadE" : act == control::kReloadEp ? "ReloadEp" : "none";
+}
+
+}  // namespace
+
+Simulation::Simulation(const world::Scene& scene, const SimParams& params)
+    : scene_(scene),
+      params_(params),
+      bg_preset_(bg::preset(scene.bg_preset)),
+      weights_(make_weights(scene, params)),
+      bg_model_(make_bg_model(bg_preset_, params.bg_dt_s)),
+      state_(bg_model_) {
+  if (!(params.tick_s > 0) || !(params.bg_dt_s > 0) || params.bg_dt_s > bg_preset_.gpr.tau_s)
+    throw std::invalid_argument("Simulation: tick_s and bg_dt_s must be positive, bg_dt_s <= tau");
+  bg_substeps_ = static_cast<int>(std::lround(params.tick_s / params.bg_dt_s));
+  if (bg_substeps_ < 1 || std::abs(bg_substeps_ * params.bg_dt_s - params.tick_s) > 1e-9)
+    throw std::invalid_argument("Simulation: tick_s must be a whole number of bg_dt_s");
+
+  world_ = std::make_unique<world::World>(scene_, params.phase, params.absent);
+  senses_ = std::make_unique<Senses>(scene_, derive_seed(params.seed, "senses"));
+  nav::NavParams np = params.nav;
+  np.use_map = params.condition == Condition::A;
+  nav_ = std::make_unique<nav::Navigation>(np, derive_seed(params.seed, "navigation"));
+  if (!params.map_in.empty() && np.use_map) nav_->load_map(params.map_in);
+
+  const double E = params.E.value_or(scene.initial.E), Ep = params.Ep.value_or(scene.initial.Ep);
+  metabolism_ = world::Metabolism(scene.metabolism, E, Ep);
+  state_.internal = {E, Ep, params.fear.value_or(scene.initial.fear), 0.0};
+  state_.pose = world_->pose();
+  state_.dorsal_external = Eigen::ArrayXd::Zero(control::kDorsalChannels);
+  state_.ventral_external = Eigen::ArrayXd::Zero(control::kVentralChannels);
+  state_.dorsal_salience = state_.dorsal_external;
+  state_.ventral_salience = state_.ventral_external;
+  state_.motor = {false, world_->pose().heading_rad, false};
+  for (const auto& r : world_->resources()) prev_resource_state_.push_back(r.state);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::set_energy(double E, double Ep) {
+  metabolism_.state().E = E;
+  metabolism_.state().Ep = Ep;
+  state_.internal.energy = E;
+  state_.internal.potential_energy = Ep;
+}
+
+void Simulation::tick() {
+  if (state_.dead) return;
+  SimState& s = state_;
+  s.events.clear();
+  const double dt = params_.tick_s;
+
+  // 1. World: the motor command of the previous tick.
+  const world::Pose before = world_->pose();
+  world_->step(dt, s.motor);
+  s.tick += 1;
+  s.t_s = static_cast<double>(s.tick) * dt;  // no accumulated rounding in the recorded time
+  s.pose = world_->pose();
+  s.distance_m += std::hypot(s.pose.x_m - before.x_m, s.pose.y_m - before.y_m);
+  const auto& res = world_->resources();
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    if (res[i].state == prev_resource_state_[i]) continue;
+    const char* what = res[i].state == world::ResourceState::Present   ? "resource_appeared"
+                       : res[i].state == world::ResourceState::Absent ? "resource_removed"
+                                                                       : "resource_exhausted";
+    s.events.push_back({s.t_s, what, res[i].spec.label});
+    prev_resource_state_[i] = res[i].state;
+  }
+
+  // 2. Senses.
+  senses_->read(*world_, s.perception);
+
+  // 3. Navigation (sees the perception only).
+  s.nav = nav_->update(s.perception);
+  if (s.nav.created) s.events.push_back({s.t_s, "node_created", std::to_string(s.nav.node_count - 1)});
+
+  // 4. Motivations.
+  s.internal.energy = metabolism_.state().E;
+  s.internal.potential_energy = metabolism_.state().Ep;
+  s.internal.disorientation = s.nav.d;
+  s.motivations = control::motivations(s.internal);
+
+  // 5. Saliences (external part; persistence is added at every BG step).
+  s.plan = params_.condition == Condition::A
+               ? nav_->plan({s.motivations.e, s.motivations.ep, s.motivations.da})
+               : control::Vec36{};
+  control::SalienceInputs in;
+  in.perception = &s.perception;
+  in.plan = &s.plan;
+  in.expl = &s.nav.expl;
+  in.bka = &s.nav.bka;
+  in.m = s.motivations;
+  control::external_saliences(weights_, in, s.dorsal_external, s.ventral_external);
+
+  // 6. BG loops at their own dt.
+  for (int k = 0; k < bg_substeps_; ++k) {
+    control::add_persistence(weights_, s.dorsal_external, s.ventral_external, s.bg.dorsal.y[bg::P],
+                             s.bg.ventral.y[bg::P], s.dorsal_salience, s.ventral_salience);
+    bg::step(bg_model_, s.bg, s.dorsal_salience, s.ventral_salience);
+  }
+
+  // 7. Readouts.
+  const int prev_act = s.dorsal_act;
+  s.dorsal_act = bg::dorsal_select(s.bg.dorsal.y[bg::EP], bg_preset_.readout.dorsal_threshold);
+  s.bg_heading_rad = bg::ventral_heading_rad(s.bg.ventral.y[bg::EP], bg_preset_.readout.ventral_threshold);
+  if (s.dorsal_act != prev_act) {
+    if (prev_act >= 0) s.events.push_back({s.t_s, "reload_stop", act_name(prev_act)});
+    if (s.dorsal_act >= 0) s.events.push_back({s.t_s, "reload_start", act_name(s.dorsal_act)});
+  }
+
+  // 8-9. Reflex override, motor command.
+  world::MotorCommand desired;
+  desired.translate = s.bg_heading_rad.has_value() && !(params_.stand_while_consuming && s.dorsal_act >= 0);
+  desired.rotate = s.bg_heading_rad.has_value();
+  desired.heading_rad = s.bg_heading_rad.value_or(s.pose.heading_rad);
+  const ReflexOutput reflex =
+      avoidance_reflex(params_.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, reflex_state_);
+  reflex_state_ = reflex.next;
+  s.reflex = reflex.command.has_value();
+  s.motor = reflex.command.value_or(desired);
+
+  // 10. Metabolism: the selected act at the resource in reach, if any (ground truth: this is
+  // physics, not perception).
+  world::ConsummatoryAct act = world::ConsummatoryAct::None;
+  ResourceType rtype = ResourceType::E;
+  if (s.dorsal_act == control::kReloadE) act = world::ConsummatoryAct::ReloadE;
+  if (s.dorsal_act == control::kReloadEp) act = world::ConsummatoryAct::ReloadEp, rtype = ResourceType::Ep;
+  for (int t = 0; t < kResourceTypes; ++t) {
+    const int u = world_->usable_resource(static_cast<ResourceType>(t));
+    if (u >= 0 && u != prev_usable_[t]) s.events.push_back({s.t_s, "resource_reached", res[u].spec.label});
+    prev_usable_[t] = u;
+  }
+  const int ri = act == world::ConsummatoryAct::None ? -1 : world_->usable_resource(rtype);
+  const double available = ri >= 0 ? res[ri].remaining : 0.0;
+  const double taken = metabolism_.step(dt, act, ri >= 0, available);
+  if (ri >= 0 && taken > 0) {
+    world_->consume(ri, taken);
+    if (s.first_reload_resource.empty()) s.first_reload_resource = res[ri].spec.label;
+  }
+  s.internal.energy = metabolism_.state().E;
+  s.internal.potential_energy = metabolism_.state().Ep;
+  if (metabolism_.dead() && !s.dead) {
+    s.dead = true;
+    s.events.push_back({s.t_s, "death", ""});
+  }
+  if (!finite_state(s))
+    throw std::runtime_error("non-finite simulation state at tick " + std::to_string(s.tick) + " (t = " +
+                             std::to_string(s.t_s) + " s)");
+}
+
+}  // namespace animat::sim

@@ -1,0 +1,147 @@
+// One simulated animat in one world: the whole model, advanced by Simulation::tick.
+//
+// A tick moves data one way (STYLE.md, "The shape of the program"):
+//
+//   world.step -> senses.read -> navigation.update -> motivations -> saliences
+//     -> BG loops (tick_s / bg_dt_s steps of the reference integrator, persistence closed
+//        through each loop's P at every BG step) -> readouts (dorsal act, ventral heading)
+//     -> avoidance reflex -> motor command -> metabolism
+//
+// Rates (the paper gives none): the world, the senses and the navigation run once per tick
+// (tick_s = 0.05 s, 20 Hz: the animat moves 2 cm and turns at most 0.5 deg per tick), the BG at
+// bg_dt_s = 1 ms inside the tick with the tick's external saliences held. The motor command
+// computed at the end of a tick drives the world during the next one.
+//
+// The state is one value (SimState) that the recorder, the renderer and the live window read
+// after a tick, and never write. Non-finite state stops the run with the tick number.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "animat/perception.hpp"
+#include "animat/reflex.hpp"
+#include "animat/senses.hpp"
+#include "bg/gpr.hpp"
+#include "bg/presets.hpp"
+#include "control/motivations.hpp"
+#include "control/saliences.hpp"
+#include "nav/navigation.hpp"
+#include "world/metabolism.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
+
+namespace animat::sim {
+
+enum class Condition { A, B };  // experiment 1: A taxon + planning (map), B taxon only (no map)
+
+inline nav::NavParams simulation_nav_params() {
+  nav::NavParams p;
+  p.expl_focus = true;
+  p.expl_frontier_height = 1.0;
+  p.expl_random_height = 1.0;
+  return p;
+}
+
+struct SimParams {
+  Condition condition = Condition::A;
+  std::uint64_t seed = 1;        // every random stream of the run derives from it
+  double tick_s = 0.05;          // world, senses and navigation step (see the note above)
+  double bg_dt_s = 0.001;        // BG step (MODEL.md §1 reference)
+  world::Phase phase = world::Phase::Test;
+  std::vector<std::string> absent;  // resource labels removed for the whole run
+  // Overrides of the scene's initial state and salience weights (protocol rows, CLI).
+  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  std::string map_in;            // load this map before the first tick (experiments 2 and 3)
+  // Navigation parameters; use_map is set from the condition. The simulation's defaults differ
+  // from NavParams' in three exploration values (README, "Exploration drive"): Expl focused on
+  // one direction, and the frontier and random-walk bumps at full height, because Expl enters
+  // the ventral salience as 0.25 Expl and a weaker or flat drive disinhibits no channel.
+  nav::NavParams nav = simulation_nav_params();
+  ReflexParams reflex;
+  // Our variant, not the paper's (README, "Standing still while reloading"): while a dorsal act
+  // is selected the motor command does not translate. The paper relies on the
+  // trans-subthalamic shunt alone; with the appendix's saliences the ventral winner's EP/SNr
+  // under a dorsal selection and without one overlap (measured), so no ventral threshold
+  // separates them. false = the literal model.
+  bool stand_while_consuming = true;
+};
+
+struct SimEvent {
+  double t_s = 0;
+  std::string what;    // reload_start, reload_stop, resource_reached, death, resource_appeared,
+                       // resource_removed, resource_exhausted, node_created
+  std::string detail;  // act or resource label, node index
+};
+
+enum class EndCause { None, Death, MaxDuration, ReloadEp, Interrupted, NonFinite };
+const char* end_cause_name(EndCause c);
+
+struct SimState {
+  long tick = 0;
+  double t_s = 0.0;
+  world::Pose pose;                 // ground truth (renderer, metrics only)
+  Perception perception;
+  nav::NavOutput nav;
+  control::InternalState internal;  // E, E_P, F, D
+  control::Motivations motivations;
+  control::Vec36 plan{};
+  Eigen::ArrayXd dorsal_external, ventral_external;  // external saliences of this tick
+  Eigen::ArrayXd dorsal_salience, ventral_salience;  // with persistence, last BG step
+  bg::CoupledState bg;
+  int dorsal_act = -1;              // control::kReloadE / kReloadEp / -1
+  std::optional<double> bg_heading_rad;  // ventral readout
+  bool reflex = false;              // the avoidance reflex overrode the BG this tick
+  world::MotorCommand motor;        // command for the next world step
+  bool dead = false;
+  double distance_m = 0.0;
+  std::vector<SimEvent> events;     // events of this tick
+  std::string first_reload_resource;  // label of the resource first reloaded from
+  explicit SimState(const bg::CoupledModel& m) : bg(m) {}
+};
+
+class Simulation {
+ public:
+  Simulation(const world::Scene& scene, const SimParams& params);
+  ~Simulation();
+
+  void tick();
+  const SimState& state() const { return state_; }
+  const world::World& world() const { return *world_; }
+  const nav::Navigation& navigation() const { return *nav_; }
+  const world::Scene& scene() const { return scene_; }
+  const SimParams& params() const { return params_; }
+  const bg::BgPreset& bg_preset() const { return bg_preset_; }
+  const control::SalienceWeights& salience_weights() const { return weights_; }
+
+  // Live changes (the live window, scripts): parameters apart from state, applied between ticks.
+  void set_salience_weights(const control::SalienceWeights& w) { weights_ = w; }
+  void set_energy(double E, double Ep);
+  void set_fear(double F) { state_.internal.fear = F; }
+  world::World& world_mut() { return *world_; }
+  void save_map(const std::string& path) const { nav_->save_map(path); }
+
+ private:
+  world::Scene scene_;
+  SimParams params_;
+  bg::BgPreset bg_preset_;
+  control::SalienceWeights weights_;
+  bg::CoupledModel bg_model_;
+  std::unique_ptr<world::World> world_;
+  std::unique_ptr<Senses> senses_;
+  std::unique_ptr<nav::Navigation> nav_;
+  world::Metabolism metabolism_;
+  SimState state_;
+  int bg_substeps_ = 50;
+  ReflexState reflex_state_;
+  int prev_usable_[kResourceTypes] = {-1, -1, -1};
+  std::vector<world::ResourceState> prev_resource_state_;
+};
+
+// Deterministic 64-bit stream seeds derived from the run seed and a stream name.
+std::uint64_t derive_seed(std::uint64_t seed, const char* stream);
+
+}  // namespace animat::sim

@@ -1,0 +1,92 @@
+// End-to-end tests of `animat run`, `animat experiment` and `animat merge`.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "test_util.hpp"
+
+using namespace animat::test;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kScenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+const std::string kExp1 = kScenes + "/exp1.json";
+
+void expect_clean_error(const RunResult& r, const std::string& must_contain) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(must_contain), std::string::npos) << "stderr: " << r.err << " expected: " << must_contain;
+}
+}  // namespace
+
+TEST(CliRun, WritesTraceEventsAndSummary) {
+  const auto d = scratch_dir("run_ok");
+  const auto r = run_animat("run '" + kExp1 + "' --duration 30s --seed 4 --channels --out '" + (d / "o").string() + "'", d);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string trace = read_file(d / "o" / "trace.csv");
+  EXPECT_EQ(trace.substr(0, 120).find("t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex"), 0u);
+  EXPECT_NE(trace.find("ventral.ep.35"), std::string::npos);
+  EXPECT_EQ(count_lines(trace), 1 + 300);  // 30 s at the default 0.1 s sample
+  const auto j = nlohmann::json::parse(read_file(d / "o" / "summary.json"));
+  EXPECT_EQ(j["scene"], "exp1");
+  EXPECT_EQ(j["seed"], 4);
+  EXPECT_EQ(j["condition"], "A");
+  EXPECT_EQ(j["end_cause"], "max_duration");
+  EXPECT_NEAR(j["survival_s"].get<double>(), 30.0, 1e-9);
+  for (const char* k : {"first_reload_resource", "distance_m", "wall_s", "sim_to_wall"}) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(read_file(d / "o" / "events.csv").substr(0, 15), "t,event,detail\n");
+}
+
+TEST(CliRun, BadArguments) {
+  const auto d = scratch_dir("run_bad");
+  const std::string out = " --out '" + (d / "o").string() + "'";
+  expect_clean_error(run_animat("run '" + kExp1 + "' --condition C" + out, d), "--condition");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --duration 4hours" + out, d), "--duration");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --sample 0" + out, d), "--sample");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --tick 0.0005" + out, d), "--tick");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --E 1.5" + out, d), "--E");
+  expect_clean_error(run_animat("run '" + (d / "none.json").string() + "'" + out, d), "none.json");
+  EXPECT_FALSE(fs::exists(d / "o" / "trace.csv"));
+  write_file(d / "file", "x");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --duration 1s --out '" + (d / "file" / "sub").string() + "'", d), "sub");
+}
+
+TEST(CliRun, CtrlCLeavesCompleteFiles) {
+  const auto d = scratch_dir("run_sigint");
+  const std::string out = (d / "o").string();
+  const std::string cmd = std::string("'") + ANIMAT_BINARY + "' run '" + kExp1 + "' --duration 4h --out '" + out + "' >/dev/null 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const auto j = nlohmann::json::parse(read_file(fs::path(out) / "summary.json"));
+  EXPECT_EQ(j["end_cause"], "interrupted");
+  const std::string trace = read_file(fs::path(out) / "trace.csv");
+  EXPECT_GT(count_lines(trace), 10);
+  EXPECT_EQ(trace.back(), '\n');
+  EXPECT_FALSE(fs::exists(fs::path(out) / "trace.csv.partial"));
+}
+
+TEST(CliExperiment, BadArguments) {
+  const auto d = scratch_dir("exp_bad");
+  const std::string sc = " --scenes '" + kScenes + "'";
+  expect_clean_error(run_animat("experiment exp9 --out '" + (d / "o").string() + "'", d), "unknown experiment");
+  expect_clean_error(run_animat("experiment exp1 --runs 0 --out '" + (d / "o").string() + "'", d), "--runs");
+  expect_clean_error(run_animat("experiment exp1 --runs -3 --out '" + (d / "o").string() + "'", d), "--runs");
+  expect_clean_error(run_animat("experiment exp1 --shard 3/2" + sc + " --out '" + (d / "o").string() + "'", d), "--shard");
+  write_file(d / "file", "x");
+  expect_clean_error(run_animat("experiment exp1 --runs 1" + sc + " --out '" + (d / "file" / "sub").string() + "'", d), "sub");
+  expect_clean_error(run_animat("merge '" + (d / "nothing").string() + "'", d), "shard.json");
+}

@@ -1,0 +1,162 @@
+// Tests of src/sim: Simulation::tick and the runner on small inline scenes and on exp1.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "sim/experiment.hpp"
+#include "sim/plot.hpp"
+#include "sim/runner.hpp"
+#include "sim/simulation.hpp"
+#include "test_util.hpp"
+#include "world/scene.hpp"
+#include "core/errors.hpp"
+
+using namespace animat;
+using namespace animat::sim;
+
+namespace {
+
+// A 4 m x 3 m room; E and Ep resources side by side near the start.
+world::Scene room(const std::string& resources, double E, double Ep) {
+  const std::string text = R"({
+    "name": "room", "arena": {"width_m": 4, "height_m": 3},
+    "walls": [
+      {"points": [[0,0],[4,0]], "gray": 60}, {"points": [[4,0],[4,3]], "gray": 90},
+      {"points": [[4,3],[0,3]], "gray": 150}, {"points": [[0,3],[0,0]], "gray": 200}],
+    "resources": [)" + resources + R"(],
+    "start": {"x_m": 2.0, "y_m": 1.5, "heading_deg": 0},
+    "internal": {"E": )" + std::to_string(E) + R"(, "Ep": )" + std::to_string(Ep) + R"(, "fear": 0},
+    "saliences": {"preset": "exp1_2"},
+    "seed": 3
+  })";
+  return world::parse_scene(text, "room.json");
+}
+
+std::string state_hash(const Simulation& sim) {
+  const SimState& s = sim.state();
+  std::size_t h = 0;
+  auto mix = [&](double v) { h = h * 1000003u ^ std::hash<double>{}(v); };
+  mix(s.pose.x_m), mix(s.pose.y_m), mix(s.pose.heading_rad), mix(s.internal.energy), mix(s.internal.potential_energy);
+  for (int n = 0; n < bg::kNucleusCount; ++n) {
+    for (int k = 0; k < s.bg.dorsal.y[n].size(); ++k) mix(s.bg.dorsal.y[n][k]);
+    for (int k = 0; k < s.bg.ventral.y[n].size(); ++k) mix(s.bg.ventral.y[n][k]);
+  }
+  return std::to_string(h);
+}
+
+}  // namespace
+
+TEST(Simulation, DeathAtZeroEnergyEndsTheRun) {
+  // No resource: E = 0.01 lasts 0.01 * 1980 = 19.8 s.
+  Simulation sim(room("", 0.01, 0.0), SimParams{});
+  StopRule rule;
+  rule.max_duration_s = 100;
+  const RunSummary s = run_to_end(sim, rule, nullptr, nullptr);
+  EXPECT_EQ(s.cause, EndCause::Death);
+  EXPECT_NEAR(s.survival_s, 19.8, 0.06);
+  EXPECT_TRUE(sim.state().dead);
+  const long ticks = sim.state().tick;
+  sim.tick();  // a dead animat does not change
+  EXPECT_EQ(sim.state().tick, ticks);
+}
+
+TEST(Simulation, ReloadsEpThenEWhenBothAreInReachAndNeeded) {
+  // E and E_P squares both within 0.70 m of the start; E = 0.5, E_P = 0.1: m(E_P) = 0.9 wins
+  // first (m(E) = 0.5 * sqrt(1 - 0.81) = 0.22); once E_P is full, m(E_P) = 0 and m(E) = 0.5.
+  Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]}, {"type": "E", "centre_m": [2.0, 1.0]})", 0.5, 0.1),
+                 SimParams{});
+  double first_ep = -1, first_e = -1;
+  double ep_max = 0;
+  for (int i = 0; i < 20 * 120 && first_e < 0; ++i) {
+    sim.tick();
+    for (const auto& e : sim.state().events) {
+      if (e.what == "reload_start" && e.detail == "ReloadEp" && first_ep < 0) first_ep = e.t_s;
+      if (e.what == "reload_start" && e.detail == "ReloadE" && first_e < 0) first_e = e.t_s;
+    }
+    ep_max = std::max(ep_max, sim.state().internal.potential_energy);
+  }
+  ASSERT_GE(first_ep, 0) << "never reloaded E_P";
+  ASSERT_GE(first_e, 0) << "never reloaded E";
+  EXPECT_LT(first_ep, first_e);
+  EXPECT_GT(ep_max, 0.5);
+  EXPECT_EQ(sim.state().first_reload_resource, "Ep1");
+}
+
+TEST(Simulation, StandsStillWhileADorsalActIsSelected) {
+  Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]})", 1.0, 0.1), SimParams{});
+  int selected_ticks = 0;
+  for (int i = 0; i < 20 * 60; ++i) {
+    const world::Pose before = sim.state().pose;
+    const bool was_selected = sim.state().dorsal_act >= 0;
+    sim.tick();
+    if (was_selected) {
+      ++selected_ticks;
+      // The command issued while the act was selected drove this world step.
+      EXPECT_NEAR(sim.state().pose.x_m, before.x_m, 1e-6);
+      EXPECT_NEAR(sim.state().pose.y_m, before.y_m, 1e-6);
+    }
+  }
+  EXPECT_GT(selected_ticks, 20);
+}
+
+TEST(Simulation, ShortExp1RunIsDeterministic) {
+  const world::Scene scene = world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json");
+  auto once = [&](const std::string& dir) {
+    SimParams p;
+    p.seed = 11;
+    Simulation sim(scene, p);
+    Recorder rec(dir, 0.1, true);
+    StopRule rule;
+    rule.max_duration_s = 120;
+    RunSummary s = run_to_end(sim, rule, &rec, nullptr);
+    s.wall_s = 0, s.sim_to_wall = 0;  // the only fields that may differ
+    rec.finish(s);
+    return std::pair{state_hash(sim), test::read_file(dir + "/trace.csv") + test::read_file(dir + "/events.csv") +
+                                          test::read_file(dir + "/summary.json")};
+  };
+  const auto d = test::scratch_dir("det");
+  const auto a = once((d / "a").string()), b = once((d / "b").string());
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_GT(test::count_lines(test::read_file((d / "a" / "trace.csv").string())), 1000);
+}
+
+TEST(Experiment, ResultsDoNotDependOnJobs) {
+  const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+  const auto d = test::scratch_dir("jobs");
+  ExperimentPlan plan = plan_experiment("exp1", scenes, 2, 1.0, d.string());
+  for (auto& r : plan.runs) r.rule.max_duration_s = 60;
+  auto strip = [](std::vector<RunRow> rows) {
+    for (auto& r : rows) r.wall_s = 0;
+    return rows_csv(rows);
+  };
+  const std::string one = strip(run_experiment(plan, 1, 0, 1, nullptr, {}));
+  const std::string two = strip(run_experiment(plan, 2, 0, 1, nullptr, {}));
+  EXPECT_EQ(one, two);
+  // Shards partition the runs.
+  auto s0 = run_experiment(plan, 1, 0, 2, nullptr, {}), s1 = run_experiment(plan, 1, 1, 2, nullptr, {});
+  EXPECT_EQ(s0.size() + s1.size(), plan.runs.size());
+}
+
+TEST(Experiment, UnknownExperimentIsAnInputError) {
+  EXPECT_THROW(plan_experiment("exp9", std::string(ANIMAT_SOURCE_DIR) + "/scenes", 0, 1.0, "/tmp"), InputError);
+}
+
+TEST(Plot, ChartsAreWrittenWithInk) {
+  const auto d = test::scratch_dir("plot");
+  Canvas c(200, 100);
+  c.text(10, 10, "E_P 0.5", {0, 0, 0}, 2);
+  int ink = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 200; ++x) ink += c.at(x, y).r == 0;
+  EXPECT_GT(ink, 50);
+  EXPECT_GT(Canvas::text_width("abc", 2), Canvas::text_width("a", 2));
+  bar_chart((d / "b.png").string(), "t", "share", {"row 1", "row 2"}, {{"paper", {}, {0.2, 0.8}, {100, 100, 100}}});
+  strip_chart((d / "s.png").string(), "t", "s", {"A", "B"}, {{1, 2, 3}, {4, 5}}, {2.0, std::nan("")});
+  line_chart((d / "l.png").string(), "t", "x", "y", {{"E", {0, 1, 2}, {0.1, 0.5, 0.9}, {200, 0, 0}}}, 0, 1);
+  for (const char* f : {"b.png", "s.png", "l.png"}) {
+    const std::string bytes = test::read_file(d / f);
+    ASSERT_GT(bytes.size(), 100u) << f;
+    EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;
+  }
+}
