@@ -169,9 +169,10 @@ TEST(CheckedFacts, SelectionThenSwitching) {
   const double thr = ReadoutParams{}.dorsal_threshold;
   hold(m, s, two(0, 0), 1000);
   hold(m, s, two(0.4, 0), 1000);
-  EXPECT_NEAR(s.y[EP][0], 0.040, 0.002);  // below rest 0.138: disinhibited
+  EXPECT_NEAR(s.y[EP][0], 0.040, 0.002);  // below rest 0.138: disinhibited, selected (GPR sense)
   EXPECT_NEAR(s.y[EP][1], 0.272, 0.002);  // above rest: more inhibited
-  EXPECT_EQ(dorsal_select(s.y[EP], thr), 0);
+  EXPECT_EQ(dorsal_select(s.y[EP], 0.1385), 0);  // the most disinhibited channel, below rest
+  EXPECT_EQ(dorsal_select(s.y[EP], thr), -1);    // a 0.4 drive is not executed (readout.hpp)
   hold(m, s, two(0.4, 0.6), 1000);
   EXPECT_LT(s.y[EP][1], 0.001);           // channel 2's EP/SNr falls to about 0
   EXPECT_GT(s.y[EP][0], 0.3);             // channel 1 is inhibited again
@@ -194,8 +195,10 @@ TEST(Dopamine, LambdaDecidesWhetherAPoint4SalienceIsSelected) {
   hold(mo, so, two(0.4, 0), 3000);
   EXPECT_NEAR(sw.y[EP][0], 0.040, 0.002);
   EXPECT_NEAR(so.y[EP][0], 0.173, 0.002);
-  EXPECT_EQ(dorsal_select(sw.y[EP], thr), 0);
-  EXPECT_EQ(dorsal_select(so.y[EP], thr), -1);
+  // Selection in the GPR sense: the output falls below its rest (0.1385).
+  EXPECT_EQ(dorsal_select(sw.y[EP], 0.1385), 0);
+  EXPECT_EQ(dorsal_select(so.y[EP], 0.1385), -1);
+  (void)thr;
 }
 
 // MODEL.md §2, dorsal latching: with the 0.4 P persistence term a channel once selected stays

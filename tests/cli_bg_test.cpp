@@ -35,7 +35,7 @@ class CliBg : public ::testing::Test {
 }  // namespace
 
 TEST_F(CliBg, DorsalTraceHasTheDocumentedColumnsAndRows) {
-  auto r = bg("t,d0,d1\n0,0,0\n0.5,0.4,0\n", "--duration 1 --every 10");
+  auto r = bg("t,d0,d1\n0,0,0\n0.5,0.7,0\n", "--duration 1 --every 10");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = read_file(out);
   std::istringstream in(text);
@@ -56,7 +56,7 @@ TEST_F(CliBg, DorsalTraceHasTheDocumentedColumnsAndRows) {
   while (std::getline(in, line)) last = line;
   auto f = animat::split_csv_line(last);
   EXPECT_EQ(f[0], "1");
-  EXPECT_EQ(f[17], "0");  // channel 0 selected under 0.4
+  EXPECT_EQ(f[17], "0");  // channel 0 executed under 0.7
 }
 
 TEST_F(CliBg, TimeRoundTripsAsADouble) {

@@ -13,14 +13,19 @@
 namespace animat::bg {
 
 struct ReadoutParams {
-  // Chosen default (MODEL.md §2 leaves it open). Measured on the 2-channel paper loop
-  // (tests/bg_test.cpp): a lone salience of 0.4 without persistence pulls its EP/SNr to 0.040
-  // (the classic GPR selection), with the 0.4 P persistence any drive >= 0.3 pulls it to 0.000;
-  // the latched rest of a formerly selected channel (drive back to 0, persistence on) is
-  // 0.0493; the unselected rest 0.1385 (0.187 with persistence). 0.045 executes the first two
-  // and not the latched rest, the failure mode MODEL.md §2 warns of. The margins are narrow
-  // (0.005 and 0.004): this is a parameter, not a law.
-  double dorsal_threshold = 0.045;
+  // Chosen default (MODEL.md §2 leaves it open). With the 0.4 P persistence closed through the
+  // loop (as in the simulation) the rest is bistable: any drive on one channel latches it, and
+  // its EP/SNr falls continuously with the drive (measured, 2-channel paper loop, 5 s):
+  //   drive 0     0.005  0.01   0.02   0.05   0.08   0.10+
+  //   EP/SNr 0.187 0.046 0.044  0.038  0.020  0.008  0.000
+  // There is no gap to put a threshold in, so it sets the drive an act needs: 0.005 executes
+  // drives above ~0.09, which the appendix's distance terms (0.2 mProx(E_P) m(E_P),
+  // 0.6 mProx(E) m(E)) reach only near a resource, while A(res) m(res) at the resource gives far
+  // more. 0.045 (our first choice) executed a drive of 0.01: the animat stopped to "reload"
+  // seconds after a resource came into view (measured in exp2_new: ReloadE_P 5 s into every
+  // test, metres away from any E_P). The bare loop's classic 0.4 selection (EP 0.040, no
+  // persistence) is below its rest (0.1385) but not executed at this threshold.
+  double dorsal_threshold = 0.005;
   // Chosen default: the ventral winner's EP/SNr is ~0.20 with the dorsal loop at rest and
   // >= 0.32 under any dorsal drive of 0.3 or more (MODEL.md §2, reproduced in
   // tests/bg_test.cpp); unselected directions sit at 0.6-0.84. 0.26 lets the rest winner

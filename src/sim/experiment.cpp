@@ -222,7 +222,9 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
 std::string rows_csv(const std::vector<RunRow>& rows) {
   std::string out = "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,wall_s\n";
   for (const auto& r : rows) {
-    out += std::to_string(r.index) + ',' + std::to_string(r.row) + ',' + r.row_label + ',' + std::to_string(r.replicate) +
+    std::string label = r.row_label;  // the analysis takes labels from the plan; keep the CSV flat
+    std::replace(label.begin(), label.end(), ',', ';');
+    out += std::to_string(r.index) + ',' + std::to_string(r.row) + ',' + label + ',' + std::to_string(r.replicate) +
            ',' + r.scene + ',' + std::to_string(r.seed) + ',' + r.condition + ',' + r.end_cause + ',';
     append_double(out, r.survival_s);
     out += ',' + r.choice + ',' + r.first_reload + ',';
