@@ -455,8 +455,10 @@ StuckStats drive(const Scene& s, const std::string& stream, double hold_min_s, d
 // Headings held 20 to 40 s: long enough for the animat to turn to any of them (18 s for a
 // half turn at 10 deg/s), so an unobstructed animat always moves (over 4.5 m in every 30 s,
 // measured in an open 200 m arena) and what is tested is the reflex against persistent
-// commands into walls. Both criteria of the issue. Measured over 20 other seeds per scene:
-// 159 of 160 runs meet both (the other: 5.35 s of contact at a T-junction corner).
+// commands into walls. Both criteria of the issue. Measured over 20 other seeds per scene
+// (the default parameters): 146 of 160 runs meet both (2 exceed 5 s of contact, 12 move less
+// than 0.5 m in some 30 s, hovering at a wall the command points into); with the optional
+// hysteresis (ReflexParams::release_m = 1 m) 159 of 160.
 TEST(Reflex, KeepsTheAnimatFromGettingStuckInEveryScene) {
   for (const char* n : kShipped) {
     const StuckStats st = drive(shipped(n), n, 20, 40);
@@ -471,7 +473,7 @@ TEST(Reflex, KeepsTheAnimatFromGettingStuckInEveryScene) {
 // Headings changing every 1 to 10 s: contact only. With such commands the animat spends much
 // of its time turning (10 deg/s), and even in open space some 30 s hold under 0.5 m of travel
 // (0.37 m, measured), so the travel criterion would test the turning law, not the reflex.
-// Measured over 20 other seeds per scene: 159 of 160 runs stay under 5 s of contact.
+// Measured over 20 other seeds per scene: all 160 runs stay under 5 s of contact.
 TEST(Reflex, NeverPinsTheAnimatToAWallUnderFastChangingCommands) {
   for (const char* n : kShipped) {
     const StuckStats st = drive(shipped(n), std::string(n) + "/fast", 1, 10);
