@@ -150,7 +150,16 @@ TEST(Scene, CheckCommandValidatesShippedScenesAndFailsCleanly) {
     const auto r = test::run_animat(std::string("check '") + ANIMAT_SOURCE_DIR + "/scenes/" + n + ".json'", dir);
     EXPECT_EQ(r.exit_code, 0) << n << ": " << r.err;
     EXPECT_NE(r.out.find("valid"), std::string::npos) << n;
+    EXPECT_EQ(r.out.find("NOT REACHABLE"), std::string::npos) << n;
+    EXPECT_NE(r.out.find("m from the start"), std::string::npos) << n;
   }
+  // A resource walled in: valid, but reported unreachable.
+  json boxed = box();
+  boxed["walls"].push_back({{"points", {{0.5, 0.5}, {1.5, 0.5}, {1.5, 1.5}, {0.5, 1.5}, {0.5, 0.5}}}, {"gray", 60}});
+  test::write_file(dir / "boxed.json", boxed.dump());
+  const auto rb = test::run_animat("check '" + (dir / "boxed.json").string() + "'", dir);
+  EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  EXPECT_NE(rb.out.find("NOT REACHABLE"), std::string::npos) << rb.out;
   json j = box();
   j["walls"][1]["gray"] = 300;
   test::write_file(dir / "bad.json", j.dump(2));

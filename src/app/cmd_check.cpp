@@ -1,10 +1,12 @@
 // `animat check SCENE`: validates a scene file (world/scene.hpp) and prints a short summary.
 // A bad scene is one line "animat: error: FILE: key.path: what was expected", exit code 2.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "app/commands.hpp"
+#include "world/free_space.hpp"
 #include "world/scene.hpp"
 #include "world/world.hpp"
 
@@ -19,6 +21,21 @@ void add_check_command(CLI::App& app, Action& run) {
   sub->callback([path, &run] { run = [path]() {
     const world::Scene s = world::load_scene(*path);
     const world::World w(s);  // builds the Box2D world too: proves the scene is usable
+    // Shortest path from the start to where each resource becomes usable (5 cm grid).
+    const world::FreeSpace fs(s);
+    const auto from_start = fs.distances_from({s.start.x_m, s.start.y_m});
+    auto path_to = [&](const world::ResourceSpec& r) {
+      double best = 1e300;
+      for (int i = 0; i < fs.cells(); ++i) {
+        if (!fs.free(i)) continue;
+        const world::Vec2 c = fs.centre_of(i);
+        if (world::norm(c - r.centre) >= s.sensors.usable_distance_m) continue;
+        bool blocked = false;
+        for (const auto& wl : s.walls) blocked = blocked || world::segments_intersect(c, r.centre, wl.a, wl.b);
+        if (!blocked) best = std::min(best, from_start[static_cast<std::size_t>(i)]);
+      }
+      return best;
+    };
     std::printf("scene %s (%s): valid\n", s.name.c_str(), s.file.c_str());
     std::printf("  arena %g x %g m, %zu wall segments\n", s.width_m, s.height_m, s.walls.size());
     for (const auto& r : w.resources()) {
@@ -29,7 +46,11 @@ void add_check_command(CLI::App& app, Action& run) {
       if (r.spec.appear_s > 0) std::printf(", appears at %g s", r.spec.appear_s);
       if (r.spec.disappear_s < 1e300) std::printf(", removed at %g s", r.spec.disappear_s);
       if (r.spec.capacity < 1e300) std::printf(", capacity %g", r.spec.capacity);
-      std::printf("\n");
+      const double d = path_to(r.spec);
+      if (d < 1e300)
+        std::printf(", usable %.1f m from the start\n", d);
+      else
+        std::printf(", NOT REACHABLE from the start\n");
     }
     std::printf("  start (%.2f, %.2f) m heading %g deg; E %g, E_P %g, fear %g\n", s.start.x_m, s.start.y_m,
                 world::rad_to_deg(s.start.heading_rad), s.initial.E, s.initial.Ep, s.initial.fear);
