@@ -1,0 +1,31 @@
+# animat_render: draw list (pure), GL backend (OSMesa / EGL), ImGui overlay, PNG, video, capture.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ANIMAT_GFX REQUIRED IMPORTED_TARGET osmesa egl imgui stb)
+pkg_check_modules(ANIMAT_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+
+# Shaders: shaders/*.glsl embedded into a generated source at build time.
+file(GLOB ANIMAT_SHADERS CONFIGURE_DEPENDS ${ANIMAT_SOURCE_DIR}/shaders/*.glsl)
+set(ANIMAT_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shaders_embedded.cpp)
+add_custom_command(
+  OUTPUT ${ANIMAT_SHADERS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${ANIMAT_SHADERS_CPP} -DSHADER_DIR=${ANIMAT_SOURCE_DIR}/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  DEPENDS ${ANIMAT_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+  COMMENT "Embedding shaders/*.glsl" VERBATIM)
+
+# Dear ImGui's OpenGL3 backend from the sources Debian ships (see imgui_gl.hpp for why the
+# prebuilt one in libimgui.a cannot be used). Not our code: compiled without our warnings.
+set(ANIMAT_IMGUI_GL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
+if(NOT EXISTS ${ANIMAT_IMGUI_GL3})
+  message(FATAL_ERROR "missing ${ANIMAT_IMGUI_GL3} (package libimgui-dev)")
+endif()
+set_source_files_properties(${ANIMAT_IMGUI_GL3} PROPERTIES
+  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  COMPILE_OPTIONS "-w;-include;${CMAKE_CURRENT_SOURCE_DIR}/imgui_gl_loader.h")
+
+add_library(animat_render STATIC
+  draw_list.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp overlay.cpp shaders.cpp
+  image.cpp
+  ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
+target_include_directories(animat_render PRIVATE /usr/include/imgui/backends)
+target_link_libraries(animat_render PUBLIC animat_bg nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE PkgConfig::ANIMAT_GFX PkgConfig::ANIMAT_AV)
