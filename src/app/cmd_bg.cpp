@@ -1,12 +1,18 @@
-// `animat bg`: trace the GPR loops under a salience schedule (see bg/trace.hpp).
+// `animat bg`: trace the GPR loops under a salience schedule (see bg/trace.hpp), and
+// optionally watch them: --video streams an MP4 of the dorsal bars and the ventral polar panel,
+// --frames writes one PNG + JSON per chosen step (render/capture.hpp). The default --speed is
+// 0.1 simulated second per video second (slow motion): the loops settle within ~0.1 s.
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/capture_cli.hpp"
 #include "app/commands.hpp"
 #include "bg/trace.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "render/bg_frame.hpp"
+#include "render/capture.hpp"
 
 namespace animat::app {
 
@@ -21,6 +27,7 @@ void add_bg_command(CLI::App& app, Action& run) {
     bool persistence = false;
   };
   auto a = std::make_shared<Args>();
+  auto cap = std::make_shared<CaptureCli>();
   CLI::App* sub = app.add_subcommand("bg", "Trace the basal-ganglia loops under a salience schedule");
   sub->add_option("--loop", a->loop, "dorsal | ventral | coupled")->required();
   sub->add_option("--saliences", a->saliences, "CSV schedule: t,d0..d{N-1},v0..v{M-1}")->required();
@@ -32,8 +39,9 @@ void add_bg_command(CLI::App& app, Action& run) {
   sub->add_flag("--persistence", a->persistence,
                 "add the appendix's thalamo-cortical persistence terms (0.4 P dorsal, 0.2 P ventral) to the saliences");
   sub->add_option("--out", a->out, "output CSV")->required();
+  add_capture_options(sub, *cap, "--frames-every", 0.1);
   // Set the action only when this subcommand is the one parsed (several commands register).
-  sub->callback([a, &run] { run = [a]() {
+  sub->callback([a, cap, &run] { run = [a, cap]() {
     bg::TraceOptions opt;
     opt.loop = bg::parse_loop_kind(a->loop);
     opt.preset = bg::preset(a->preset);
@@ -46,10 +54,48 @@ void add_bg_command(CLI::App& app, Action& run) {
     opt.every = a->every;
     opt.persistence = a->persistence;
     const bg::Schedule sched = bg::load_schedule(a->saliences);
+    bg::validate(opt, sched);  // before any output exists
+    std::unique_ptr<render::Capture> capture;
+    if (cap->enabled()) {
+      render::CaptureOptions co = cap->options();
+      co.progress_end_s = opt.duration_s;
+      capture = std::make_unique<render::Capture>(co);
+      const auto& readout = opt.preset.readout;
+      opt.observer = [&capture, &readout, speed = co.speed](const bg::TraceStep& ts) {
+        if (capture->wants(ts.t_s, ts.step)) {
+          render::FrameState fs;
+          if (ts.dorsal) fs.dorsal = render::dorsal_view(*ts.dorsal, *ts.dorsal_salience, readout.dorsal_threshold);
+          if (ts.ventral) fs.ventral = render::ventral_view(*ts.ventral, *ts.ventral_salience, readout.ventral_threshold);
+          fs.overlay.t_s = ts.t_s;
+          fs.overlay.speed_factor = speed;
+          if (ts.dorsal && fs.dorsal.selected >= 0) fs.overlay.selected_act = "channel " + std::to_string(fs.dorsal.selected);
+          fs.overlay.heading_rad = fs.ventral.heading_rad;
+          capture->add(fs, ts.t_s, ts.step);
+        }
+        return !render::Capture::interrupted();
+      };
+    }
     AtomicFile out(a->out);  // removed again if anything below throws
-    bg::run_trace(opt, sched, [&](std::string_view s) { out.write(s); });
+    const bg::TraceResult r = bg::run_trace(opt, sched, [&](std::string_view s) { out.write(s); });
+    if (capture) capture->finish();
+    auto report_capture = [&](std::FILE* f) {
+      if (!capture) return;
+      if (!cap->video.empty())
+        std::fprintf(f, "animat bg: wrote video %s (%ld frames, %s)\n", cap->video.c_str(), capture->video_frames(),
+                     capture->codec_name().c_str());
+      if (!cap->frames.empty())
+        std::fprintf(f, "animat bg: wrote %ld PNG frames and frames.csv in %s\n", capture->png_frames(), cap->frames.c_str());
+    };
+    if (r.stopped) {
+      // Interrupted (Ctrl-C): the video and frames are finalised; the CSV would be partial.
+      out.discard();
+      std::fprintf(stderr, "animat bg: interrupted at t = %g s; trace not written\n", r.steps * opt.dt_s);
+      report_capture(stderr);
+      return 130;
+    }
     out.commit();
     std::printf("animat bg: wrote %s\n", a->out.c_str());
+    report_capture(stdout);
     return 0;
   }; });
 }

@@ -39,8 +39,7 @@ void values_for(std::string& out, const LoopState& s) {
 
 }  // namespace
 
-void run_trace(const TraceOptions& opt, const Schedule& sched,
-               const std::function<void(std::string_view)>& sink) {
+void validate(const TraceOptions& opt, const Schedule& sched) {
   const bool has_d = opt.loop != LoopKind::Ventral;
   const bool has_v = opt.loop != LoopKind::Dorsal;
   if (has_d && sched.dorsal_channels == 0)
@@ -55,6 +54,14 @@ void run_trace(const TraceOptions& opt, const Schedule& sched,
   if (opt.every < 1) throw InputError("--every", "expected an integer >= 1");
   const long steps = std::lround(opt.duration_s / opt.dt_s);
   if (steps < 1) throw InputError("--duration", "shorter than one step of dt");
+}
+
+TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
+               const std::function<void(std::string_view)>& sink) {
+  validate(opt, sched);
+  const bool has_d = opt.loop != LoopKind::Ventral;
+  const bool has_v = opt.loop != LoopKind::Dorsal;
+  const long steps = std::lround(opt.duration_s / opt.dt_s);
 
   CoupledModel model;
   if (has_d) model.dorsal = LoopModel(opt.preset.gpr, LateralShape::Uniform, sched.dorsal_channels, opt.dt_s);
@@ -75,17 +82,42 @@ void run_trace(const TraceOptions& opt, const Schedule& sched,
   const double wd = opt.persistence ? opt.preset.dorsal_persistence : 0.0;
   const double wv = opt.persistence ? opt.preset.ventral_persistence : 0.0;
   Eigen::ArrayXd sd, sv;
-  for (long i = 0; i < steps; ++i) {
+  auto saliences = [&](long i) {
     const size_t row = sched.row_at(i * opt.dt_s);
     if (has_d) sd = sched.dorsal[row] + wd * ds.y[P];
     if (has_v) sv = sched.ventral[row] + wv * vs.y[P];
+  };
+  auto observe = [&](long step) {
+    if (!opt.observer) return true;
+    TraceStep ts;
+    ts.step = step;
+    ts.t_s = step * opt.dt_s;
+    if (has_d) ts.dorsal = &ds, ts.dorsal_salience = &sd;
+    if (has_v) ts.ventral = &vs, ts.ventral_salience = &sv;
+    return opt.observer(ts);
+  };
+  TraceResult result;
+  saliences(0);
+  if (!observe(0)) {
+    result.stopped = true;
+    sink(out);
+    return result;
+  }
+  for (long i = 0; i < steps; ++i) {
+    saliences(i);
     // Synchronous coupling: the ventral EP/SNr reads the dorsal STN of the previous step.
     const double dorsal_stn = has_d ? ds.y[STN].sum() : 0.0;
     if (has_d) step(model.dorsal, ds, sd, 0.0);
     if (has_v)
       step(model.ventral, vs, sv, opt.loop == LoopKind::Coupled ? model.ventral.params.w_trans_stn * dorsal_stn : 0.0);
 
-    if ((i + 1) % opt.every != 0) continue;
+    result.steps = i + 1;
+    const bool go_on = observe(i + 1);
+    if (!go_on) result.stopped = true;
+    if ((i + 1) % opt.every != 0) {
+      if (!go_on) break;
+      continue;
+    }
     append_double(out, (i + 1) * opt.dt_s);
     if (has_d) values_for(out, ds);
     if (has_v) values_for(out, vs);
@@ -103,8 +135,10 @@ void run_trace(const TraceOptions& opt, const Schedule& sched,
       sink(out);
       out.clear();
     }
+    if (!go_on) break;
   }
   sink(out);
+  return result;
 }
 
 }  // namespace animat::bg

@@ -18,6 +18,18 @@ namespace animat::bg {
 
 enum class LoopKind { Dorsal, Ventral, Coupled };
 
+// What an observer (the renderer's capture) sees once before the first step (step 0, t = 0)
+// and after every step: the loop states and the saliences that drove the step (persistence
+// included). Pointers are null for an absent loop and valid only during the call.
+struct TraceStep {
+  long step = 0;
+  double t_s = 0;
+  const LoopState* dorsal = nullptr;
+  const LoopState* ventral = nullptr;
+  const Eigen::ArrayXd* dorsal_salience = nullptr;
+  const Eigen::ArrayXd* ventral_salience = nullptr;
+};
+
 struct TraceOptions {
   LoopKind loop = LoopKind::Dorsal;
   double duration_s = 1.0;
@@ -25,11 +37,20 @@ struct TraceOptions {
   long every = 1;             // one output row every `every` steps
   bool persistence = false;   // add the preset's persistence terms w * y_P to the saliences
   BgPreset preset;
+  // Optional; returning false stops the trace after that step (e.g. on Ctrl-C).
+  std::function<bool(const TraceStep&)> observer;
 };
 
-// Validates options against the schedule (InputError naming the option or the file), then
-// runs and streams the CSV text to `sink` in chunks.
-void run_trace(const TraceOptions& opt, const Schedule& sched,
+struct TraceResult {
+  long steps = 0;        // steps run
+  bool stopped = false;  // the observer stopped the trace early
+};
+
+// Checks the options against the schedule: InputError naming the option or the file.
+void validate(const TraceOptions& opt, const Schedule& sched);
+
+// Validates (as above), then runs and streams the CSV text to `sink` in chunks.
+TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
                const std::function<void(std::string_view)>& sink);
 
 LoopKind parse_loop_kind(const std::string& s);  // InputError for unknown names

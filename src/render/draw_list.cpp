@@ -100,7 +100,10 @@ void build_world(Builder& b, const FrameState& st, const RenderOptions& o, const
     b.rect({lo.x, hi.y, hi.x, lo.y}, kFloor, kZFloor, Tag::Floor);
     for (size_t i = 0; i < st.walls.size(); ++i) {
       const Wall& w = st.walls[i];
-      b.line(wm(w.a_m), wm(w.b_m), std::max(3.0f * s, wm.len(0.05)), gray(w.gray), kZWorld, Tag::Wall, static_cast<int>(i));
+      const float width = std::max(3.0f * s, wm.len(0.05));
+      // A light halo first, so that dark walls stay visible on the dark floor.
+      b.line(wm(w.a_m), wm(w.b_m), width + 2.0f * s, {110, 130, 150, 255}, kZWorld, Tag::WallHalo, static_cast<int>(i));
+      b.line(wm(w.a_m), wm(w.b_m), width, gray(w.gray), kZWorld, Tag::Wall, static_cast<int>(i));
     }
     for (size_t i = 0; i < st.resources.size(); ++i) {
       const Resource& r = st.resources[i];
@@ -201,7 +204,17 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
   const Box area{box.x0 + 12 * s, box.y0 + 48 * s, box.x1 - 12 * s, box.y1 - 36 * s};
   const float group = area.w() / n;
   const float bar = std::min(group * 0.3f, 40 * s);
-  auto y_of = [&](double v01) { return static_cast<float>(area.y1 - clamp01(v01) * area.h()); };
+  // Outputs live in [0, 1]; saliences can exceed 1 (drive + persistence): the axis grows to
+  // the largest salience, and says so.
+  double top = 1.0;
+  for (double x : v.salience)
+    if (std::isfinite(x)) top = std::max(top, x);
+  auto y_of = [&](double x) { return static_cast<float>(area.y1 - std::clamp(x / top, 0.0, 1.0) * area.h()); };
+  if (top > 1.0) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "axis 0..%.2f", top);
+    b.text({area.x0, box.y0 + 26 * s}, buf, 12 * s);
+  }
   b.line({area.x0, area.y1}, {area.x1, area.y1}, 1, {120, 120, 130, 255}, kZPanel, Tag::Panel);
   b.text({box.x1 - 10 * s, box.y0 + 26 * s}, "salience", 12 * s, Align::Right, kSalienceColor);
   b.text({box.x1 - 80 * s, box.y0 + 26 * s}, "EP/SNr", 12 * s, Align::Right, kEpColor);
@@ -235,10 +248,13 @@ void build_ventral(Builder& b, const VentralView& v, Box box) {
   const float r_s0 = 0.12f * R, r_s1 = 0.42f * R, r_e0 = 0.47f * R, r_e1 = 0.86f * R, r_d0 = 0.90f * R, r_d1 = R;
   const double step = 2 * kPi / n;
   const auto& ep = v.ep();
+  double sal_top = 1.0;  // as in the dorsal panel: saliences above 1 rescale their ring
+  for (double x : v.salience)
+    if (std::isfinite(x)) sal_top = std::max(sal_top, x);
   for (int k = 0; k < n; ++k) {
     const double mid = v.channel0_rad + k * step;
     const float a0 = screen_angle(mid + step * 0.42), a1 = screen_angle(mid - step * 0.42);
-    const double sal = clamp01(v.salience[k]);
+    const double sal = std::isfinite(v.salience[k]) ? std::clamp(v.salience[k] / sal_top, 0.0, 1.0) : 0.0;
     if (sal > 0) b.sector(c, r_s0, r_s0 + static_cast<float>(sal) * (r_s1 - r_s0), a0, a1, kSalienceColor, kZData, Tag::VentralSalience, k);
     if (k < static_cast<int>(ep.size())) {
       const double y = clamp01(ep[k]);

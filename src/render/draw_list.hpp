@@ -43,7 +43,7 @@ enum Z : std::uint8_t {
 
 // What an item is, for tests and debugging (not used by the backend).
 enum class Tag : std::uint8_t {
-  Panel, Floor, Wall, Resource, ResourceOutline, AnimatBody, AnimatHeading, Reflex, CameraCell,
+  Panel, Floor, Wall, WallHalo, Resource, ResourceOutline, AnimatBody, AnimatHeading, Reflex, CameraCell,
   SonarRay, TrueTrajectory, EstimatedTrajectory, MapNode, MapLink, MapAssociation, PlannedDirection,
   DorsalSalience, DorsalEp, DorsalThreshold, DorsalSelected, VentralSalience, VentralEp,
   VentralDisinhibition, VentralThreshold, VentralHeading, Label
