@@ -35,9 +35,9 @@ render::CaptureOptions CaptureCli::options() const {
   o.from_s = from;
   o.to_s = to;
   if (every_step) o.frames_every_steps = 1;
-  if (every != 0) {
-    if (every < 1) throw InputError(every_name, "expected an integer >= 1");
-    o.frames_every_steps = every;
+  if (every) {
+    if (*every < 1) throw InputError(every_name, "expected an integer >= 1");
+    o.frames_every_steps = *every;
   }
   o.gl = render::parse_gl_backend(gl, "--gl");
   o.render.layers = render::parse_layers(layers, "--layers");

@@ -6,6 +6,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "render/capture.hpp"
@@ -15,7 +16,7 @@ namespace animat::app {
 struct CaptureCli {
   std::string video, frames, size = "1280x720", gl = "osmesa", layers = "all", codec = "auto";
   double fps = 30, speed = 10, from = 0, to = std::numeric_limits<double>::infinity();
-  long every = 0;
+  std::optional<long> every;
   bool every_step = false;
   std::string every_name;
 

@@ -209,7 +209,10 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
   double top = 1.0;
   for (double x : v.salience)
     if (std::isfinite(x)) top = std::max(top, x);
-  auto y_of = [&](double x) { return static_cast<float>(area.y1 - std::clamp(x / top, 0.0, 1.0) * area.h()); };
+  auto y_of = [&](double x) {
+    const double f = std::isfinite(x) ? std::clamp(x / top, 0.0, 1.0) : 0.0;
+    return static_cast<float>(area.y1 - f * area.h());
+  };
   if (top > 1.0) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "axis 0..%.2f", top);

@@ -1,0 +1,602 @@
+// Tests of src/render: the pure draw list (no GL), shader compile/link logs, golden images,
+// the overlay, PNG/JSON output, the video encoder (decoded back through libavformat) and the
+// Capture pipeline. GL tests run on OSMesa (and on EGL surfaceless when the machine has it).
+//
+// Golden images: tests/golden/*.png, 640x360, ImGui's built-in font (no installed font file).
+// Tolerance, per pixel: a pixel matches when every RGBA channel is within 16 levels of the
+// reference; at most 0.5% of the pixels may differ by more (room for rasteriser rounding
+// differences between Mesa/llvmpipe versions, not for a missing or moved item).
+// Regenerate after an intended change with ANIMAT_UPDATE_GOLDEN=1 and look at the result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "bg/presets.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "render/bg_frame.hpp"
+#include "render/capture.hpp"
+#include "render/draw_list.hpp"
+#include "render/frame_json.hpp"
+#include "render/gl_context.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/image.hpp"
+#include "render/video.hpp"
+#include "test_util.hpp"
+
+using namespace animat::render;
+namespace fs = std::filesystem;
+using animat::test::scratch_dir;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr int kGoldenTolerance = 16;
+constexpr double kGoldenMaxFraction = 0.005;
+
+// A small fixed scene: 6 m x 4 m arena, four walls of different grays and an inner wall, one
+// resource of each type in each state, the animat with camera, sonars and reflex, trajectories,
+// a 5-node map, both loops and the overlay.
+FrameState test_scene() {
+  FrameState s;
+  s.arena_min_m = {0, 0};
+  s.arena_max_m = {6, 4};
+  s.walls = {{{0, 0}, {6, 0}, 0}, {{6, 0}, {6, 4}, 127}, {{6, 4}, {0, 4}, 255}, {{0, 4}, {0, 0}, 31}, {{3, 0}, {3, 2}, 200}};
+  s.resources = {{ResourceType::E, {1, 3}, 0.5, ResourceStatus::Present, ""},
+                 {ResourceType::Ep, {5, 3}, 0.5, ResourceStatus::Exhausted, "Ep1"},
+                 {ResourceType::Ep, {5, 1}, 0.5, ResourceStatus::Present, "Ep2"},
+                 {ResourceType::DA, {1, 1}, 0.5, ResourceStatus::Absent, ""}};
+  AnimatPose& a = s.animat;
+  a.present = true;
+  a.position_m = {2, 2};
+  a.heading_rad = kPi / 4;
+  for (int k = 0; k < 36; ++k) a.camera_gray.push_back(k * 7.0);
+  for (int k = 0; k < 8; ++k) a.sonar.push_back({k * kPi / 4, 0.5 + 0.25 * k});
+  a.reflex = true;
+  for (int i = 0; i <= 20; ++i) {
+    s.true_trajectory.push_back({i * 5.0, {0.5 + i * 0.075, 2 + 0.5 * std::sin(i * 0.3)}});
+    s.estimated_trajectory.push_back({i * 5.0, {0.55 + i * 0.075, 2.1 + 0.5 * std::sin(i * 0.3)}});
+  }
+  for (int i = 0; i < 5; ++i) s.map.nodes.push_back({{0.8 + i * 0.5, 0.6}, i / 4.0, {i == 4 ? 0.9 : 0.0, i == 2 ? 0.5 : 0.0, 0.0}});
+  for (int i = 0; i < 4; ++i) s.map.links.push_back({i, i + 1});
+  s.map.planned_direction_rad = kPi / 2;
+  s.dorsal.salience = {0.4, 0.7};
+  s.dorsal.nucleus[kEpIndex] = {0.14, 0.0};
+  s.dorsal.threshold = 0.045;
+  s.dorsal.selected = 1;
+  s.dorsal.channel_names = {"ReloadE", "ReloadEp"};
+  for (int k = 0; k < 36; ++k) {
+    const double d = std::min(std::abs(k - 9), 36 - std::abs(k - 9));
+    s.ventral.salience.push_back(0.5 * std::exp(-0.1 * d * d));
+    s.ventral.nucleus[kEpIndex].push_back(0.2 + 0.6 * (1 - std::exp(-0.05 * d * d)));
+  }
+  s.ventral.threshold = 0.26;
+  s.ventral.heading_rad = kPi / 2;
+  OverlayValues& o = s.overlay;
+  o.t_s = 100;
+  o.E = 0.6;
+  o.Ep = 0.3;
+  o.D = 0.2;
+  o.motivations = {{"m(E)", 0.3}, {"m(E_P)", 0.7}};
+  o.selected_act = "ReloadEp";
+  o.heading_rad = kPi / 2;
+  o.speed_factor = 10;
+  for (int i = 0; i < 50; ++i) {
+    o.E_history.push_back(0.6f + 0.1f * std::sin(i * 0.2f));
+    o.Ep_history.push_back(0.3f);
+    o.D_history.push_back(i / 50.0f);
+  }
+  s.caption = "The animat heads for the E_P resource it remembers.";
+  return s;
+}
+
+template <class V>
+long count_tag(const V& items, Tag t) {
+  return std::count_if(items.begin(), items.end(), [&](const auto& it) { return it.tag == t; });
+}
+
+RenderOptions small(std::uint32_t layers = kLayerAll) {
+  RenderOptions o;
+  o.width_px = 640;
+  o.height_px = 360;
+  o.layers = layers;
+  o.font_path = "";  // built-in font: goldens depend on no installed file
+  return o;
+}
+
+bool is_background(const std::uint8_t* p, Color bg) { return p[0] == bg.r && p[1] == bg.g && p[2] == bg.b; }
+
+}  // namespace
+
+// ---- draw list (no GL) ----------------------------------------------------------------------
+
+TEST(DrawList, KnownSceneHasTheExpectedItems) {
+  const FrameState s = test_scene();
+  const DrawList d = build_draw_list(s, small());
+  EXPECT_EQ(count_tag(d.lines, Tag::Wall), 5);
+  EXPECT_EQ(count_tag(d.lines, Tag::WallHalo), 5);
+  // Walls carry their gray.
+  for (const LineItem& l : d.lines)
+    if (l.tag == Tag::Wall) {
+      const auto g = static_cast<std::uint8_t>(s.walls[l.index].gray);
+      EXPECT_EQ(l.color, (Color{g, g, g, 255})) << "wall " << l.index;
+    }
+  // Present resources are filled squares of their type's colour; exhausted and absent ones are
+  // four outline segments.
+  EXPECT_EQ(count_tag(d.rects, Tag::Resource), 2);
+  EXPECT_EQ(count_tag(d.lines, Tag::ResourceOutline), 8);
+  for (const RectItem& r : d.rects) {
+    if (r.tag == Tag::Resource) { EXPECT_EQ(r.color, resource_color(s.resources[r.index].type)); }
+  }
+  // Labels: E, Ep1 (exhausted), Ep2, DA (absent).
+  std::vector<std::string> labels;
+  for (const TextItem& t : d.texts) {
+    if (t.tag == Tag::Label && t.index >= 0 && t.index < 4 && t.pos.x < d.layout.world.x1) labels.push_back(t.text);
+  }
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "E"), labels.end());
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "Ep1 (exhausted)"), labels.end());
+  EXPECT_NE(std::find(labels.begin(), labels.end(), "DA (absent)"), labels.end());
+  // The animat: body, heading, 36 camera cells in their grays, 8 sonar rays, the reflex.
+  EXPECT_EQ(count_tag(d.circles, Tag::AnimatBody), 1);
+  EXPECT_EQ(count_tag(d.lines, Tag::AnimatHeading), 1);
+  EXPECT_EQ(count_tag(d.sectors, Tag::CameraCell), 36);
+  for (const SectorItem& c : d.sectors) {
+    if (c.tag == Tag::CameraCell) { EXPECT_EQ(c.color.r, static_cast<std::uint8_t>(c.index * 7)); }
+  }
+  EXPECT_EQ(count_tag(d.lines, Tag::SonarRay), 8);
+  EXPECT_GE(count_tag(d.circles, Tag::Reflex), 1);
+  // Trajectories: one segment per consecutive pair, the oldest faintest.
+  EXPECT_EQ(count_tag(d.lines, Tag::TrueTrajectory), 20);
+  EXPECT_EQ(count_tag(d.lines, Tag::EstimatedTrajectory), 20);
+  // Map: 5 nodes, 4 links, 2 associations, a planned direction arrow (3 segments).
+  EXPECT_EQ(count_tag(d.circles, Tag::MapNode), 5);
+  EXPECT_EQ(count_tag(d.lines, Tag::MapLink), 4);
+  EXPECT_EQ(count_tag(d.circles, Tag::MapAssociation), 2);
+  EXPECT_EQ(count_tag(d.lines, Tag::PlannedDirection), 3);
+  // BG: 2 dorsal channels (salience + EP bars, thresholds), the selected one highlighted;
+  // 36 ventral channels, disinhibition only where EP < threshold, the threshold circle, arrow.
+  EXPECT_EQ(count_tag(d.rects, Tag::DorsalSalience), 2);
+  EXPECT_EQ(count_tag(d.rects, Tag::DorsalEp), 2);
+  EXPECT_EQ(count_tag(d.lines, Tag::DorsalThreshold), 2);
+  ASSERT_EQ(count_tag(d.rects, Tag::DorsalSelected), 1);
+  for (const RectItem& r : d.rects) {
+    if (r.tag == Tag::DorsalSelected) { EXPECT_EQ(r.index, 1); }
+  }
+  EXPECT_EQ(count_tag(d.sectors, Tag::VentralEp), 36);
+  long below = 0;
+  for (double y : s.ventral.ep()) below += y < s.ventral.threshold;
+  EXPECT_EQ(count_tag(d.sectors, Tag::VentralDisinhibition), below);
+  EXPECT_GT(below, 0);
+  EXPECT_LT(below, 36);
+  EXPECT_EQ(count_tag(d.circles, Tag::VentralThreshold), 1);
+  EXPECT_EQ(count_tag(d.lines, Tag::VentralHeading), 3);
+  EXPECT_TRUE(d.overlay);
+  EXPECT_EQ(d.caption, s.caption);
+}
+
+TEST(DrawList, GeometryFollowsTheWorld) {
+  const FrameState s = test_scene();
+  const DrawList d = build_draw_list(s, small());
+  // North is up: the E resource (y = 3) is above the DA outline (y = 1); east is right.
+  P2 e{}, ep2{};
+  for (const RectItem& r : d.rects) {
+    if (r.tag == Tag::Resource && r.index == 0) e = {(r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2};
+    if (r.tag == Tag::Resource && r.index == 2) ep2 = {(r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2};
+  }
+  EXPECT_LT(e.y, ep2.y - 10);  // E at y = 3 m is above Ep2 at y = 1 m
+  EXPECT_LT(e.x, ep2.x - 10);  // and to its west
+  EXPECT_TRUE(d.layout.world.contains(e));
+  // The resource square has the size of 0.5 m at the arena's scale (6 m across the box).
+  for (const RectItem& r : d.rects)
+    if (r.tag == Tag::Resource && r.index == 0) {
+      const float scale = (r.max.x - r.min.x) / 0.5f;
+      EXPECT_NEAR(scale, (d.layout.world.w() - 20 * 0.5f) / 6.0f, 0.5f);
+    }
+  // The heading segment points north-east on screen: right and up.
+  for (const LineItem& l : d.lines)
+    if (l.tag == Tag::AnimatHeading) {
+      EXPECT_GT(l.b.x, l.a.x);
+      EXPECT_LT(l.b.y, l.a.y);
+    }
+  // Trajectory alpha grows with recency (t = 100 s is now; fade 300 s).
+  std::vector<int> alpha;
+  for (const LineItem& l : d.lines)
+    if (l.tag == Tag::TrueTrajectory) alpha.push_back(l.color.a);
+  ASSERT_EQ(alpha.size(), 20u);
+  EXPECT_LT(alpha.front(), alpha.back());
+  EXPECT_TRUE(std::is_sorted(alpha.begin(), alpha.end()));
+  // Ventral heading arrow (90 deg) points up from the panel centre.
+  for (const LineItem& l : d.lines)
+    if (l.tag == Tag::VentralHeading) {
+      EXPECT_NEAR(l.a.x, l.b.x, 1.0) << "first segment is the shaft";
+      EXPECT_LT(l.b.y, l.a.y);
+      break;
+    }
+}
+
+TEST(DrawList, LayersSwitchOff) {
+  const FrameState s = test_scene();
+  const DrawList all = build_draw_list(s, small());
+  const DrawList d = build_draw_list(s, small(kLayerAll & ~(kLayerSonar | kLayerCamera | kLayerOverlay | kLayerCaption)));
+  EXPECT_EQ(count_tag(d.lines, Tag::SonarRay), 0);
+  EXPECT_EQ(count_tag(d.sectors, Tag::CameraCell), 0);
+  EXPECT_FALSE(d.overlay);
+  EXPECT_TRUE(d.caption.empty());
+  EXPECT_EQ(count_tag(d.lines, Tag::Wall), 5);
+  EXPECT_LT(d.size(), all.size());
+  const DrawList none = build_draw_list(s, small(0));
+  EXPECT_EQ(none.size(), 0u);
+  EXPECT_FALSE(none.overlay);
+}
+
+TEST(DrawList, WithoutAWorldTheVentralPanelTakesTheLeftSquare) {
+  FrameState s;
+  s.dorsal = test_scene().dorsal;
+  s.ventral = test_scene().ventral;
+  const DrawList d = build_draw_list(s, small());
+  EXPECT_TRUE(d.layout.world.empty());
+  EXPECT_EQ(d.layout.ventral.x0, 0);
+  EXPECT_EQ(d.layout.ventral.h(), 360);
+  EXPECT_EQ(count_tag(d.lines, Tag::Wall), 0);
+  EXPECT_EQ(count_tag(d.circles, Tag::AnimatBody), 0);
+  EXPECT_EQ(count_tag(d.sectors, Tag::VentralEp), 36);
+}
+
+TEST(DrawList, BadValuesAreClampedNotPropagated) {
+  FrameState s = test_scene();
+  s.dorsal.salience = {std::nan(""), 5.0};
+  s.ventral.nucleus[kEpIndex][3] = -1;
+  s.map.links.push_back({0, 99});  // out of range: skipped
+  const DrawList d = build_draw_list(s, small());
+  for (const RectItem& r : d.rects) {
+    EXPECT_TRUE(std::isfinite(r.min.y) && std::isfinite(r.max.y));
+    if (r.tag == Tag::DorsalSalience) { EXPECT_GE(r.min.y, d.layout.dorsal.y0); }
+  }
+  EXPECT_EQ(count_tag(d.lines, Tag::MapLink), 4);
+  EXPECT_THROW(build_draw_list(s, RenderOptions{0, 10}), std::invalid_argument);
+}
+
+TEST(DrawList, ParseLayers) {
+  EXPECT_EQ(parse_layers("all", "--layers"), kLayerAll);
+  EXPECT_EQ(parse_layers("none", "--layers"), 0u);
+  EXPECT_EQ(parse_layers("world,animat", "--layers"), kLayerWorld | kLayerAnimat);
+  EXPECT_EQ(parse_layers("-sonar,-map", "--layers"), kLayerAll & ~(kLayerSonar | kLayerMap));
+  try {
+    parse_layers("world,walls", "--layers");
+    FAIL();
+  } catch (const animat::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'walls'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--layers"), std::string::npos);
+  }
+}
+
+// ---- frame JSON (no GL) ---------------------------------------------------------------------
+
+TEST(FrameJson, HoldsEveryChannelOfEveryNucleus) {
+  const animat::bg::BgPreset p = animat::bg::preset("paper");
+  animat::bg::CoupledModel m{animat::bg::LoopModel(p.gpr, animat::bg::LateralShape::Uniform, 2, 0.001),
+                             animat::bg::LoopModel(p.gpr, animat::bg::LateralShape::Circular, 36, 0.001)};
+  animat::bg::CoupledState st(m);
+  Eigen::ArrayXd sd(2), sv = Eigen::ArrayXd::Zero(36);
+  sd << 0.4, 0.0;
+  sv(9) = sv(10) = 0.5;
+  for (int i = 0; i < 500; ++i) animat::bg::step(m, st, sd, sv);
+  FrameState s;
+  s.dorsal = dorsal_view(st.dorsal, sd, p.readout.dorsal_threshold, {"A", "B"});
+  s.ventral = ventral_view(st.ventral, sv, p.readout.ventral_threshold);
+  const auto j = nlohmann::json::parse(frame_json(s, 7, 0.5, 500));
+  EXPECT_EQ(j["frame"], 7);
+  EXPECT_EQ(j["step"], 500);
+  EXPECT_EQ(j["t_s"], 0.5);
+  for (const char* loop : {"dorsal", "ventral"})
+    for (const char* n : kNucleusNames) ASSERT_TRUE(j[loop].contains(n)) << loop << "." << n;
+  EXPECT_EQ(j["dorsal"]["ep"].size(), 2u);
+  EXPECT_EQ(j["ventral"]["ep"].size(), 36u);
+  EXPECT_EQ(j["dorsal"]["ep"][0].get<double>(), st.dorsal.y[animat::bg::EP][0]);
+  EXPECT_EQ(j["ventral"]["gp"][5].get<double>(), st.ventral.y[animat::bg::GP][5]);
+  EXPECT_EQ(j["dorsal"]["salience"][0], 0.4);
+  EXPECT_EQ(j["dorsal"]["selected"], animat::bg::dorsal_select(st.dorsal.y[animat::bg::EP], p.readout.dorsal_threshold));
+  EXPECT_EQ(j["dorsal"]["names"][1], "B");
+  EXPECT_EQ(j["ventral"]["disinhibition"].size(), 36u);
+  // The dorsal channel 0 is driven: selected; the ventral bump at 9-10 gives a heading near 95 deg,
+  // shunted or not depending on the dorsal drive: either a number or null, never missing.
+  EXPECT_EQ(j["dorsal"]["selected"], 0);
+  ASSERT_TRUE(j["ventral"].contains("heading_deg"));
+}
+
+// ---- GL: shaders, goldens, overlay ----------------------------------------------------------
+
+class Gl : public ::testing::Test {
+ protected:
+  static std::unique_ptr<GlContext> ctx;
+  static void SetUpTestSuite() { ctx = GlContext::create(GlBackend::OSMesa); }
+  static void TearDownTestSuite() { ctx.reset(); }
+};
+std::unique_ptr<GlContext> Gl::ctx;
+
+TEST_F(Gl, ContextIsAtLeast33Core) {
+  EXPECT_NE(ctx->version().find("Core"), std::string::npos) << ctx->version();
+  EXPECT_FALSE(ctx->renderer().empty());
+}
+
+TEST_F(Gl, EveryShaderCompilesAndLinksWithACleanLog) {
+  const auto logs = compile_all_programs();
+  ASSERT_EQ(logs.size(), 4u);
+  for (const ShaderLog& l : logs) {
+    EXPECT_TRUE(l.ok) << l.program << ": " << l.log;
+    std::string lower = l.log;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    EXPECT_EQ(lower.find("error"), std::string::npos) << l.program << ": " << l.log;
+    EXPECT_EQ(lower.find("warning"), std::string::npos) << l.program << ": " << l.log;
+  }
+}
+
+namespace {
+void check_golden(const Image& img, const std::string& name) {
+  const fs::path golden = fs::path(ANIMAT_SOURCE_DIR) / "tests" / "golden" / name;
+  if (std::getenv("ANIMAT_UPDATE_GOLDEN")) {
+    fs::create_directories(golden.parent_path());
+    write_png(img, golden.string(), 9);
+    GTEST_SKIP() << "updated " << golden;
+  }
+  const Image ref = read_png(golden.string());
+  ASSERT_EQ(ref.width, img.width);
+  ASSERT_EQ(ref.height, img.height);
+  const ImageDiff d = compare(img, ref, kGoldenTolerance);
+  if (d.fraction_over > kGoldenMaxFraction) write_png(img, (scratch_dir("golden") / name).string());
+  EXPECT_LE(d.fraction_over, kGoldenMaxFraction) << name << ": " << d.pixels_over << " pixels differ by more than "
+                                                  << kGoldenTolerance << " (max " << d.max_channel_diff << ")";
+}
+}  // namespace
+
+TEST_F(Gl, GoldenFullScene) {
+  GlRenderer r(640, 360, ctx->get_proc(), "");
+  check_golden(r.render(test_scene(), small()), "scene_640x360.png");
+}
+
+TEST_F(Gl, GoldenLoopsOnly) {
+  FrameState s;
+  s.dorsal = test_scene().dorsal;
+  s.ventral = test_scene().ventral;
+  s.overlay.t_s = 0.25;
+  s.overlay.selected_act = "channel 1";
+  GlRenderer r(640, 360, ctx->get_proc(), "");
+  check_golden(r.render(s, small()), "loops_640x360.png");
+}
+
+TEST_F(Gl, RenderingIsDeterministicAndTopRowFirst) {
+  GlRenderer r(640, 360, ctx->get_proc(), "");
+  const Image a = r.render(test_scene(), small());
+  const Image b = r.render(test_scene(), small());
+  EXPECT_EQ(a.rgba, b.rgba);
+  // Top-left corner is inside the world box floor margin: background; the world floor is a
+  // bluish fill in the left half; a resource square is where the draw list says.
+  const DrawList d = build_draw_list(test_scene(), small());
+  for (const RectItem& rc : d.rects)
+    if (rc.tag == Tag::Resource && rc.index == 0) {
+      const std::uint8_t* p = a.pixel(static_cast<int>((rc.min.x + rc.max.x) / 2), static_cast<int>((rc.min.y + rc.max.y) / 2));
+      EXPECT_EQ(p[0], rc.color.r);
+      EXPECT_EQ(p[1], rc.color.g);
+      EXPECT_EQ(p[2], rc.color.b);
+    }
+}
+
+TEST_F(Gl, OverlayRegionIsNotBackground) {
+  GlRenderer r(640, 360, ctx->get_proc(), "");
+  const FrameState s = test_scene();
+  const Image with = r.render(s, small());
+  const Image without = r.render(s, small(kLayerAll & ~kLayerOverlay));
+  const Box box = build_draw_list(s, small()).layout.overlay;
+  ASSERT_FALSE(box.empty());
+  const Color bg = build_draw_list(s, small()).background;
+  long differ = 0, not_bg = 0, n = 0;
+  for (int y = static_cast<int>(box.y0); y < static_cast<int>(box.y1); ++y)
+    for (int x = static_cast<int>(box.x0); x < static_cast<int>(box.x1); ++x, ++n) {
+      not_bg += !is_background(with.pixel(x, y), bg);
+      differ += std::memcmp(with.pixel(x, y), without.pixel(x, y), 3) != 0;
+    }
+  EXPECT_GT(not_bg, n * 9 / 10) << "the overlay window fills its box";
+  EXPECT_GT(differ, n / 2) << "and it is the overlay that does";
+}
+
+TEST_F(Gl, PngRoundTrips) {
+  GlRenderer r(64, 32, ctx->get_proc(), "");
+  const Image img = r.render(test_scene(), RenderOptions{64, 32, kLayerAll, 300, ""});
+  const fs::path dir = scratch_dir("png");
+  write_png(img, (dir / "a.png").string());
+  EXPECT_FALSE(fs::exists(dir / "a.png.partial"));
+  const Image back = read_png((dir / "a.png").string());
+  EXPECT_EQ(back.rgba, img.rgba);
+  EXPECT_THROW(write_png(img, (dir / "no" / "such" / "b.png").string()), animat::InputError);
+  EXPECT_THROW(read_png((dir / "missing.png").string()), animat::InputError);
+}
+
+TEST(GlEgl, SurfacelessMatchesOsmesa) {
+  std::unique_ptr<GlContext> egl;
+  try {
+    egl = GlContext::create(GlBackend::Egl);
+  } catch (const animat::InputError& e) {
+    GTEST_SKIP() << "no EGL surfaceless context here: " << e.what();
+  }
+  Image a;
+  {
+    GlRenderer r(640, 360, egl->get_proc(), "");
+    a = r.render(test_scene(), small());
+  }
+  egl.reset();
+  auto os = GlContext::create(GlBackend::OSMesa);
+  GlRenderer r(640, 360, os->get_proc(), "");
+  const Image b = r.render(test_scene(), small());
+  EXPECT_LE(compare(a, b, kGoldenTolerance).fraction_over, kGoldenMaxFraction);
+}
+
+// ---- video ----------------------------------------------------------------------------------
+
+namespace {
+std::vector<std::uint8_t> gradient(int w, int h, int t) {
+  std::vector<std::uint8_t> px(static_cast<size_t>(w) * h * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      std::uint8_t* p = &px[(static_cast<size_t>(y) * w + x) * 4];
+      p[0] = static_cast<std::uint8_t>(x + t), p[1] = static_cast<std::uint8_t>(y), p[2] = static_cast<std::uint8_t>(t * 3), p[3] = 255;
+    }
+  return px;
+}
+}  // namespace
+
+TEST(Video, ThreeSecondsDecodeBackToTheExpectedFramesAndSize) {
+  for (const char* codec : {"libx264", "mpeg4"}) {
+    const fs::path dir = scratch_dir(std::string("video_") + codec);
+    VideoOptions o;
+    o.path = (dir / "v.mp4").string();
+    o.width = 320;
+    o.height = 180;
+    o.fps = 30;
+    o.codec = codec;
+    {
+      VideoEncoder enc(o);
+      EXPECT_EQ(enc.codec_name(), codec);
+      for (int i = 0; i < 90; ++i) enc.add_frame(gradient(320, 180, i).data());
+      EXPECT_TRUE(fs::exists(o.path + ".partial"));
+      EXPECT_FALSE(fs::exists(o.path));
+      enc.finish();
+    }
+    EXPECT_FALSE(fs::exists(o.path + ".partial"));
+    const VideoProbe p = probe_video(o.path);
+    EXPECT_EQ(p.frames, 90) << codec;
+    EXPECT_EQ(p.width, 320);
+    EXPECT_EQ(p.height, 180);
+    EXPECT_NEAR(p.duration_s, 3.0, 0.05) << codec;
+    EXPECT_EQ(p.codec, std::string(codec) == "libx264" ? "h264" : "mpeg4");
+  }
+}
+
+TEST(Video, UnfinishedLeavesNothingAndBadInputIsAnInputError) {
+  const fs::path dir = scratch_dir("video_bad");
+  VideoOptions o;
+  o.path = (dir / "v.mp4").string();
+  o.width = 64;
+  o.height = 64;
+  {
+    VideoEncoder enc(o);
+    enc.add_frame(gradient(64, 64, 0).data());
+  }  // destroyed without finish(): an error path
+  EXPECT_FALSE(fs::exists(o.path));
+  EXPECT_FALSE(fs::exists(o.path + ".partial"));
+  o.path = (dir / "no" / "dir" / "v.mp4").string();
+  EXPECT_THROW(VideoEncoder{o}, animat::InputError);
+  o.path = (dir / "v.unknownext").string();
+  EXPECT_THROW(VideoEncoder{o}, animat::InputError);
+  o.path = (dir / "v.mp4").string();
+  o.width = 63;
+  EXPECT_THROW(VideoEncoder{o}, animat::InputError);
+  EXPECT_FALSE(fs::exists(o.path + ".partial"));
+}
+
+// ---- capture pipeline -----------------------------------------------------------------------
+
+TEST(CaptureTest, VideoClockAndPngWindow) {
+  const fs::path dir = scratch_dir("capture");
+  CaptureOptions o;
+  o.video_path = (dir / "c.mp4").string();
+  o.frames_dir = (dir / "frames").string();
+  o.width_px = 320;
+  o.height_px = 180;
+  o.fps = 10;
+  o.speed = 2;     // a video frame every 0.2 simulated s
+  o.from_s = 0.5;  // PNG frames at the same clock from 0.5 s to 1.0 s
+  o.to_s = 1.0;
+  o.render.font_path = "";
+  FrameState s = test_scene();
+  {
+    Capture cap(o);
+    // Ticks of 0.05 s up to 1.5 s.
+    for (long step = 0; step <= 30; ++step) {
+      const double t = step * 0.05;
+      s.overlay.t_s = t;
+      if (cap.wants(t, step)) cap.add(s, t, step);
+    }
+    cap.finish();
+    EXPECT_EQ(cap.video_frames(), 8);  // t = 0, 0.2, ..., 1.4
+    EXPECT_EQ(cap.png_frames(), 3);    // t = 0.5, 0.7, 0.9 (clock from 0.5 every 0.2)
+  }
+  EXPECT_EQ(probe_video(o.video_path).frames, 8);
+  const std::string csv = animat::test::read_file(fs::path(o.frames_dir) / "frames.csv");
+  std::string expected = "frame,t_s,step,png,json\n";
+  const long steps[3] = {10, 14, 18};
+  for (int f = 0; f < 3; ++f) {
+    expected += std::to_string(f) + ",";
+    animat::append_double(expected, steps[f] * 0.05);
+    expected += "," + std::to_string(steps[f]) + ",frame_00000" + std::to_string(f) + ".png,frame_00000" + std::to_string(f) + ".json\n";
+  }
+  EXPECT_EQ(csv, expected);
+  const Image png = read_png((fs::path(o.frames_dir) / "frame_000001.png").string());
+  EXPECT_EQ(png.width, 320);
+  EXPECT_EQ(png.height, 180);
+  const auto j = nlohmann::json::parse(animat::test::read_file(fs::path(o.frames_dir) / "frame_000001.json"));
+  EXPECT_EQ(j["step"], 14);
+  EXPECT_EQ(j["dorsal"]["selected"], 1);
+}
+
+TEST(CaptureTest, CoarseTicksRepeatVideoFramesAndEveryKSteps) {
+  const fs::path dir = scratch_dir("capture_every");
+  CaptureOptions o;
+  o.video_path = (dir / "c.mp4").string();
+  o.frames_dir = (dir / "f").string();
+  o.width_px = 64;
+  o.height_px = 64;
+  o.fps = 30;
+  o.speed = 30;  // a frame every simulated second
+  o.frames_every_steps = 2;
+  o.render.font_path = "";
+  FrameState s;
+  s.dorsal = test_scene().dorsal;
+  Capture cap(o);
+  for (long step = 0; step <= 4; ++step) {
+    const double t = step * 2.5;  // ticks of 2.5 s: 2 or 3 video frames each
+    if (cap.wants(t, step)) cap.add(s, t, step);
+  }
+  cap.finish();
+  EXPECT_EQ(cap.video_frames(), 11);  // t = 0..10 s
+  EXPECT_EQ(cap.png_frames(), 3);     // steps 0, 2, 4
+  EXPECT_EQ(probe_video(o.video_path).frames, 11);
+}
+
+TEST(CaptureTest, BadOptionsNameTheOption) {
+  auto expect_error = [](CaptureOptions o, const std::string& option) {
+    try {
+      Capture c(o);
+      ADD_FAILURE() << "no error for " << option;
+    } catch (const animat::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(option, 0), 0u) << e.what();
+    }
+  };
+  const fs::path dir = scratch_dir("capture_bad");
+  CaptureOptions o;
+  o.video_path = (dir / "v.mp4").string();
+  o.fps = 0;
+  expect_error(o, "--fps");
+  o.fps = 30;
+  o.speed = -1;
+  expect_error(o, "--speed");
+  o.speed = 1;
+  o.width_px = 101;
+  expect_error(o, "--size");
+  o.width_px = 128;
+  o.from_s = 2;
+  o.to_s = 1;
+  expect_error(o, "--to");
+  EXPECT_FALSE(fs::exists(dir / "v.mp4.partial"));
+  int w = 0, h = 0;
+  EXPECT_THROW(parse_size("1280", "--size", w, h), animat::InputError);
+  EXPECT_THROW(parse_size("1280x-720", "--size", w, h), animat::InputError);
+  EXPECT_THROW(parse_size("8x8", "--size", w, h), animat::InputError);
+  EXPECT_THROW(parse_size("1281x720", "--size", w, h), animat::InputError);
+  parse_size("1280x720", "--size", w, h);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+}
