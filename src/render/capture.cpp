@@ -57,6 +57,12 @@ double wall_s() {
 
 }  // namespace
 
+void write_still(const FrameState& s, const RenderOptions& o, GlBackend gl, const std::string& path) {
+  const auto ctx = GlContext::create(gl);
+  GlRenderer r(o.width_px, o.height_px, ctx->get_proc(), o.font_path);
+  write_png(r.render(s, o), path);
+}
+
 void parse_size(const std::string& text, const std::string& where, int& width, int& height) {
   const size_t x = text.find('x');
   auto num = [&](const std::string& s, int& out) {

@@ -54,6 +54,10 @@ struct CaptureOptions {
   double progress_end_s = 0;  // > 0 and stderr a terminal: a progress bar up to this time
 };
 
+// One still frame to a PNG (through AtomicFile): a context, a renderer, one render.
+// `o.width_px`/`o.height_px` give the size.
+void write_still(const FrameState& s, const RenderOptions& o, GlBackend gl, const std::string& path);
+
 // Parses "WxH" (16 <= W <= 7680, 16 <= H <= 4320, both even: YUV 4:2:0). InputError(where).
 void parse_size(const std::string& text, const std::string& where, int& width, int& height);
 // Checks every option (InputError naming the option); called by the Capture constructor.

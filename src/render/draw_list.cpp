@@ -200,7 +200,10 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
   const float s = b.s;
   b.panel(box, "dorsal loop (actions)");
   const int n = v.channels();
-  if (n == 0) return;
+  if (n == 0) {
+    b.text({(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2}, "no BG state in this frame", 13 * s, Align::Centre);
+    return;
+  }
   const Box area{box.x0 + 12 * s, box.y0 + 48 * s, box.x1 - 12 * s, box.y1 - 36 * s};
   const float group = area.w() / n;
   const float bar = std::min(group * 0.3f, 40 * s);
@@ -242,7 +245,10 @@ void build_ventral(Builder& b, const VentralView& v, Box box) {
   const float s = b.s;
   b.panel(box, "ventral loop (directions)");
   const int n = v.channels();
-  if (n == 0) return;
+  if (n == 0) {
+    b.text({(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2}, "no BG state in this frame", 13 * s, Align::Centre);
+    return;
+  }
   const P2 c{(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2 + 10 * s};
   const float R = std::max(10.0f, std::min(box.w(), box.h() - 40 * s) / 2 - 22 * s);
   // Radii: salience bars grow outward from r_s0; EP/SNr bars grow from r_e0 (y = 0) to

@@ -104,6 +104,7 @@ struct VentralView : LoopView {
 };
 
 struct OverlayValues {
+  std::string title;  // first line of the overlay (scene or run name); "" : none
   double t_s = 0;
   std::optional<double> E, Ep, D;  // metabolism and disorientation, 0..1
   std::vector<std::pair<std::string, double>> motivations;  // name, value 0..1

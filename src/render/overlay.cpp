@@ -42,6 +42,7 @@ void draw_overlay(const OverlayValues& v, const Box& box, float scale) {
   ImGui::Begin("##overlay", nullptr, kFixed);
   const float col = (box.w() - 2 * pad) * 0.5f - 12 * scale;
   ImGui::BeginGroup();
+  if (!v.title.empty()) ImGui::TextUnformatted(v.title.c_str());
   ImGui::Text("t = %.3f s   (x%g)", v.t_s, v.speed_factor);
   if (v.E) bar("E", *v.E, IM_COL32(250, 200, 40, 255), col);
   if (v.Ep) bar("E_P", *v.Ep, IM_COL32(70, 200, 95, 255), col);

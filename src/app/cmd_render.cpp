@@ -1,0 +1,73 @@
+// `animat render SCENE --out FILE.png [--at T]`: one still frame of a scene, for docs and tests
+// (issue 6). The frame shows the world (walls, resources in their state at T), the animat at
+// its start pose and the overlay with the scene's initial internal variables. The simulation
+// is not wired to this command yet: for T > 0 the world advances with the animat standing
+// still, so resource schedules (appear / disappear) apply but the animat does not move.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "control/motivations.hpp"
+#include "core/errors.hpp"
+#include "core/units.hpp"
+#include "render/capture.hpp"
+#include "render/world_frame.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
+
+namespace animat::app {
+
+namespace {
+
+void add_render_command(CLI::App& app, Action& run) {
+  struct Args {
+    std::string scene, out, at = "0", size = "1280x720", gl = "osmesa", layers = "all", phase = "test";
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand("render", "Render one still frame of a scene to a PNG");
+  sub->add_option("scene", a->scene, "scene JSON file (see scenes/README.md)")->required();
+  sub->add_option("--out", a->out, "output PNG")->required();
+  sub->add_option("--at", a->at, "simulated time of the frame (90s, 2min, ...)")->capture_default_str();
+  sub->add_option("--phase", a->phase, "protocol phase: mapping | test")->capture_default_str();
+  sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (even)")->capture_default_str();
+  sub->add_option("--gl", a->gl, "offscreen OpenGL: osmesa | egl")->capture_default_str();
+  sub->add_option("--layers", a->layers, "layers drawn: all, none, or a list like world,animat or -sonar")->capture_default_str();
+  sub->callback([a, &run] { run = [a]() {
+    // Every option is checked before anything is built or written.
+    render::RenderOptions o;
+    render::parse_size(a->size, "--size", o.width_px, o.height_px);
+    o.layers = render::parse_layers(a->layers, "--layers");
+    const render::GlBackend gl = render::parse_gl_backend(a->gl, "--gl");
+    const double at_s = parse_duration_s(a->at, "--at");
+    if (a->phase != "mapping" && a->phase != "test") throw InputError("--phase", "expected mapping or test, got '" + a->phase + "'");
+    const world::Scene scene = world::load_scene(a->scene);
+    world::World w(scene, a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test);
+    // Stand still until T (0.1 s steps, the last one shortened to land on T).
+    world::MotorCommand still;
+    still.translate = false;
+    still.rotate = false;
+    while (w.time_s() < at_s - 1e-9) w.step(std::min(0.1, at_s - w.time_s()), still);
+    render::FrameState s = render::world_frame(w);
+    control::InternalState in;
+    in.energy = scene.initial.E;
+    in.potential_energy = scene.initial.Ep;
+    in.fear = scene.initial.fear;
+    const control::Motivations m = control::motivations(in);
+    s.overlay.E = scene.initial.E;
+    s.overlay.Ep = scene.initial.Ep;
+    s.overlay.motivations = {{"m(E)", m.e}, {"m(E_P)", m.ep}};
+    if (scene.initial.fear > 0) s.overlay.motivations.push_back({"m(DA) = F", m.da});
+    s.overlay.title = "scene " + scene.name;
+    render::write_still(s, o, gl, a->out);
+    std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), w.time_s(), o.width_px,
+                o.height_px);
+    return 0;
+  }; });
+}
+
+const Registrar registrar{"render", add_render_command};
+
+}  // namespace
+}  // namespace animat::app

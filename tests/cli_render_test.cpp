@@ -1,0 +1,149 @@
+// `animat render SCENE --out FILE.png [--at T]` end to end, and the world -> FrameState adapter
+// (render/world_frame.hpp) it uses: the PNG shows the scene's resources where the draw list
+// puts them, in their state at T; bad input is one line, exit code 2, no file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "render/draw_list.hpp"
+#include "render/image.hpp"
+#include "render/world_frame.hpp"
+#include "test_util.hpp"
+#include "world/scene.hpp"
+#include "world/world.hpp"
+
+using namespace animat::test;
+namespace fs = std::filesystem;
+namespace render = animat::render;
+
+namespace {
+
+const std::string kExp1 = std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json";
+
+// exp1 with the E_P resource appearing at 60 s and the E resource removed at 30 s.
+std::string scheduled_scene() {
+  std::string text = read_file(kExp1);
+  const std::string e = R"({"type": "E", "label": "E", "centre_m": [1.0, 1.0]})";
+  const std::string ep = R"({"type": "Ep", "label": "Ep", "centre_m": [6.0, 8.0]})";
+  text.replace(text.find(e), e.size(), R"({"type": "E", "label": "E", "centre_m": [1.0, 1.0], "disappear_s": 30})");
+  text.replace(text.find(ep), ep.size(), R"({"type": "Ep", "label": "Ep", "centre_m": [6.0, 8.0], "appear_s": 60})");
+  return text;
+}
+
+// Centre pixel of resource i's square in the draw list of this frame at 640x360.
+render::P2 resource_centre(const render::FrameState& s, int i) {
+  render::RenderOptions o;
+  o.width_px = 640;
+  o.height_px = 360;
+  const render::DrawList d = render::build_draw_list(s, o);
+  for (const render::RectItem& r : d.rects)
+    if (r.tag == render::Tag::Resource && r.index == i) return {(r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2};
+  for (const render::LineItem& l : d.lines)
+    if (l.tag == render::Tag::ResourceOutline && l.index == i) return {-1, -1};  // drawn as an outline
+  return {-2, -2};
+}
+
+}  // namespace
+
+TEST(WorldFrame, CopiesGeometryStatesAndPose) {
+  const animat::world::Scene sc = animat::world::load_scene(kExp1);
+  const animat::world::World w(sc);
+  const render::FrameState s = render::world_frame(w);
+  EXPECT_EQ(s.arena_max_m.x, 7);
+  EXPECT_EQ(s.arena_max_m.y, 9);
+  ASSERT_EQ(s.walls.size(), sc.walls.size());
+  EXPECT_EQ(s.walls[0].gray, 80);
+  ASSERT_EQ(s.resources.size(), 2u);
+  EXPECT_EQ(s.resources[1].type, render::ResourceType::Ep);
+  EXPECT_EQ(s.resources[1].label, "Ep");
+  EXPECT_EQ(s.resources[1].status, render::ResourceStatus::Present);
+  EXPECT_TRUE(s.animat.present);
+  EXPECT_NEAR(s.animat.position_m.x, 1.5, 1e-5);
+  EXPECT_NEAR(s.animat.position_m.y, 4.5, 1e-5);
+  EXPECT_EQ(s.animat.radius_m, 0.15);
+  animat::Perception p;
+  for (int k = 0; k < animat::kCameraSectors; ++k) p.camera_gray[k] = k;
+  p.sonar_m.fill(2.0);
+  render::FrameState f = s;
+  render::fill_perception(f, p);
+  EXPECT_EQ(f.animat.camera_gray.size(), 36u);
+  EXPECT_EQ(f.animat.camera_gray[35], 35);
+  EXPECT_EQ(f.animat.sonar.size(), 8u);
+  EXPECT_NEAR(f.animat.sonar[2].direction_rad, animat::world::kPi / 2, 1e-12);
+}
+
+TEST(CliRender, StillFrameShowsTheResourcesInTheirColours) {
+  const fs::path dir = scratch_dir("render_still");
+  const fs::path png = dir / "exp1.png";
+  auto r = run_animat("render '" + kExp1 + "' --out '" + png.string() + "' --size 640x360", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("exp1.png"), std::string::npos);
+  const render::Image img = render::read_png(png.string());
+  ASSERT_EQ(img.width, 640);
+  ASSERT_EQ(img.height, 360);
+  const animat::world::World w(animat::world::load_scene(kExp1));
+  const render::FrameState s = render::world_frame(w);
+  for (int i = 0; i < 2; ++i) {
+    const render::P2 c = resource_centre(s, i);
+    ASSERT_GE(c.x, 0) << "resource " << i << " should be a filled square";
+    const std::uint8_t* p = img.pixel(static_cast<int>(c.x), static_cast<int>(c.y));
+    const render::Color want = render::resource_color(s.resources[i].type);
+    EXPECT_EQ(p[0], want.r) << i;
+    EXPECT_EQ(p[1], want.g) << i;
+    EXPECT_EQ(p[2], want.b) << i;
+  }
+}
+
+TEST(CliRender, AtTAppliesTheResourceSchedule) {
+  const fs::path dir = scratch_dir("render_at");
+  write_file(dir / "s.json", scheduled_scene());
+  const animat::world::Scene sc = animat::world::load_scene((dir / "s.json").string());
+  for (const char* at : {"0", "45s", "2min"}) {
+    const fs::path png = dir / (std::string("at_") + at + ".png");
+    auto r = run_animat("render '" + (dir / "s.json").string() + "' --out '" + png.string() + "' --size 640x360 --at " + at, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    animat::world::World w(sc);
+    const double t = std::string(at) == "0" ? 0 : std::string(at) == "45s" ? 45 : 120;
+    animat::world::MotorCommand still;
+    while (w.time_s() < t - 1e-9) w.step(std::min(0.1, t - w.time_s()), still);
+    const render::FrameState s = render::world_frame(w);
+    const bool e_present = t < 30, ep_present = t >= 60;
+    EXPECT_EQ(s.resources[0].status == render::ResourceStatus::Present, e_present) << at;
+    EXPECT_EQ(s.resources[1].status == render::ResourceStatus::Present, ep_present) << at;
+    // In the picture: the square's centre has the type colour only when present.
+    const render::Image img = render::read_png(png.string());
+    render::FrameState present = s;
+    for (auto& res : present.resources) res.status = render::ResourceStatus::Present;
+    for (int i = 0; i < 2; ++i) {
+      const render::P2 c = resource_centre(present, i);
+      const std::uint8_t* p = img.pixel(static_cast<int>(c.x), static_cast<int>(c.y));
+      const render::Color want = render::resource_color(s.resources[i].type);
+      const bool coloured = p[0] == want.r && p[1] == want.g && p[2] == want.b;
+      EXPECT_EQ(coloured, i == 0 ? e_present : ep_present) << at << " resource " << i;
+    }
+  }
+}
+
+TEST(CliRender, BadInputIsOneLineAndNoFile) {
+  const fs::path dir = scratch_dir("render_bad");
+  const fs::path png = dir / "x.png";
+  auto expect_error = [&](const std::string& args, const std::string& must_contain) {
+    auto r = run_animat("render " + args, dir);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(must_contain), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    EXPECT_FALSE(fs::exists(png.string() + ".partial"));
+  };
+  const std::string out = " --out '" + png.string() + "'";
+  const std::string missing = (dir / "missing.json").string(), bad = (dir / "bad.json").string();
+  expect_error("'" + missing + "'" + out, "missing.json");
+  write_file(bad, R"({"name": "x", "arena": {"width_m": 7}})");
+  expect_error("'" + bad + "'" + out, "bad.json");
+  expect_error("'" + kExp1 + "'" + out + " --at -5s", "--at");
+  expect_error("'" + kExp1 + "'" + out + " --at soon", "--at");
+  expect_error("'" + kExp1 + "'" + out + " --size 640", "--size");
+  expect_error("'" + kExp1 + "'" + out + " --gl nope", "--gl");
+  expect_error("'" + kExp1 + "'" + out + " --phase later", "--phase");
+  expect_error("'" + kExp1 + "' --out '" + (dir / "no/dir/x.png").string() + "'", "x.png");
+}
