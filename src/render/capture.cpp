@@ -58,9 +58,11 @@ double wall_s() {
 }  // namespace
 
 void write_still(const FrameState& s, const RenderOptions& o, GlBackend gl, const std::string& path) {
+  AtomicFile out(path);  // an unwritable path fails before any rendering
   const auto ctx = GlContext::create(gl);
   GlRenderer r(o.width_px, o.height_px, ctx->get_proc(), o.font_path);
-  write_png(r.render(s, o), path);
+  out.write(encode_png(r.render(s, o)));
+  out.commit();
 }
 
 void parse_size(const std::string& text, const std::string& where, int& width, int& height) {

@@ -12,6 +12,18 @@
 
 #include "core/errors.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+// LeakSanitizer: Mesa (llvmpipe, its LLVM JIT, glapi) keeps process-lifetime allocations that
+// it never frees. They are not ours; without this every GL test fails the ASan build. Our own
+// code stays fully checked. Linked into every binary that creates a context.
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\nleak:libEGL_mesa.so\nleak:libgallium\nleak:libglapi.so\nleak:libLLVM\n"
+         "leak:swrast_dri.so\nleak:libGLdispatch.so\nleak:libEGL.so\n";
+}
+// And keep stderr to our one line on errors (no "Suppressions used" table at exit).
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
+
 namespace animat::render {
 
 GlBackend parse_gl_backend(const std::string& name, const std::string& where) {
@@ -37,7 +49,10 @@ class OsmesaContext final : public GlContext {
     check_version();
   }
   ~OsmesaContext() override {
-    if (ctx_) OSMesaDestroyContext(ctx_);
+    if (ctx_) {
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);  // releases the framebuffer it made
+      OSMesaDestroyContext(ctx_);
+    }
   }
   GetProcFn get_proc() const override {
     return [](const char* name) -> void* { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); };
@@ -83,7 +98,12 @@ class EglContext final : public GlContext {
     if (initialised_) {
       eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       if (ctx_ != EGL_NO_CONTEXT) eglDestroyContext(dpy_, ctx_);
+#if !defined(__SANITIZE_ADDRESS__)
+      // Under ASan the display is left to process exit: eglTerminate unloads Mesa's driver,
+      // and LeakSanitizer can then no longer attribute (and suppress) the driver's own
+      // process-lifetime allocations, which it reports from an "unknown module".
       eglTerminate(dpy_);
+#endif
     }
   }
   GetProcFn get_proc() const override {

@@ -16,7 +16,13 @@ GL3WglProc proc_thunk(const char* name) { return reinterpret_cast<GL3WglProc>(g_
 
 bool imgui_gl_init(GetProcFn get_proc) {
   g_get_proc = get_proc;
-  if (imgl3wInit2(proc_thunk) != GL3W_OK) return false;
+  // Not imgl3wInit2(): Debian's 1.86 loader declares `ptr[53]` for its 54 functions, and its
+  // load_procs() writes ptr[53] (inside the union, but out of the array's bounds: UBSan stops
+  // there). We fill the same 54 slots through the struct view of the union instead.
+  static_assert(sizeof(imgl3wProcs.gl) == ARRAY_SIZE(proc_names) * sizeof(GL3WglProc));
+  auto* slots = reinterpret_cast<GL3WglProc*>(&imgl3wProcs.gl);
+  for (size_t i = 0; i < ARRAY_SIZE(proc_names); ++i) slots[i] = proc_thunk(proc_names[i]);
+  if (parse_version() != GL3W_OK) return false;
   return ImGui_ImplOpenGL3_Init("#version 330 core");
 }
 
