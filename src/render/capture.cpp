@@ -88,7 +88,7 @@ void validate(const CaptureOptions& o) {
   if (o.width_px < 16 || o.height_px < 16 || o.width_px > 7680 || o.height_px > 4320 || o.width_px % 2 || o.height_px % 2)
     throw InputError("--size", "expected even sizes with 16 <= width <= 7680 and 16 <= height <= 4320");
   if (!(o.from_s >= 0) || !std::isfinite(o.from_s)) throw InputError("--from", "expected a time >= 0 in seconds");
-  if (!(o.to_s > o.from_s)) throw InputError("--to", "expected a time after --from");
+  if (!(o.to_s >= o.from_s)) throw InputError("--to", "expected a time not before --from");
   if (o.frames_every_steps < 0) throw InputError("--every", "expected an integer >= 1");
   if (o.video_path.empty() && o.frames_dir.empty()) throw std::invalid_argument("Capture: neither a video nor a frames directory");
 }

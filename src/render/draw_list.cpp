@@ -222,8 +222,9 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
     b.text({area.x0, box.y0 + 26 * s}, buf, 12 * s);
   }
   b.line({area.x0, area.y1}, {area.x1, area.y1}, 1, {120, 120, 130, 255}, kZPanel, Tag::Panel);
-  b.text({box.x1 - 10 * s, box.y0 + 26 * s}, "salience", 12 * s, Align::Right, kSalienceColor);
-  b.text({box.x1 - 80 * s, box.y0 + 26 * s}, "EP/SNr", 12 * s, Align::Right, kEpColor);
+  // Legend in the order of the bars: salience (left bar), EP/SNr output (right bar).
+  b.text({box.x1 - 10 * s, box.y0 + 26 * s}, "EP/SNr", 12 * s, Align::Right, kEpColor);
+  b.text({box.x1 - 70 * s, box.y0 + 26 * s}, "salience", 12 * s, Align::Right, kSalienceColor);
   const auto& ep = v.ep();
   for (int k = 0; k < n; ++k) {
     const float cx = area.x0 + (k + 0.5f) * group;
