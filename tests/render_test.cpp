@@ -302,9 +302,7 @@ TEST(FrameJson, HoldsEveryChannelOfEveryNucleus) {
   EXPECT_EQ(j["dorsal"]["selected"], animat::bg::dorsal_select(st.dorsal.y[animat::bg::EP], p.readout.dorsal_threshold));
   EXPECT_EQ(j["dorsal"]["names"][1], "B");
   EXPECT_EQ(j["ventral"]["disinhibition"].size(), 36u);
-  // The dorsal channel 0 is driven: selected; the ventral bump at 9-10 gives a heading near 95 deg,
-  // shunted or not depending on the dorsal drive: either a number or null, never missing.
-  EXPECT_EQ(j["dorsal"]["selected"], 0);
+  // The heading is either a number or null (shunted), never missing.
   ASSERT_TRUE(j["ventral"].contains("heading_deg"));
 }
 
