@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
-# The README's main-job command: installs what is missing, builds, and runs the main job.
-# Until the simulator lands, the main job is the coupled-loop `animat bg` demo on the
-# shipped schedule assets/bg/coupled_shunt.csv.
+# The README's main-job command: installs what is missing, builds, and runs the main job:
+# experiment 1's scene, condition A, 10 simulated minutes, recorded (trace, events, summary)
+# and filmed as an annotated MP4 (x20: 30 s of video), plus a still PNG of the scene.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 bash tools/build.sh release
 mkdir -p out
-./build/animat bg --loop coupled --saliences assets/bg/coupled_shunt.csv --duration 5 \
-  --persistence --every 10 --out out/coupled_shunt_trace.csv
-./build/animat bg --loop dorsal --saliences assets/bg/gpr_switching.csv --duration 5 \
-  --every 10 --out out/gpr_switching_trace.csv
-echo "main job: traces in $(pwd)/out/coupled_shunt_trace.csv and $(pwd)/out/gpr_switching_trace.csv"
+./build/animat run scenes/exp1.json --condition A --duration 10min --out out/exp1_run \
+  --video out/exp1.mp4 --speed 20
+./build/animat render scenes/exp1.json --at 120s --out out/exp1.png
+echo "main job: video $(pwd)/out/exp1.mp4, still $(pwd)/out/exp1.png, run files in $(pwd)/out/exp1_run/"

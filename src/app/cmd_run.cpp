@@ -2,12 +2,15 @@
 // DIR (trace.csv, events.csv, summary.json; see sim/runner.hpp). Ctrl-C stops it cleanly with
 // complete files up to that moment.
 #include <csignal>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "app/capture_cli.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "render/sim_frame.hpp"
 #include "app/run_options.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -26,16 +29,40 @@ void add_run_command(CLI::App& app, Action& run) {
   sub->add_option("--sample", a->sample, "trace sample period (e.g. 0.1s)")->capture_default_str();
   sub->add_flag("--channels", a->channels, "add every dorsal and ventral EP/SNr output to trace.csv");
   sub->add_option("--map-out", a->map_out, "save the topological map here at the end");
-  sub->callback([a, &run] { run = [a]() {
+  auto cap = std::make_shared<CaptureCli>();
+  add_capture_options(sub, *cap, "--every", 10.0);
+  sub->callback([a, cap, &run] { run = [a, cap]() {
     RunSetup setup = make_run_setup(*a);
     const double sample_s = parse_duration_s(a->sample, "--sample");
     if (!(sample_s > 0)) throw InputError("--sample", "expected a positive duration");
+    std::unique_ptr<render::Capture> capture;
+    render::CaptureOptions co;
+    if (cap->enabled()) {
+      co = cap->options();  // validated before anything is written
+      co.progress_end_s = setup.rule.max_duration_s;
+    }
     sim::Recorder rec(a->out, sample_s, a->channels);
     sim::Simulation simulation(setup.scene, setup.params);
     const std::atomic<bool>& interrupt = install_sigint();
-    const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &interrupt);
+    std::function<void(const sim::Simulation&)> on_tick;
+    render::SimFrameBuilder frames;
+    if (cap->enabled()) {
+      capture = std::make_unique<render::Capture>(co);  // installs its own Ctrl-C handler
+      on_tick = [&](const sim::Simulation& sm) {
+        frames.observe(sm);
+        const double t = sm.state().t_s;
+        const long step = sm.state().tick;
+        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed), t, step);
+        if (render::Capture::interrupted()) request_interrupt();
+      };
+    }
+    const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &interrupt, on_tick);
+    if (capture) capture->finish();
+    capture.reset();
     restore_sigint();
     rec.finish(s);
+    if (!cap->video.empty()) std::printf("animat run: wrote video %s\n", cap->video.c_str());
+    if (!cap->frames.empty()) std::printf("animat run: wrote PNG frames and frames.csv in %s\n", cap->frames.c_str());
     if (!a->map_out.empty()) simulation.save_map(a->map_out);
     std::printf("animat run: %s seed %llu condition %s: %s at t = %.1f s (%.0fx real time); output in %s/\n",
                 s.scene.c_str(), static_cast<unsigned long long>(s.seed), s.condition.c_str(),

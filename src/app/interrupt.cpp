@@ -18,4 +18,6 @@ void restore_sigint() { std::signal(SIGINT, SIG_DFL); }
 
 bool interrupted() { return g_interrupted.load(); }
 
+void request_interrupt() { g_interrupted.store(true); }
+
 }  // namespace animat::app

@@ -10,5 +10,7 @@ const std::atomic<bool>& install_sigint();
 void restore_sigint();
 // Whether Ctrl-C was pressed since the program started.
 bool interrupted();
+// Sets the flag as Ctrl-C would (another component saw the signal first).
+void request_interrupt();
 
 }  // namespace animat::app

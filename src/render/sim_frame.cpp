@@ -1,0 +1,78 @@
+#include "render/sim_frame.hpp"
+
+#include <algorithm>
+
+#include "render/bg_frame.hpp"
+#include "render/world_frame.hpp"
+
+namespace animat::render {
+
+SimFrameBuilder::SimFrameBuilder(double trail_s, double history_s, double sample_s)
+    : trail_s_(trail_s), history_s_(history_s), sample_s_(sample_s) {}
+
+void SimFrameBuilder::observe(const sim::Simulation& sim) {
+  const sim::SimState& s = sim.state();
+  const auto& start = sim.scene().start;
+  if (s.t_s + 1e-9 < next_sample_s_) return;
+  next_sample_s_ = s.t_s + sample_s_;
+  truth_.push_back({s.t_s, {s.pose.x_m, s.pose.y_m}});
+  estimate_.push_back({s.t_s, {start.x_m + s.nav.x_m, start.y_m + s.nav.y_m}});
+  while (!truth_.empty() && truth_.front().t_s < s.t_s - trail_s_) truth_.pop_front();
+  while (!estimate_.empty() && estimate_.front().t_s < s.t_s - trail_s_) estimate_.pop_front();
+  e_.push_back(static_cast<float>(s.internal.energy));
+  ep_.push_back(static_cast<float>(s.internal.potential_energy));
+  d_.push_back(static_cast<float>(s.internal.disorientation));
+  const std::size_t keep = static_cast<std::size_t>(history_s_ / sample_s_);
+  while (e_.size() > keep) e_.pop_front(), ep_.pop_front(), d_.pop_front();
+}
+
+FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_factor, const std::string& caption) const {
+  const sim::SimState& s = sim.state();
+  FrameState f = world_frame(sim.world());
+  fill_perception(f, s.perception, sim.scene().sensors.sonar_range_m);
+  f.animat.reflex = s.reflex;
+  f.true_trajectory.assign(truth_.begin(), truth_.end());
+  f.estimated_trajectory.assign(estimate_.begin(), estimate_.end());
+
+  // Topological map, moved from the map frame (start position, compass axes) to the world.
+  const auto& start = sim.scene().start;
+  const auto& nodes = sim.navigation().map().nodes();
+  const auto& prob = sim.navigation().probabilities();
+  double pmax = 0;
+  for (double p : prob) pmax = std::max(pmax, p);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    MapNode n;
+    n.p_m = {start.x_m + nodes[i].x_m, start.y_m + nodes[i].y_m};
+    n.probability = i < prob.size() && pmax > 0 ? prob[i] / pmax : 0.0;
+    for (int r = 0; r < kResourceTypes; ++r) n.association[r] = nodes[i].assoc[r];
+    f.map.nodes.push_back(n);
+  }
+  for (const auto& l : sim.navigation().map().links()) f.map.links.push_back({l.a, l.b});
+  // Planned direction: the strongest direction of Plan, if any.
+  const auto best = std::max_element(s.plan.begin(), s.plan.end());
+  if (*best > 0.05) f.map.planned_direction_rad = (best - s.plan.begin()) * 2.0 * 3.14159265358979323846 / s.plan.size();
+
+  const auto& ro = sim.bg_preset().readout;
+  f.dorsal = dorsal_view(s.bg.dorsal, s.dorsal_salience, ro.dorsal_threshold, {"ReloadE", "ReloadE_P"});
+  f.ventral = ventral_view(s.bg.ventral, s.ventral_salience, ro.ventral_threshold);
+
+  OverlayValues& o = f.overlay;
+  o.title = sim.scene().name + "  seed " + std::to_string(sim.params().seed) + "  condition " +
+            (sim.params().condition == sim::Condition::A ? "A" : "B");
+  o.t_s = s.t_s;
+  o.E = s.internal.energy;
+  o.Ep = s.internal.potential_energy;
+  o.D = s.internal.disorientation;
+  o.motivations = {{"m(E)", s.motivations.e}, {"m(E_P)", s.motivations.ep}, {"m(BKA) = D", s.motivations.bka}};
+  if (s.motivations.da > 0) o.motivations.push_back({"m(DA) = F", s.motivations.da});
+  o.selected_act = s.dorsal_act == control::kReloadE ? "ReloadE" : s.dorsal_act == control::kReloadEp ? "ReloadE_P" : "";
+  if (s.motor.translate) o.heading_rad = s.motor.heading_rad;
+  o.speed_factor = speed_factor;
+  o.E_history.assign(e_.begin(), e_.end());
+  o.Ep_history.assign(ep_.begin(), ep_.end());
+  o.D_history.assign(d_.begin(), d_.end());
+  f.caption = caption;
+  return f;
+}
+
+}  // namespace animat::render
