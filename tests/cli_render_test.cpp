@@ -100,7 +100,7 @@ TEST(CliRender, AtTAppliesTheResourceSchedule) {
   const animat::world::Scene sc = animat::world::load_scene((dir / "s.json").string());
   for (const char* at : {"0", "45s", "2min"}) {
     const fs::path png = dir / (std::string("at_") + at + ".png");
-    auto r = run_animat("render '" + (dir / "s.json").string() + "' --out '" + png.string() + "' --size 640x360 --at " + at, dir);
+    auto r = run_animat("render '" + (dir / "s.json").string() + "' --out '" + png.string() + "' --size 640x360 --layers world --at " + at, dir);  // world only: the animat may stand on a square
     ASSERT_EQ(r.exit_code, 0) << r.err;
     animat::world::World w(sc);
     const double t = std::string(at) == "0" ? 0 : std::string(at) == "45s" ? 45 : 120;

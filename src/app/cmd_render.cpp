@@ -1,8 +1,6 @@
 // `animat render SCENE --out FILE.png [--at T]`: one still frame of a scene, for docs and tests
-// (issue 6). The frame shows the world (walls, resources in their state at T), the animat at
-// its start pose and the overlay with the scene's initial internal variables. The simulation
-// is not wired to this command yet: for T > 0 the world advances with the animat standing
-// still, so resource schedules (appear / disappear) apply but the animat does not move.
+// (issue 6). The frame is the simulation's at T (condition A, the scene's seed), drawn exactly
+// as `animat run --video` draws it: world, animat, trajectories, map, both loops, overlay.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -13,7 +11,9 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "render/capture.hpp"
+#include "render/sim_frame.hpp"
 #include "render/world_frame.hpp"
+#include "sim/simulation.hpp"
 #include "world/scene.hpp"
 #include "world/world.hpp"
 
@@ -43,25 +43,20 @@ void add_render_command(CLI::App& app, Action& run) {
     const double at_s = parse_duration_s(a->at, "--at");
     if (a->phase != "mapping" && a->phase != "test") throw InputError("--phase", "expected mapping or test, got '" + a->phase + "'");
     const world::Scene scene = world::load_scene(a->scene);
-    world::World w(scene, a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test);
-    // Stand still until T (0.1 s steps, the last one shortened to land on T).
-    world::MotorCommand still;
-    still.translate = false;
-    still.rotate = false;
-    while (w.time_s() < at_s - 1e-9) w.step(std::min(0.1, at_s - w.time_s()), still);
-    render::FrameState s = render::world_frame(w);
-    control::InternalState in;
-    in.energy = scene.initial.E;
-    in.potential_energy = scene.initial.Ep;
-    in.fear = scene.initial.fear;
-    const control::Motivations m = control::motivations(in);
-    s.overlay.E = scene.initial.E;
-    s.overlay.Ep = scene.initial.Ep;
-    s.overlay.motivations = {{"m(E)", m.e}, {"m(E_P)", m.ep}};
-    if (scene.initial.fear > 0) s.overlay.motivations.push_back({"m(DA) = F", m.da});
+    // The frame of the simulation at T (condition A, the scene's seed): the animat has moved,
+    // explored and mapped until then, exactly as `animat run` would.
+    sim::SimParams sp;
+    sp.phase = a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
+    sim::Simulation simulation(scene, sp);
+    render::SimFrameBuilder frames;
+    while (simulation.state().t_s < at_s - 1e-9 && !simulation.state().dead) {
+      simulation.tick();
+      frames.observe(simulation);
+    }
+    render::FrameState s = frames.frame(simulation, 1.0);
     s.overlay.title = "scene " + scene.name;
     render::write_still(s, o, gl, a->out);
-    std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), w.time_s(), o.width_px,
+    std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), simulation.state().t_s, o.width_px,
                 o.height_px);
     return 0;
   }; });
