@@ -30,6 +30,7 @@ TEST(CliRun, WritesTraceEventsAndSummary) {
   const std::string trace = read_file(d / "o" / "trace.csv");
   EXPECT_EQ(trace.substr(0, 120).find("t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex"), 0u);
   EXPECT_NE(trace.find("ventral.ep.35"), std::string::npos);
+  EXPECT_NE(trace.find("ventral.s.35"), std::string::npos);
   EXPECT_EQ(count_lines(trace), 1 + 300);  // 30 s at the default 0.1 s sample
   const auto j = nlohmann::json::parse(read_file(d / "o" / "summary.json"));
   EXPECT_EQ(j["scene"], "exp1");

@@ -20,7 +20,11 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_option("--fear", a.fear, "Fear, >= 0 (default: the scene's)");
   sub->add_option("--w-plan", a.w_plan, "W_plan of the ventral saliences (default: the scene's)");
   sub->add_option("--w-taxon-ep", a.w_taxon_ep, "W_taxon^Ep of the ventral saliences (default: the scene's)");
-  sub->add_option("--stand-while-consuming", a.stand_while_consuming, "true: a selected dorsal act stops translation (our variant); false: the paper's shunt alone")->capture_default_str();
+  sub->add_option("--stand", a.stand, "when an executed dorsal act stops translation: never (the paper: the shunt alone), selected (always), usable (its resource in reach)")->capture_default_str();
+  sub->add_option("--ventral-readout", a.ventral_readout, "ventral threshold: fixed (--ventral-threshold) or relative (the loop's highest output minus --ventral-margin)")->capture_default_str();
+  sub->add_option("--ventral-threshold", a.ventral_threshold, "fixed ventral threshold on EP/SNr (default 0.30)");
+  sub->add_option("--ventral-margin", a.ventral_margin, "relative readout: margin below the loop's highest EP/SNr (default 0.05)");
+  sub->add_option("--dorsal-threshold", a.dorsal_threshold, "dorsal act executed below this EP/SNr (default 0.005)");
   sub->add_flag("--stop-on-reload-ep", a.stop_on_reload_ep, "end the run when ReloadE_P is activated (experiments 2, 3)");
 }
 
@@ -56,7 +60,21 @@ RunSetup make_run_setup(const RunArgs& a) {
   r.rule.max_duration_s = a.duration.empty() ? r.scene.protocol.max_duration_s : parse_duration_s(a.duration, "--duration");
   if (!(r.rule.max_duration_s > 0)) throw InputError("--duration", "expected a positive duration");
   r.rule.stop_on_reload_ep = a.stop_on_reload_ep;
-  r.params.stand_while_consuming = a.stand_while_consuming;
+  if (a.stand == "never") r.params.stand = sim::SimParams::StandRule::Never;
+  else if (a.stand == "selected") r.params.stand = sim::SimParams::StandRule::Selected;
+  else if (a.stand == "usable") r.params.stand = sim::SimParams::StandRule::Usable;
+  else throw InputError("--stand", "expected never, selected or usable, got '" + a.stand + "'");
+  bg::ReadoutParams ro = sim::simulation_readout();
+  if (a.ventral_readout == "fixed") ro.ventral_reference = bg::ReadoutParams::VentralReference::Fixed;
+  else if (a.ventral_readout != "relative")
+    throw InputError("--ventral-readout", "expected fixed or relative, got '" + a.ventral_readout + "'");
+  for (auto [v, opt] : {std::pair{a.ventral_threshold, "--ventral-threshold"}, std::pair{a.ventral_margin, "--ventral-margin"},
+                        std::pair{a.dorsal_threshold, "--dorsal-threshold"}})
+    if (v && !(*v >= 0.0 && *v <= 1.0)) throw InputError(opt, "expected a number in [0, 1], got " + std::to_string(*v));
+  if (a.ventral_threshold) ro.ventral_threshold = *a.ventral_threshold;
+  if (a.ventral_margin) ro.ventral_margin = *a.ventral_margin;
+  if (a.dorsal_threshold) ro.dorsal_threshold = *a.dorsal_threshold;
+  r.params.readout = ro;
   return r;
 }
 

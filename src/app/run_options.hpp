@@ -20,7 +20,9 @@ struct RunArgs {
   std::string map_in;
   std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
   bool stop_on_reload_ep = false;
-  bool stand_while_consuming = true;
+  std::string stand = "usable";
+  std::string ventral_readout = "relative";
+  std::optional<double> ventral_threshold, ventral_margin, dorsal_threshold;
   // run-only
   std::string out = "out/run";
   std::string sample = "0.1s";

@@ -30,6 +30,11 @@ std::optional<double> ventral_heading_rad(const Eigen::ArrayXd& ep, double thres
   return h;
 }
 
+double ventral_threshold_now(const Eigen::ArrayXd& ep, const ReadoutParams& p) {
+  if (p.ventral_reference == ReadoutParams::VentralReference::Fixed || ep.size() == 0) return p.ventral_threshold;
+  return ep.maxCoeff() - p.ventral_margin;
+}
+
 Eigen::ArrayXd disinhibition(const Eigen::ArrayXd& ep, double threshold) {
   return (threshold - ep).max(0.0);
 }

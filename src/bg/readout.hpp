@@ -2,10 +2,17 @@
 //
 // Dorsal: winner-take-all. The channel with the lowest EP/SNr output is executed if that
 // output is below `dorsal_threshold`; otherwise no consummatory act (-1).
-// Ventral: disinhibition of channel i is  delta_i = ventral_threshold - y_EP_i. Every channel
-// with delta_i > 0 contributes delta_i * (cos theta_i, sin theta_i), theta_i = 2 pi i / N
-// (channel k = allocentric direction k * 10 deg for N = 36). The heading is the direction of
-// the sum; none above threshold (or a sum of exactly zero length) means "do not translate".
+// Ventral: disinhibition of channel i is  delta_i = T - y_EP_i, with T the loop's threshold at
+// this step (below). Every channel with delta_i > 0 contributes delta_i * (cos theta_i, sin
+// theta_i), theta_i = 2 pi i / N (channel k = allocentric direction k * 10 deg for N = 36). The
+// heading is the direction of the sum; none above threshold (or a sum of exactly zero length)
+// means "do not translate".
+// T (MODEL.md §2 lets us define disinhibition): `Fixed`: T = ventral_threshold, the same at
+// every step; `LoopMax`: T = max_j y_EP_j - ventral_margin, i.e. a channel is disinhibited when
+// its output lies at least `ventral_margin` below the loop's most inhibited channel. The
+// trans-subthalamic shunt lifts every ventral output by nearly the same amount (measured, see
+// ReadoutParams), so LoopMax reads the ventral contrast whatever the dorsal loop does, and Fixed
+// lets the dorsal loop stop the animat (the paper's intent, with its failure mode).
 #pragma once
 #include <Eigen/Core>
 #include <optional>
@@ -31,7 +38,22 @@ struct ReadoutParams {
   // tests/bg_test.cpp); unselected directions sit at 0.6-0.84. 0.26 lets the rest winner
   // move the animat and stops it while a dorsal act is driven.
   double ventral_threshold = 0.30;
+  // The simulation's default is LoopMax (sim::SimParams; README "Ventral readout"): measured
+  // with `animat bg --loop coupled --persistence` (3 s, a 7-channel bump of peak h, dorsal drive
+  // d on one channel), the winner's output and the others' are (winner / others):
+  //   d \ h   0.2          0.3          0.5          0.8
+  //   0      0.256/0.36   0.228/0.44   0.180/0.60   0.124/0.84
+  //   0.2    0.337/0.44   0.308/0.52   0.262/0.67   0.206/0.90
+  //   0.4    0.417/0.52   0.388/0.60   0.345/0.74   0.289/0.96
+  // The shunt shifts both by ~0.08 per 0.2 of drive; the contrast stays 0.10 / 0.21 / 0.42 / 0.7.
+  // A flat profile has no contrast (0.317 / 0.32 at h = 0.1, d = 0).
+  enum class VentralReference { Fixed, LoopMax };
+  VentralReference ventral_reference = VentralReference::Fixed;
+  double ventral_margin = 0.05;
 };
+
+// The ventral threshold T at this step (see the note above).
+double ventral_threshold_now(const Eigen::ArrayXd& ep_output, const ReadoutParams& p);
 
 // Index of the executed dorsal channel, or -1.
 int dorsal_select(const Eigen::ArrayXd& ep_output, double threshold);

@@ -37,6 +37,14 @@ double sonar_at(const Perception& in, double dir_rad) {
 }
 }  // namespace
 
+double SonarView::min_at(double dir_rad) const {
+  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
+  if (f < 0) f += kTwoPi;
+  f /= kSonarStepRad;
+  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
+  return std::min(range_m[static_cast<std::size_t>(k0)], range_m[static_cast<std::size_t>(k1)]);
+}
+
 double SonarView::at(double dir_rad) const {
   double f = std::fmod(dir_rad - heading_rad, kTwoPi);
   if (f < 0) f += kTwoPi;
@@ -81,6 +89,7 @@ void Navigation::set_map(TopoMap m) {
   lost_ = map_.size() > 0;
   d_ = 0.0;
   frontier_cursor_ = 0;
+  expl_dir_valid_ = false;
   ++version_;
 }
 
@@ -233,7 +242,12 @@ void Navigation::localise(const Perception& in) {
     const double pb = post_[static_cast<std::size_t>(best)], pa = post_[static_cast<std::size_t>(anchor_)];
     if (pb < params_.closure_min_prob || pb < params_.closure_ratio * pa) return;
     const double nx = rx * (1.0 - params_.anchor_pull), ny = ry * (1.0 - params_.anchor_pull);
-    map_.add_link(anchor_, best, off_x_ - nx, off_y_ - ny);  // what the odometry measured
+    // The link records what the odometry measured, but the planner walks links: a closure
+    // between nodes on either side of a wall (the old anchor was a wrong estimate) became a path
+    // through the wall, and the animat pushed against it toward a resource behind (measured in
+    // exp1). With closure_link_checked, the link is made only under the dense-link test.
+    if (!params_.closure_link_checked || reachable_between(anchor_, best))
+      map_.add_link(anchor_, best, off_x_ - nx, off_y_ - ny);
     off_x_ = nx, off_y_ = ny;
     ++closures_;
   } else {
@@ -257,6 +271,15 @@ void Navigation::localise(const Perception& in) {
 
 // ---- Map growth -------------------------------------------------------------------------------
 
+bool Navigation::reachable_between(int i, int j) const {
+  const Node& a = map_.nodes()[static_cast<std::size_t>(i)];
+  const Node& b = map_.nodes()[static_cast<std::size_t>(j)];
+  const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), dir = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  if (dist > params_.link_radius_m) return false;
+  if (map_.node_sonar_at(i, dir) < dist + params_.link_free_margin_m) return false;
+  return map_.node_sonar_at(j, dir + kPi) >= dist + params_.link_free_margin_m;
+}
+
 void Navigation::maybe_create(const Perception& in) {
   const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
   const double x = a.x_m + off_x_, y = a.y_m + off_y_;
@@ -278,12 +301,9 @@ void Navigation::maybe_create(const Perception& in) {
   const int id = map_.add_node(n);
   map_.add_link(from, id, ox, oy);
   // Dense links: to every node within link_radius_m that both nodes' sonars see as reachable.
-  map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double d2) {
-    if (j == id) return;
+  map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double) {
+    if (j == id || !reachable_between(j, id)) return;
     const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-    const double dist = std::sqrt(d2), dir = std::atan2(y - o.y_m, x - o.x_m);
-    if (map_.node_sonar_at(j, dir) < dist + params_.link_free_margin_m) return;
-    if (map_.node_sonar_at(id, dir + kPi) < dist + params_.link_free_margin_m) return;
     map_.add_link(j, id, x - o.x_m, y - o.y_m);
   });
   map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
@@ -473,7 +493,8 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     const auto [tx, ty] = pos(path[k]);
     const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
     if (len < 0.05) continue;
-    bool ok = sonar.at(std::atan2(ly, lx)) >= len + params_.link_free_margin_m || k == 0;
+    const double free_m = params_.plan_sonar_min ? sonar.min_at(std::atan2(ly, lx)) : sonar.at(std::atan2(ly, lx));
+    bool ok = free_m >= len + params_.link_free_margin_m || k == 0;
     for (double r = 0.25; r < len && ok; r += 0.25)
       ok = map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m);
     if (ok || k == 0) return std::atan2(ly, lx);
@@ -603,9 +624,17 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     // expl_focus_turn_cost per pi radians of novelty), so the animat commits to a way. The bump
     // has height 1: Expl enters the salience as 0.25 Expl, and anything much lower cannot
     // disinhibit a ventral channel at all.
+    // Commitment (params_.expl_focus_keep): the previous direction is kept while it is still
+    // novel. Re-choosing at every update let the choice flip between two novel directions while
+    // the animat turned in place (the sonar-capped reach of each direction changes as the body
+    // rotates), and at 10 deg/s it then turned back and forth for ever (measured in exp1).
     int best_k = -1;
+    const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
+    const bool keep =
+        params_.expl_focus_keep && expl_dir_valid_ && raw[static_cast<std::size_t>(prev_k)] >= params_.expl_local_min;
+    if (keep) best_k = prev_k;
     double best_score = -1e300;
-    for (int k = 0; k < kCameraSectors; ++k) {
+    for (int k = 0; k < kCameraSectors && !keep; ++k) {
       const double v = raw[static_cast<std::size_t>(k)];
       if (v < 0.5 * raw_max) continue;
       const double turn = std::abs(wrap_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
@@ -613,6 +642,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
       if (score > best_score) best_score = score, best_k = k;
     }
     expl_dir_rad_ = best_k * kSectorRad;
+    expl_dir_valid_ = true;
     add_bump(out_.expl, expl_dir_rad_, 1.0);  // a direction to take: full height (see above)
     return;
   }

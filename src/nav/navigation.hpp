@@ -96,6 +96,9 @@ struct SonarView {
   std::array<double, kSonars> range_m{};
   double heading_rad = 0.0;
   double at(double dir_rad) const;
+  // The lesser of the two sonars either side of dir_rad (a conservative free range: linear
+  // interpolation between sonars 45 deg apart sees past a wall end).
+  double min_at(double dir_rad) const;
 };
 
 // Motivations that weight the planning vectors (MODEL.md §3): m(E), m(Ep), m(DA) = F.
@@ -171,6 +174,9 @@ class Navigation {
   int closures_ = 0;
   double rw_heading_rad_ = 0.0;
   double expl_dir_rad_ = 0.0;  // last focused exploration direction (expl_focus)
+  bool expl_dir_valid_ = false;
+  // Within link_radius_m and free for both nodes' sonars (the dense-link test).
+  bool reachable_between(int i, int j) const;
   std::size_t frontier_cursor_ = 0;
   void goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const;

@@ -39,6 +39,8 @@ struct NavParams {
                                       // is a perceptual re-localisation (loop closure)...
   double closure_min_prob = 0.6;      // ...accepted (and linked) only with this posterior
   double closure_ratio = 2.0;         // ...and this many times the old anchor's posterior
+  bool closure_link_checked = false;   // ...linked only if the dense-link test passes (no path
+                                      // through a wall from a wrong estimate)
   double relax_rate = 0.5;            // relaxation step toward the links' mean (0 = no relaxation)
   int relax_sweeps_per_update = 1;    // Jacobi sweeps over the whole map per update (until converged)
 
@@ -70,6 +72,7 @@ struct NavParams {
   // profile); the simulation turns it on (sim/simulation.hpp), since the ventral GPR cannot
   // select a broad profile.
   bool expl_focus = false;
+  bool expl_focus_keep = true;        // keep the focused direction while it stays novel
   double expl_focus_turn_cost = 0.3;  // novelty a half-turn away from the previous choice costs
   double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
@@ -92,6 +95,8 @@ struct NavParams {
   double plan_here_radius_m = 1.0;    // the path starts at a node this close (seen by the sonars)
   double plan_lookahead_m = 3.0;      // string pulling: aim at most this far along the path, at
                                       // the farthest path node whose straight line from the
+  bool plan_sonar_min = false;        // string pulling sees free the lesser of the two nearest
+                                      // sonars (interpolating them saw past wall ends: exp1)
   double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA
 };

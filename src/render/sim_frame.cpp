@@ -54,7 +54,7 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
 
   const auto& ro = sim.bg_preset().readout;
   f.dorsal = dorsal_view(s.bg.dorsal, s.dorsal_salience, ro.dorsal_threshold, {"ReloadE", "ReloadE_P"});
-  f.ventral = ventral_view(s.bg.ventral, s.ventral_salience, ro.ventral_threshold);
+  f.ventral = ventral_view(s.bg.ventral, s.ventral_salience, s.ventral_threshold);
 
   OverlayValues& o = f.overlay;
   o.title = sim.scene().name + "  seed " + std::to_string(sim.params().seed) + "  condition " +

@@ -27,6 +27,8 @@ Recorder::Recorder(const std::string& dir, double sample_s, bool channels)
   if (channels_) {
     for (int k = 0; k < control::kDorsalChannels; ++k) buf_ += ",dorsal.ep." + std::to_string(k);
     for (int k = 0; k < control::kVentralChannels; ++k) buf_ += ",ventral.ep." + std::to_string(k);
+    for (int k = 0; k < control::kDorsalChannels; ++k) buf_ += ",dorsal.s." + std::to_string(k);
+    for (int k = 0; k < control::kVentralChannels; ++k) buf_ += ",ventral.s." + std::to_string(k);
   }
   buf_ += '\n';
   ebuf_ = "t,event,detail\n";
@@ -62,6 +64,8 @@ void Recorder::row(const Simulation& sim) {
   if (channels_) {
     for (int k = 0; k < control::kDorsalChannels; ++k) num(s.bg.dorsal.y[bg::EP][k]);
     for (int k = 0; k < control::kVentralChannels; ++k) num(s.bg.ventral.y[bg::EP][k]);
+    for (int k = 0; k < control::kDorsalChannels; ++k) num(s.dorsal_salience[k]);
+    for (int k = 0; k < control::kVentralChannels; ++k) num(s.ventral_salience[k]);
   }
   buf_ += '\n';
 }

@@ -3,7 +3,8 @@
 // Files of a recorded run (all written through AtomicFile: complete or absent):
 //   trace.csv    one row per sample period (at t = k * sample, k >= 1): t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,
 //                m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex
-//                [, dorsal.ep.K ..., ventral.ep.K ... with channels]
+//                [, dorsal.ep.K ..., ventral.ep.K ..., dorsal.s.K ..., ventral.s.K ... with channels:
+//                 EP/SNr outputs, then the saliences of the last BG step, persistence included]
 //   events.csv   t,event,detail
 //   summary.json scene, seed, condition, survival time, end cause, first resource reloaded
 //                from, distance, wall time, simulated-to-wall ratio

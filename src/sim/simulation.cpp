@@ -50,6 +50,11 @@ bool finite_state(const SimState& s) {
   return true;
 }
 
+bg::BgPreset with_readout(bg::BgPreset p, const std::optional<bg::ReadoutParams>& r) {
+  if (r) p.readout = *r;
+  return p;
+}
+
 const char* act_name(int act) {
   return act == control::kReloadE ? "ReloadE" : act == control::kReloadEp ? "ReloadEp" : "none";
 }
@@ -59,7 +64,7 @@ const char* act_name(int act) {
 Simulation::Simulation(const world::Scene& scene, const SimParams& params)
     : scene_(scene),
       params_(params),
-      bg_preset_(bg::preset(scene.bg_preset)),
+      bg_preset_(with_readout(bg::preset(scene.bg_preset), params.readout)),
       weights_(make_weights(scene, params)),
       bg_model_(make_bg_model(bg_preset_, params.bg_dt_s)),
       state_(bg_model_) {
@@ -70,6 +75,7 @@ Simulation::Simulation(const world::Scene& scene, const SimParams& params)
     throw std::invalid_argument("Simulation: tick_s must be a whole number of bg_dt_s");
 
   world_ = std::make_unique<world::World>(scene_, params.phase, params.absent);
+  world_->set_turn_commit(params.turn_commit);
   senses_ = std::make_unique<Senses>(scene_, derive_seed(params.seed, "senses"));
   nav::NavParams np = params.nav;
   np.use_map = params.condition == Condition::A;
@@ -155,7 +161,8 @@ void Simulation::tick() {
   // 7. Readouts.
   const int prev_act = s.dorsal_act;
   s.dorsal_act = bg::dorsal_select(s.bg.dorsal.y[bg::EP], bg_preset_.readout.dorsal_threshold);
-  s.bg_heading_rad = bg::ventral_heading_rad(s.bg.ventral.y[bg::EP], bg_preset_.readout.ventral_threshold);
+  s.ventral_threshold = bg::ventral_threshold_now(s.bg.ventral.y[bg::EP], bg_preset_.readout);
+  s.bg_heading_rad = bg::ventral_heading_rad(s.bg.ventral.y[bg::EP], s.ventral_threshold);
   if (s.dorsal_act != prev_act) {
     if (prev_act >= 0) s.events.push_back({s.t_s, "reload_stop", act_name(prev_act)});
     if (s.dorsal_act >= 0) s.events.push_back({s.t_s, "reload_start", act_name(s.dorsal_act)});
@@ -163,7 +170,11 @@ void Simulation::tick() {
 
   // 8-9. Reflex override, motor command.
   world::MotorCommand desired;
-  desired.translate = s.bg_heading_rad.has_value() && !(params_.stand_while_consuming && s.dorsal_act >= 0);
+  bool stand = false;
+  if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Selected) stand = true;
+  if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Usable)
+    stand = s.perception.usable[static_cast<int>(s.dorsal_act == control::kReloadE ? ResourceType::E : ResourceType::Ep)];
+  desired.translate = s.bg_heading_rad.has_value() && !stand;
   desired.rotate = s.bg_heading_rad.has_value();
   desired.heading_rad = s.bg_heading_rad.value_or(s.pose.heading_rad);
   const ReflexOutput reflex =

@@ -43,7 +43,16 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_focus = true;
   p.expl_frontier_height = 1.0;
   p.expl_random_height = 1.0;
+  p.closure_link_checked = true;  // no planned path through a wall after a wrong estimate
+  p.plan_sonar_min = true;        // no string pulled past a wall end
   return p;
+}
+
+// The simulation's readout: the preset's thresholds, the ventral one relative to the loop.
+inline bg::ReadoutParams simulation_readout() {
+  bg::ReadoutParams r;
+  r.ventral_reference = bg::ReadoutParams::VentralReference::LoopMax;
+  return r;
 }
 
 struct SimParams {
@@ -57,17 +66,26 @@ struct SimParams {
   std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
   std::string map_in;            // load this map before the first tick (experiments 2 and 3)
   // Navigation parameters; use_map is set from the condition. The simulation's defaults differ
-  // from NavParams' in three exploration values (README, "Exploration drive"): Expl focused on
-  // one direction, and the frontier and random-walk bumps at full height, because Expl enters
-  // the ventral salience as 0.25 Expl and a weaker or flat drive disinhibits no channel.
+  // from NavParams' (README, "Exploration drive" and "Ventral readout"): Expl focused on one
+  // direction, and the frontier and random-walk bumps at full height, because Expl enters the
+  // ventral salience as 0.25 Expl and a weaker or flat drive disinhibits no channel; closure
+  // links checked and conservative string pulling (simulation_nav_params).
   nav::NavParams nav = simulation_nav_params();
   ReflexParams reflex;
-  // Our variant, not the paper's (README, "Standing still while reloading"): while a dorsal act
-  // is selected the motor command does not translate. The paper relies on the
-  // trans-subthalamic shunt alone; with the appendix's saliences the ventral winner's EP/SNr
-  // under a dorsal selection and without one overlap (measured), so no ventral threshold
-  // separates them. false = the literal model.
-  bool stand_while_consuming = true;
+  // When the motor command does not translate although the ventral readout gives a heading
+  // (README, "Standing still while reloading"): Never = the paper's model, the
+  // trans-subthalamic shunt alone stops the animat; Selected = while any dorsal act is executed;
+  // Usable = while the executed act's resource is in reach (A(res) = 1, a perception variable),
+  // so an act selected metres away (the appendix's mProx terms) does not freeze the animat.
+  enum class StandRule { Never, Selected, Usable };
+  StandRule stand = StandRule::Usable;
+  // The BG readout: the scene's bg_preset's, with the ventral reference below (README,
+  // "Ventral readout"); nullopt keeps the preset's.
+  std::optional<bg::ReadoutParams> readout = simulation_readout();
+  // Turning in place keeps its side until the target is within 90 deg (world::World, the
+  // kinematics note): a command flickering between two far-apart headings otherwise pinned the
+  // animat on the spot (measured in exp1).
+  bool turn_commit = true;
 };
 
 struct SimEvent {
@@ -94,6 +112,7 @@ struct SimState {
   bg::CoupledState bg;
   int dorsal_act = -1;              // control::kReloadE / kReloadEp / -1
   std::optional<double> bg_heading_rad;  // ventral readout
+  double ventral_threshold = 0;     // the ventral readout's threshold T at this tick
   bool reflex = false;              // the avoidance reflex overrode the BG this tick
   world::MotorCommand motor;        // command for the next world step
   bool dead = false;
@@ -114,7 +133,7 @@ class Simulation {
   const nav::Navigation& navigation() const { return *nav_; }
   const world::Scene& scene() const { return scene_; }
   const SimParams& params() const { return params_; }
-  const bg::BgPreset& bg_preset() const { return bg_preset_; }
+  const bg::BgPreset& bg_preset() const { return bg_preset_; }  // readout: the one in use
   const control::SalienceWeights& salience_weights() const { return weights_; }
 
   // Live changes (the live window, scripts): parameters apart from state, applied between ticks.

@@ -62,7 +62,17 @@ void World::step(double dt_s, const MotorCommand& cmd) {
   if (cmd.rotate || cmd.translate) {
     const double err = wrap_pi(cmd.heading_rad - pose_.heading_rad);
     const double max_turn = scene_.body.turn_rate_rad_s * dt_s;
-    const double turn = std::abs(err) <= max_turn ? err : std::copysign(max_turn, err);
+    double turn = std::abs(err) <= max_turn ? err : std::copysign(max_turn, err);
+    // Turning in place (target 90 deg or more away) keeps the side it started on until the
+    // target is within 90 deg: a command flickering between two far-apart headings (two drives
+    // of similar salience, each on either side) would otherwise make the animat turn back and
+    // forth on the spot for ever at 10 deg/s (measured in exp1 before this rule).
+    if (turn_commit_ && std::abs(err) > 0.5 * kPi) {
+      if (turn_side_ == 0) turn_side_ = err > 0 ? 1 : -1;
+      turn = turn_side_ * max_turn;
+    } else {
+      turn_side_ = 0;
+    }
     pose_.heading_rad = wrap_pi(pose_.heading_rad + turn);
     if (cmd.translate) speed = scene_.body.speed_mps * std::max(0.0, std::cos(err - turn));
   }

@@ -8,7 +8,8 @@
 // and turns in place when the target is 90 deg or more away. The paper gives no such law;
 // this one keeps the turning radius small when a sharp turn is asked (at 10 deg/s a car-like
 // full-speed turn would need 2.3 m, more than our corridors), and it is smooth, so headings
-// near the current one are followed without stopping. Box2D then moves the disc with that
+// near the current one are followed without stopping. Turning in place commits to the side it
+// started on until the target is within 90 deg (set_turn_commit; see World::step). Box2D then moves the disc with that
 // velocity and resolves the contacts with the walls (edges, two-sided), so the animat slides
 // along a wall and never passes through one. The heading is kept by us (the disc has a fixed
 // rotation in Box2D); Box2D works in float, so poses are exact to about 1 um.
@@ -106,12 +107,18 @@ class World {
   // Puts the animat at a pose (protocols, tests); clears the contact state.
   void set_pose(const Pose& p);
 
+  // Turning in place commits to a side (see the kinematics note). Off by default (the reflex
+  // tests' random headings are driven without it); the simulation turns it on (SimParams).
+  void set_turn_commit(bool on) { turn_commit_ = on; }
+
  private:
   void update_resource_states(bool force_rebuild);
   void rebuild_visual();
 
   Scene scene_;
   Phase phase_;
+  bool turn_commit_ = false;
+  int turn_side_ = 0;  // +1 counter-clockwise, -1 clockwise, 0: not turning in place
   std::unique_ptr<b2World> b2_;
   b2Body* body_ = nullptr;
   Pose pose_;
