@@ -1,9 +1,12 @@
 // `animat render SCENE --out FILE.png [--at T]` end to end, and the world -> FrameState adapter
 // (render/world_frame.hpp) it uses: the PNG shows the scene's resources where the draw list
-// puts them, in their state at T; bad input is one line, exit code 2, no file.
+// puts them, in their state at T; the scene's captions reach the still and the frames of
+// `animat run --frames`; bad input is one line, exit code 2, no file.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "render/draw_list.hpp"
 #include "render/image.hpp"
@@ -28,6 +31,13 @@ std::string scheduled_scene() {
   text.replace(text.find(e), e.size(), R"({"type": "E", "label": "E", "centre_m": [1.0, 1.0], "disappear_s": 30})");
   text.replace(text.find(ep), ep.size(), R"({"type": "Ep", "label": "Ep", "centre_m": [6.0, 8.0], "appear_s": 60})");
   return text;
+}
+
+// exp1 with its captions replaced by `captions` (an array of caption objects).
+std::string with_captions(const nlohmann::json& captions) {
+  nlohmann::json j = nlohmann::json::parse(read_file(kExp1));
+  j["captions"] = captions;
+  return j.dump(1);
 }
 
 // Centre pixel of resource i's square in the draw list of this frame at 640x360.
@@ -75,7 +85,8 @@ TEST(WorldFrame, CopiesGeometryStatesAndPose) {
 TEST(CliRender, StillFrameShowsTheResourcesInTheirColours) {
   const fs::path dir = scratch_dir("render_still");
   const fs::path png = dir / "exp1.png";
-  auto r = run_animat("render '" + kExp1 + "' --out '" + png.string() + "' --size 640x360", dir);
+  // No caption: exp1's first caption box lies over the bottom of the arena, where E is.
+  auto r = run_animat("render '" + kExp1 + "' --out '" + png.string() + "' --size 640x360 --layers -caption", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("exp1.png"), std::string::npos);
   const render::Image img = render::read_png(png.string());
@@ -146,4 +157,88 @@ TEST(CliRender, BadInputIsOneLineAndNoFile) {
   expect_error("'" + kExp1 + "'" + out + " --gl nope", "--gl");
   expect_error("'" + kExp1 + "'" + out + " --phase later", "--phase");
   expect_error("'" + kExp1 + "' --out '" + (dir / "no/dir/x.png").string() + "'", "x.png");
+  const std::string cap = (dir / "cap.json").string();
+  write_file(cap, with_captions({{{"t_s", 1}, {"text", "ok"}, {"duration_s", 0}}}));
+  expect_error("'" + cap + "'" + out, "cap.json: captions[0].duration_s: expected a number > 0");
+}
+
+TEST(CliRender, CaptionsReachTheFrameJsonOfRunFrames) {
+  // [0.45, 1.45) and [0.95, 1.25): off the 0.05 s tick grid, so no frame sits on a boundary.
+  const fs::path dir = scratch_dir("render_captions_run");
+  write_file(dir / "s.json", with_captions({{{"t_s", 0.45}, {"text", "First caption"}, {"duration_s", 1.0}},
+                                            {{"t_s", 0.95}, {"text", "Second caption"}, {"duration_s", 0.3}}}));
+  const fs::path f = dir / "frames";
+  auto r = run_animat("run '" + (dir / "s.json").string() + "' --duration 2s --frames '" + f.string() + "' --every 2 --size 320x180 --out '" +
+                          (dir / "o").string() + "'",
+                      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream table(read_file(f / "frames.csv"));
+  std::string line;
+  std::getline(table, line);
+  ASSERT_EQ(line, "frame,t_s,step,png,json");
+  int rows = 0, first = 0, second = 0, none = 0;
+  while (std::getline(table, line)) {
+    std::istringstream row(line);
+    std::string frame, t, step, png, js;
+    std::getline(row, frame, ',');
+    std::getline(row, t, ',');
+    std::getline(row, step, ',');
+    std::getline(row, png, ',');
+    std::getline(row, js, ',');
+    const double t_s = std::stod(t);
+    const std::string want = t_s >= 0.95 && t_s < 1.25 ? "Second caption" : t_s >= 0.45 && t_s < 1.45 ? "First caption" : "";
+    const auto j = nlohmann::json::parse(read_file(f / js));
+    EXPECT_EQ(j["caption"], want) << "t = " << t_s;
+    ++rows;
+    first += want == "First caption", second += want == "Second caption", none += want.empty();
+  }
+  EXPECT_EQ(rows, 20);  // t = 0.1, 0.2, ..., 2 s (frames are taken after each tick)
+  EXPECT_GT(first, 0);
+  EXPECT_GT(second, 0);
+  EXPECT_GT(none, 0);
+  // A bad caption stops the run before anything is written.
+  write_file(dir / "bad.json", with_captions({{{"t_s", -1}, {"text", "x"}, {"duration_s", 1}}}));
+  const fs::path bad_out = dir / "bad_out";
+  r = run_animat("run '" + (dir / "bad.json").string() + "' --duration 1s --frames '" + (dir / "bad_frames").string() + "' --out '" +
+                     bad_out.string() + "'",
+                 dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("bad.json: captions[0].t_s: expected a number >= 0"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(bad_out));
+  EXPECT_FALSE(fs::exists(dir / "bad_frames"));
+}
+
+TEST(CliRender, CaptionAtTIsDrawnInTheCaptionBoxOnly) {
+  // The same frame at T = 1 s with and without a caption in effect: the pictures differ, and
+  // only inside the caption box.
+  const fs::path dir = scratch_dir("render_captions_still");
+  write_file(dir / "with.json", with_captions({{{"t_s", 0.5}, {"text", "The animat explores its environment"}, {"duration_s", 1}}}));
+  write_file(dir / "without.json", with_captions({{{"t_s", 1.5}, {"text", "Not yet"}, {"duration_s", 1}}}));
+  for (const char* n : {"with", "without"}) {
+    auto r = run_animat("render '" + (dir / (std::string(n) + ".json")).string() + "' --at 1s --size 640x360 --out '" +
+                            (dir / (std::string(n) + ".png")).string() + "'",
+                        dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const render::Image a = render::read_png((dir / "with.png").string()), b = render::read_png((dir / "without.png").string());
+  ASSERT_EQ(a.width, 640);
+  ASSERT_EQ(b.width, 640);
+  render::RenderOptions o;
+  o.width_px = 640;
+  o.height_px = 360;
+  const animat::world::World w(animat::world::load_scene(kExp1));
+  const render::Box box = render::build_draw_list(render::world_frame(w), o).layout.caption;
+  long inside = 0, inside_diff = 0, outside_diff = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const std::uint8_t *p = a.pixel(x, y), *q = b.pixel(x, y);
+      const bool diff = p[0] != q[0] || p[1] != q[1] || p[2] != q[2];
+      const bool in = x >= box.x0 - 1 && x <= box.x1 + 1 && y >= box.y0 - 1 && y <= box.y1 + 1;
+      inside += in;
+      inside_diff += in && diff;
+      outside_diff += !in && diff;
+    }
+  EXPECT_EQ(outside_diff, 0);
+  EXPECT_GT(inside_diff, inside / 2);  // the box's translucent background covers the world
 }

@@ -143,6 +143,97 @@ TEST(Scene, RejectsDuplicateKeysAndBadJsonWithPosition) {
   }
 }
 
+TEST(Scene, CaptionsLoadInFileOrderWithComments) {
+  json j = box();
+  j["captions"] = {{{"_comment", "the second one first: any order is allowed"}, {"t_s", 30}, {"text", "Later"}, {"duration_s", 5}},
+                   {{"t_s", 0}, {"text", "At the start"}, {"duration_s", 12.5}}};
+  const Scene s = parse_scene(j.dump(), "c.json");
+  ASSERT_EQ(s.captions.size(), 2u);
+  EXPECT_EQ(s.captions[0].text, "Later");
+  EXPECT_DOUBLE_EQ(s.captions[0].t_s, 30);
+  EXPECT_DOUBLE_EQ(s.captions[1].duration_s, 12.5);
+  EXPECT_TRUE(parse_scene(kBox, "box.json").captions.empty());  // optional
+  j["captions"] = json::array();
+  EXPECT_TRUE(parse_scene(j.dump(), "c.json").captions.empty());
+}
+
+TEST(Scene, CaptionErrorsNameTheKeyPathAndWhatWasExpected) {
+  const json ok = {{"t_s", 1}, {"text", "Hello"}, {"duration_s", 2}};
+  auto with = [&](const std::string& key, const json& v) {
+    json c = ok;
+    if (v.is_null()) c.erase(key);
+    else c[key] = v;
+    json j = box();
+    j["captions"] = {ok, c};
+    return j;
+  };
+  const std::string one_line = "expected a non-empty string of at most 160 characters on one line";
+  struct Case {
+    json scene;
+    std::string expected;
+  };
+  json not_array = box(), not_object = box(), unknown = box();
+  not_array["captions"] = "Hello";
+  not_object["captions"] = {ok, 3};
+  unknown["captions"] = {ok, {{"t_s", 1}, {"text", "x"}, {"duration_s", 2}, {"colour", "red"}}};
+  const std::vector<Case> cases = {
+      {not_array, "t.json: captions: expected an array, got a string"},
+      {not_object, "t.json: captions[1]: expected an object, got a number"},
+      {unknown, "t.json: captions[1].colour: unknown key (allowed here: duration_s, t_s, text, _comment)"},
+      {with("t_s", nullptr), "t.json: captions[1].t_s: missing required key"},
+      {with("t_s", -1), "t.json: captions[1].t_s: expected a number >= 0 (simulated seconds), got -1"},
+      {with("t_s", "10s"), "t.json: captions[1].t_s: expected a number >= 0 (simulated seconds), got \"10s\""},
+      {with("text", nullptr), "t.json: captions[1].text: missing required key"},
+      {with("text", ""), "t.json: captions[1].text: " + one_line + ", got an empty text"},
+      {with("text", "   "), "t.json: captions[1].text: " + one_line + ", got an empty text"},
+      {with("text", 5), "t.json: captions[1].text: " + one_line + ", got 5"},
+      {with("text", "two\nlines"), "t.json: captions[1].text: " + one_line + ", got a line break"},
+      {with("text", std::string(161, 'a')), "t.json: captions[1].text: " + one_line + ", got 161 characters"},
+      {with("duration_s", nullptr), "t.json: captions[1].duration_s: missing required key"},
+      {with("duration_s", 0), "t.json: captions[1].duration_s: expected a number > 0 (simulated seconds), got 0"},
+      {with("duration_s", -3), "t.json: captions[1].duration_s: expected a number > 0 (simulated seconds), got -3"},
+      {with("duration_s", true), "t.json: captions[1].duration_s: expected a number > 0 (simulated seconds), got true"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = error_of(c.scene);
+    EXPECT_EQ(e, c.expected);
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+  }
+  EXPECT_EQ(error_of(with("text", std::string(160, 'a'))), "");  // the limit itself is allowed
+}
+
+TEST(Scene, CaptionAtStartInclusiveEndExclusiveLatestStartedWins) {
+  const std::vector<Caption> c = {
+      {10, "A", 20},   // [10, 30)
+      {25, "B", 10},   // [25, 35): overlaps A, started later
+      {40, "C", 5},    // [40, 45)
+      {40, "D", 2},    // [40, 42): same start as C, later in the list
+      {50, "E", 100},  // [50, 150)
+      {60, "F", 5},    // [60, 65): inside E
+  };
+  EXPECT_EQ(caption_at(c, 0), "");
+  EXPECT_EQ(caption_at(c, 9.999), "");
+  EXPECT_EQ(caption_at(c, 10), "A");  // start inclusive
+  EXPECT_EQ(caption_at(c, 24.9), "A");
+  EXPECT_EQ(caption_at(c, 25), "B");  // the latest started wins
+  EXPECT_EQ(caption_at(c, 30), "B");  // A ended (end exclusive)
+  EXPECT_EQ(caption_at(c, 34.999), "B");
+  EXPECT_EQ(caption_at(c, 35), "");   // end exclusive
+  EXPECT_EQ(caption_at(c, 40), "D");  // equal starts: the later in the list
+  EXPECT_EQ(caption_at(c, 42), "C");  // D ended, C still on
+  EXPECT_EQ(caption_at(c, 45), "");
+  EXPECT_EQ(caption_at(c, 59), "E");
+  EXPECT_EQ(caption_at(c, 62), "F");
+  EXPECT_EQ(caption_at(c, 65), "E");  // back to the earlier, longer one
+  EXPECT_EQ(caption_at(c, 150), "");
+  EXPECT_EQ(caption_at({}, 10), "");
+  // The order of the list matters only for equal starts.
+  std::vector<Caption> r(c.rbegin(), c.rend());
+  EXPECT_EQ(caption_at(r, 25), "B");
+  EXPECT_EQ(caption_at(r, 62), "F");
+  EXPECT_EQ(caption_at(r, 40), "C");
+}
+
 TEST(Scene, CheckCommandValidatesShippedScenesAndFailsCleanly) {
   const auto dir = test::scratch_dir("world_check");
   for (const char* n : {"exp1", "exp2_new", "exp2_exhausted", "exp3_danger", "exp3_nodanger", "exp3_tmaze_1",

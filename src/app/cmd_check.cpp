@@ -63,6 +63,11 @@ void add_check_command(CLI::App& app, Action& run) {
       std::printf("  protocol %s: %d runs, stop on %s, cap %g s, mapping %g s, %zu rows\n", s.protocol.experiment.c_str(),
                   s.protocol.runs, s.protocol.stop_on.c_str(), s.protocol.max_duration_s, s.protocol.mapping_duration_s,
                   s.protocol.rows.size());
+    if (!s.captions.empty()) {
+      double first = s.captions[0].t_s, last = 0;
+      for (const auto& c : s.captions) first = std::min(first, c.t_s), last = std::max(last, c.t_s + c.duration_s);
+      std::printf("  %zu captions from t = %g s to %g s\n", s.captions.size(), first, last);
+    }
     return 0;
   }; });
 }

@@ -1,6 +1,7 @@
 // `animat render SCENE --out FILE.png [--at T]`: one still frame of a scene, for docs and tests
 // (issue 6). The frame is the simulation's at T (condition A, the scene's seed), drawn exactly
-// as `animat run --video` draws it: world, animat, trajectories, map, both loops, overlay.
+// as `animat run --video` draws it: world, animat, trajectories, map, both loops, overlay, and
+// the scene's caption in effect at T (world::caption_at).
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -53,7 +54,7 @@ void add_render_command(CLI::App& app, Action& run) {
       simulation.tick();
       frames.observe(simulation);
     }
-    render::FrameState s = frames.frame(simulation, 1.0);
+    render::FrameState s = frames.frame(simulation, 1.0, world::caption_at(scene.captions, simulation.state().t_s));
     s.overlay.title = "scene " + scene.name;
     render::write_still(s, o, gl, a->out);
     std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), simulation.state().t_s, o.width_px,

@@ -52,7 +52,7 @@ void add_run_command(CLI::App& app, Action& run) {
         frames.observe(sm);
         const double t = sm.state().t_s;
         const long step = sm.state().tick;
-        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed), t, step);
+        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed, world::caption_at(sm.scene().captions, t)), t, step);
         if (render::Capture::interrupted()) request_interrupt();
       };
     }

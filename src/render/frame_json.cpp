@@ -30,6 +30,7 @@ std::string frame_json(const FrameState& s, long frame, double t_s, long step) {
   j["frame"] = frame;
   j["t_s"] = t_s;
   j["step"] = step;
+  j["caption"] = s.caption;
   if (s.dorsal.channels() > 0) {
     nlohmann::json d = loop_json(s.dorsal);
     if (!s.dorsal.channel_names.empty()) d["names"] = s.dorsal.channel_names;

@@ -1,7 +1,7 @@
 // The JSON written beside each PNG frame: every channel's salience and nucleus outputs of both
 // loops, the thresholds and the readouts, so one can step through disinhibition frame by frame.
 //
-//   {"frame": 12, "t_s": 0.012, "step": 12,
+//   {"frame": 12, "t_s": 0.012, "step": 12, "caption": "..." ("" when none),
 //    "dorsal":  {"channels": 2, "names": [...], "salience": [...], "d1": [...], "d2": [...],
 //                "stn": [...], "gp": [...], "ep": [...], "vl": [...], "trn": [...], "p": [...],
 //                "threshold": 0.045, "selected": 0},

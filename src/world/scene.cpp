@@ -1,5 +1,5 @@
 // Strict scene loader. Sections: 1. JSON reading with key paths; 2. value readers;
-// 3. the scene's objects; 4. geometric checks.
+// 3. the scene's objects (and the captions); 4. geometric checks.
 #include "world/scene.hpp"
 
 #include <algorithm>
@@ -29,6 +29,13 @@ const Region* Scene::region(const std::string& n) const {
   for (const auto& r : regions)
     if (r.name == n) return &r;
   return nullptr;
+}
+
+std::string caption_at(const std::vector<Caption>& captions, double t_s) {
+  const Caption* best = nullptr;
+  for (const Caption& c : captions)
+    if (c.t_s <= t_s && t_s < c.t_s + c.duration_s && (!best || c.t_s >= best->t_s)) best = &c;
+  return best ? best->text : std::string();
 }
 
 namespace {
@@ -316,6 +323,31 @@ void read_protocol(const Ctx& c, const json& j, Scene& s) {
   o.done();
 }
 
+void read_captions(const Ctx& c, const json& j, Scene& s) {
+  array(c, j, "captions");
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    Obj o(c, j[i], index("captions", i));
+    Caption cap;
+    const json& t = o.req("t_s");
+    if (!t.is_number() || !std::isfinite(t.get<double>()) || t.get<double>() < 0 || t.get<double>() > 1e9)
+      c.fail(o.at("t_s"), "expected a number >= 0 (simulated seconds), got " + shown(t));
+    cap.t_s = t.get<double>();
+    const json& text = o.req("text");
+    const std::string want = "expected a non-empty string of at most " + std::to_string(kCaptionMaxChars) + " characters on one line";
+    if (!text.is_string()) c.fail(o.at("text"), want + ", got " + shown(text));
+    cap.text = text.get<std::string>();
+    if (cap.text.find_first_not_of(" \t") == std::string::npos) c.fail(o.at("text"), want + ", got an empty text");
+    if (cap.text.size() > kCaptionMaxChars) c.fail(o.at("text"), want + ", got " + std::to_string(cap.text.size()) + " characters");
+    if (cap.text.find_first_of("\n\r") != std::string::npos) c.fail(o.at("text"), want + ", got a line break");
+    const json& d = o.req("duration_s");
+    if (!d.is_number() || !std::isfinite(d.get<double>()) || !(d.get<double>() > 0) || d.get<double>() > 1e9)
+      c.fail(o.at("duration_s"), "expected a number > 0 (simulated seconds), got " + shown(d));
+    cap.duration_s = d.get<double>();
+    o.done();
+    s.captions.push_back(std::move(cap));
+  }
+}
+
 // ---- 4. geometric checks ----
 
 void check_boundary_closed(const Ctx& c, const Scene& s) {
@@ -560,6 +592,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
     }
   }
   if (const json* p = o.opt("protocol")) read_protocol(c, *p, s);
+  if (const json* cp = o.opt("captions")) read_captions(c, *cp, s);
   o.done();
   check_boundary_closed(c, s);
   check_resources_clear(c, s, src);

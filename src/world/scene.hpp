@@ -9,8 +9,12 @@
 // no wall of zero length, every resource square inside the arena and clear of every wall, the
 // start disc inside the arena and clear of every wall, wall grays distinct from the resource
 // grays (the camera tells resources from walls by their gray only).
+// Captions (optional, for teaching videos): each is checked alone (t_s >= 0, a non-empty text
+// of at most kCaptionMaxChars characters on one line, duration_s > 0); they may come in any
+// order and may overlap (see caption_at for which one is shown).
 // The Scene is built whole and returned only when all of it is valid.
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -113,6 +117,19 @@ struct Protocol {
   std::vector<ProtocolRow> rows;
 };
 
+// A teaching caption drawn into captured frames (issue 6), on simulated time (the run's t_s,
+// as the overlay shows it, counted from the start of the phase): shown on [t_s, t_s + duration_s).
+struct Caption {
+  double t_s = 0;
+  std::string text;
+  double duration_s = 0;
+};
+inline constexpr std::size_t kCaptionMaxChars = 160;  // about two lines of the caption box
+
+// The caption in effect at simulated time t: among the captions with t_s <= t < t_s + duration_s,
+// the one that started last (on equal starts, the one later in the list); "" when none is.
+std::string caption_at(const std::vector<Caption>& captions, double t_s);
+
 struct Scene {
   std::string file;   // where it was read from (for messages)
   std::string name;
@@ -131,6 +148,7 @@ struct Scene {
   SensorParams sensors;
   std::vector<Region> regions;
   Protocol protocol;
+  std::vector<Caption> captions;  // in file order
 
   int resource_index(const std::string& label) const;  // -1 if none
   const Region* region(const std::string& name) const;  // nullptr if none
