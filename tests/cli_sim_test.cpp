@@ -66,7 +66,11 @@ TEST(CliRun, CtrlCLeavesCompleteFiles) {
     execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Wait until the run has started (the recorder opened its trace; a sanitizer build on a busy
+  // machine can take longer than a fixed delay just to start), then let it run a little.
+  for (int k = 0; k < 400 && !fs::exists(fs::path(out) / "trace.csv.partial"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);

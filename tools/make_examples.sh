@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Makes the pictures in assets/examples/ (shown in the README) with the renderer:
-#   exp1_scene.png       still of the exp1 scene at t = 0 (`animat render`)
+# Makes the pictures and videos in assets/examples/ (the README shows exp1_60s.png) with the
+# renderer, from scenes/exp1.json (condition A, its seed 1) and its captions:
+#   exp1_60s.png         `animat render --at 60s`: exploring, the map's first nodes
+#   exp1_600s.png        `animat render --at 600s`: the map of ten minutes of exploration
+#   exp1.mp4             `animat run --duration 10min --video ... --speed 20`: the first ten
+#                        simulated minutes in 30 s of video (854x480, 30 fps, with captions)
 #   coupled_loops.png    the coupled loops at t = 1.6 s: the dorsal drive of 0.8 (from 1.5 s)
 #                        is selected and the STN shunt has silenced the ventral heading
 #   coupled_loops.mp4    the whole 4.5 s of assets/bg/coupled_shunt.csv at 0.5 simulated s
 #                        per video second (9 s of video)
-# The exp1 simulation is not wired to the renderer yet; when it is, this script is where its
-# annotated MP4 goes.
+# Deterministic up to the video encoder: the same build writes the same frames.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/animat ] || bash tools/build.sh release
@@ -14,9 +17,14 @@ out=assets/examples
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
-./build/animat render scenes/exp1.json --out "$out/exp1_scene.png"
+rm -f "$out/exp1_scene.png"  # made by earlier versions of this script (t = 0, no simulation)
+./build/animat render scenes/exp1.json --at 60s --size 1280x720 --out "$out/exp1_60s.png"
+./build/animat render scenes/exp1.json --at 600s --size 1280x720 --out "$out/exp1_600s.png"
+./build/animat run scenes/exp1.json --condition A --duration 10min --out "$tmp/exp1_run" \
+  --video "$out/exp1.mp4" --size 854x480 --fps 30 --speed 20
 ./build/animat bg --loop coupled --persistence --saliences assets/bg/coupled_shunt.csv --duration 4.5 \
   --out "$tmp/trace.csv" --video "$out/coupled_loops.mp4" --size 960x540 --speed 0.5 \
   --frames "$tmp/frames" --from 1.6 --to 1.6
 cp "$tmp/frames/frame_000000.png" "$out/coupled_loops.png"
-echo "examples: $(pwd)/$out/exp1_scene.png, $(pwd)/$out/coupled_loops.png, $(pwd)/$out/coupled_loops.mp4"
+ls -l "$out"
+echo "examples in $(pwd)/$out/: exp1_60s.png exp1_600s.png exp1.mp4 coupled_loops.png coupled_loops.mp4"
