@@ -341,3 +341,31 @@ TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
       ASSERT_EQ(s.y[n][k], r.y[n][k]) << kNucleusNames[n] << " " << k;
     }
 }
+
+TEST(Readout, RelativeVentralThresholdFollowsTheLoopAndIgnoresAUniformShift) {
+  ReadoutParams fixed;
+  fixed.ventral_reference = ReadoutParams::VentralReference::Fixed;
+  ReadoutParams rel = fixed;
+  rel.ventral_reference = ReadoutParams::VentralReference::LoopMax;
+  rel.ventral_margin = 0.07;
+  Eigen::ArrayXd ep = Eigen::ArrayXd::Constant(36, 0.60);
+  ep[9] = 0.40, ep[10] = 0.50, ep[8] = 0.56;
+  EXPECT_DOUBLE_EQ(ventral_threshold_now(ep, fixed), fixed.ventral_threshold);
+  EXPECT_DOUBLE_EQ(ventral_threshold_now(ep, rel), 0.60 - 0.07);
+  // Nothing below a fixed 0.30: the animat would stand; the relative readout reads the contrast.
+  EXPECT_FALSE(ventral_heading_rad(ep, ventral_threshold_now(ep, fixed)).has_value());
+  const auto h = ventral_heading_rad(ep, ventral_threshold_now(ep, rel));
+  ASSERT_TRUE(h.has_value());
+  // Channels 9 (0.13 below T) and 10 (0.03): the sum leans from 90 deg toward 100 deg; 8 is out.
+  const double expect = std::atan2(0.13 * std::sin(M_PI / 2) + 0.03 * std::sin(100 * M_PI / 180),
+                                   0.13 * std::cos(M_PI / 2) + 0.03 * std::cos(100 * M_PI / 180));
+  EXPECT_NEAR(*h, expect, 1e-12);
+  // A shunt that lifts every output by the same amount changes nothing.
+  const Eigen::ArrayXd lifted = ep + 0.2;
+  const auto h2 = ventral_heading_rad(lifted, ventral_threshold_now(lifted, rel));
+  ASSERT_TRUE(h2.has_value());
+  EXPECT_NEAR(*h2, *h, 1e-12);
+  // A flat loop has no contrast: no heading.
+  const Eigen::ArrayXd flat = Eigen::ArrayXd::Constant(36, 0.3);
+  EXPECT_FALSE(ventral_heading_rad(flat, ventral_threshold_now(flat, rel)).has_value());
+}

@@ -82,7 +82,7 @@ TEST(Simulation, ReloadsEpThenEWhenBothAreInReachAndNeeded) {
   EXPECT_EQ(sim.state().first_reload_resource, "Ep1");
 }
 
-TEST(Simulation, StandsStillWhileADorsalActIsSelected) {
+TEST(Simulation, StandsStillWhileADorsalActIsExecutedInReachOfItsResource) {
   Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]})", 1.0, 0.1), SimParams{});
   int selected_ticks = 0;
   for (int i = 0; i < 20 * 60; ++i) {
@@ -97,6 +97,39 @@ TEST(Simulation, StandsStillWhileADorsalActIsSelected) {
     }
   }
   EXPECT_GT(selected_ticks, 20);
+}
+
+// E 1.6 m away (seen, not usable): the distance term 0.6 mProx(E) m(E) executes ReloadE before
+// the animat is in reach. `usable` (the default) lets it walk on; `selected` freezes it there.
+TEST(Simulation, StandRuleDecidesWhetherAnActExecutedAwayFromItsResourceStopsTheAnimat) {
+  auto run = [](SimParams::StandRule rule, int& moved_away, int& executed_away, bool& reached) {
+    SimParams p;
+    p.stand = rule;
+    Simulation sim(room(R"({"type": "E", "centre_m": [3.6, 1.5]})", 0.3, 1.0), p);
+    moved_away = executed_away = 0;
+    reached = false;
+    for (int i = 0; i < 20 * 40 && !reached; ++i) {
+      const world::Pose before = sim.state().pose;
+      const bool away = sim.state().dorsal_act == control::kReloadE &&
+                        !sim.state().perception.usable[static_cast<int>(ResourceType::E)];
+      sim.tick();
+      if (away) {
+        ++executed_away;
+        if (std::hypot(sim.state().pose.x_m - before.x_m, sim.state().pose.y_m - before.y_m) > 1e-4) ++moved_away;
+      }
+      reached = sim.state().perception.usable[static_cast<int>(ResourceType::E)];
+    }
+  };
+  int moved = 0, executed = 0;
+  bool reached = false;
+  run(SimParams::StandRule::Usable, moved, executed, reached);
+  EXPECT_GT(executed, 0);
+  EXPECT_GT(moved, 0);
+  EXPECT_TRUE(reached);
+  run(SimParams::StandRule::Selected, moved, executed, reached);
+  EXPECT_GT(executed, 0);
+  EXPECT_EQ(moved, 0);
+  EXPECT_FALSE(reached);
 }
 
 TEST(Simulation, ShortExp1RunIsDeterministic) {

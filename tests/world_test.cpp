@@ -289,6 +289,23 @@ TEST(World, TurnsAtTenDegreesPerSecondWithoutOvershoot) {
   EXPECT_NEAR(rad_to_deg(w.pose().heading_rad), 100.0, 1e-9);
 }
 
+TEST(World, TurningInPlaceKeepsItsSideWhenCommitted) {
+  World w(parse_scene(kBox, "box"));
+  // Off (the default): from 10 deg, -150 deg is the short way clockwise.
+  w.step(1.0, {false, deg_to_rad(150)});
+  EXPECT_NEAR(rad_to_deg(w.pose().heading_rad), 10.0, 1e-9);
+  w.step(1.0, {false, deg_to_rad(-150)});
+  EXPECT_NEAR(rad_to_deg(w.pose().heading_rad), 0.0, 1e-9);
+  World c(parse_scene(kBox, "box"));
+  c.set_turn_commit(true);
+  c.step(1.0, {false, deg_to_rad(150)});
+  EXPECT_NEAR(rad_to_deg(c.pose().heading_rad), 10.0, 1e-9);
+  c.step(1.0, {false, deg_to_rad(-150)});  // still more than 90 deg away: keeps turning left
+  EXPECT_NEAR(rad_to_deg(c.pose().heading_rad), 20.0, 1e-9);
+  c.step(1.0, {false, deg_to_rad(-20)});   // within 90 deg: the short way again (clockwise)
+  EXPECT_NEAR(rad_to_deg(c.pose().heading_rad), 10.0, 1e-9);
+}
+
 TEST(World, SlowsWhileTurningByTheCosineOfTheRemainingError) {
   World w(parse_scene(kBox, "box"));
   w.step(0.1, {true, deg_to_rad(60)});  // turns 1 deg, 59 deg left

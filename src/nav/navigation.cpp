@@ -436,12 +436,41 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
 void Navigation::ensure_plan_cache() const {
   if (cache_version_ == version_) return;
   refresh_link_lengths();
-  for (std::size_t r = 0; r < kResourceTypes; ++r) goal_field(r, phi_c_[r], next_c_[r]);
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+    // Goal places: the associated nodes grouped by single linkage within plan_place_radius_m
+    // (one place per resource of the type, as far as the map tells them apart); one goal field
+    // per place, so P(res) has a bump toward every known place, not only the nearest one.
+    const auto n = static_cast<std::size_t>(map_.size());
+    std::vector<int> place(n, -1);
+    int places = 0;
+    for (std::size_t g = 0; g < n; ++g) {
+      if (map_.nodes()[g].assoc[r] < params_.plan_min_weight || place[g] >= 0) continue;
+      const int id = params_.plan_per_place ? places++ : (places = 1, 0);
+      std::vector<std::size_t> stack{g};
+      place[g] = id;
+      while (!stack.empty()) {
+        const std::size_t u = stack.back();
+        stack.pop_back();
+        for (std::size_t v = 0; v < n; ++v) {
+          if (place[v] >= 0 || map_.nodes()[v].assoc[r] < params_.plan_min_weight) continue;
+          if (params_.plan_per_place && std::hypot(map_.nodes()[v].x_m - map_.nodes()[u].x_m,
+                                                   map_.nodes()[v].y_m - map_.nodes()[u].y_m) > params_.plan_place_radius_m)
+            continue;
+          place[v] = id;
+          stack.push_back(v);
+        }
+      }
+    }
+    fields_c_[r].assign(static_cast<std::size_t>(places), {});
+    for (int c = 0; c < places; ++c) goal_field(r, place, c, fields_c_[r][static_cast<std::size_t>(c)]);
+  }
   cache_version_ = version_;
   anchor_field_node_ = -1;
 }
 
-void Navigation::goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const {
+void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const {
+  std::vector<double>& phi = f.phi;
+  std::vector<int>& next = f.next;
   // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
   // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay); next_j is the neighbour of j on
   // its best path toward a goal.
@@ -452,7 +481,7 @@ void Navigation::goal_field(std::size_t r, std::vector<double>& phi, std::vector
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
   for (std::size_t g = 0; g < n; ++g) {
     const double w = map_.nodes()[g].assoc[r];
-    if (w < params_.plan_min_weight) continue;
+    if (w < params_.plan_min_weight || place[g] != which) continue;
     phi[g] = -params_.plan_decay_m * std::log(w);
     q.push({phi[g], static_cast<int>(g)});
   }
@@ -512,9 +541,10 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   std::array<Vec36, kResourceTypes> p{};
   if (node < 0 || node >= map_.size()) return p;
   ensure_plan_cache();
-  for (std::size_t r = 0; r < kResourceTypes; ++r) {
-    const std::vector<double>& phi_ = phi_c_[r];
-    const std::vector<int>& next_ = next_c_[r];
+  for (std::size_t r = 0; r < kResourceTypes; ++r)
+  for (const GoalField& field : fields_c_[r]) {
+    const std::vector<double>& phi_ = field.phi;
+    const std::vector<int>& next_ = field.next;
     // Start: the node near the animat (seen by the sonars) with the shortest way to a goal.
     int start = -1;
     double here = kInf;

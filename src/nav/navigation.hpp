@@ -42,8 +42,10 @@
 // while it is absent (not usable and mProx(res) < hebb_absent_mprox_max) at an associated node,
 //   w_j <- w_j exp(-forget a_j dt)          (forgetting; `forget` is the paper's gain).
 //
-// Planning, per resource type: a goal field phi by multi-source Dijkstra from the associated
-// nodes (w >= plan_min_weight, each starting at -plan_decay_m ln w), over the links (length: the
+// Planning, per resource type and goal place (the associated nodes, w >= plan_min_weight,
+// grouped by single linkage within plan_place_radius_m: one place per resource as far as the
+// map tells): a goal field phi by multi-source Dijkstra from the place's nodes (each starting
+// at -plan_decay_m ln w), over the links (length: the
 // larger of the odometric displacement and the relaxed position difference, so a wrong loop
 // closure is no shortcut). The path starts at the node near the animat (within
 // plan_here_radius_m, seen by the sonars) with the smallest |x - node| + phi; its direction is
@@ -51,7 +53,8 @@
 // straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
 // is free for the current sonars. P(res) is a bump of width plan_bump_sigma_rad at that
 // direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
-// proximity of the resource (sector k = allocentric k * 10 deg). Goal fields are cached and
+// proximity of the resource (sector k = allocentric k * 10 deg); P(res) is the maximum of the
+// places' bumps, so two E_P resources in two directions give two bumps. Goal fields are cached and
 // recomputed only when nodes, links, positions or associations change.
 // BKA: the same string pulling along the shortest path from the anchor to the nearest known
 // node (height 1), zero while the anchor is known. Expl: local novelty of points along each
@@ -178,7 +181,11 @@ class Navigation {
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
   std::size_t frontier_cursor_ = 0;
-  void goal_field(std::size_t r, std::vector<double>& phi, std::vector<int>& next) const;
+  struct GoalField {
+    std::vector<double> phi;  // path length to the place, from -decay ln w at its nodes
+    std::vector<int> next;    // neighbour on the best path toward the place
+  };
+  void goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const;
   mutable std::vector<double> dist_, link_len_;
   mutable std::vector<int> prev_, path_;
@@ -186,8 +193,7 @@ class Navigation {
   // links, positions or associations change) equals cache_version_.
   uint64_t version_ = 0;
   mutable uint64_t cache_version_ = ~uint64_t{0};
-  mutable std::array<std::vector<double>, kResourceTypes> phi_c_;
-  mutable std::array<std::vector<int>, kResourceTypes> next_c_;
+  mutable std::array<std::vector<GoalField>, kResourceTypes> fields_c_;  // one per goal place
   mutable int anchor_field_node_ = -1;
 };
 

@@ -92,6 +92,8 @@ struct NavParams {
   // ---- Planning (navigation.hpp, "Planning") -----------------------------------------------
   double plan_min_weight = 0.05;      // nodes with a weaker association are not goals
   double plan_decay_m = 8.0;          // proximity = w * exp(-path length / this)
+  bool plan_per_place = true;         // a bump toward every goal place (false: the nearest only)
+  double plan_place_radius_m = 2.0;   // associated nodes this close (single linkage) are one place
   double plan_here_radius_m = 1.0;    // the path starts at a node this close (seen by the sonars)
   double plan_lookahead_m = 3.0;      // string pulling: aim at most this far along the path, at
                                       // the farthest path node whose straight line from the

@@ -179,7 +179,13 @@ void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress
         p.condition = Condition::A;
         p.E = 1.0;
         p.Ep = 1.0;
-        Simulation sim(plan.scenes[m.scene], p);
+        // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
+        // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
+        // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.
+        // The paper only says the map was "previously built".
+        world::Scene mapping_scene = plan.scenes[m.scene];
+        mapping_scene.saliences.preset = "exp1_2";
+        Simulation sim(mapping_scene, p);
         StopRule rule;
         rule.max_duration_s = m.duration_s;
         run_to_end(sim, rule, nullptr, nullptr);

@@ -146,12 +146,20 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
       out.cause = EndCause::Death;
       break;
     }
+    // The paper stops a test "when the animat activates the ReloadE_P action" and counts, for
+    // every test, the resource it reloaded at. Our dorsal readout can execute ReloadE_P a metre
+    // or so before the resource is in reach (the 0.2 mProx(E_P) m(E_P) term); such an act has
+    // no effect and, with the `usable` stand rule, the animat walks on. So the test stops at the
+    // first ReloadE_P executed with an E_P resource in reach (rule.stop_needs_usable, default);
+    // false stops at any activation and records "none" when no E_P is in reach.
     if (rule.stop_on_reload_ep && s.dorsal_act == control::kReloadEp) {
-      out.cause = EndCause::ReloadEp;
       const int u = sim.world().usable_resource(ResourceType::Ep);
-      static const std::string kNone = "none";  // a literal here trips GCC 12's -Wrestrict
-      out.reload_ep_resource = u >= 0 ? sim.world().resources()[u].spec.label : kNone;
-      break;
+      if (u >= 0 || !rule.stop_needs_usable) {
+        out.cause = EndCause::ReloadEp;
+        static const std::string kNone = "none";  // a literal here trips GCC 12's -Wrestrict
+        out.reload_ep_resource = u >= 0 ? sim.world().resources()[u].spec.label : kNone;
+        break;
+      }
     }
   }
   const SimState& s = sim.state();

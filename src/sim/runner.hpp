@@ -24,7 +24,8 @@ namespace animat::sim {
 
 struct StopRule {
   double max_duration_s = 14400;   // paper: four hours
-  bool stop_on_reload_ep = false;  // experiments 2 and 3: stop when ReloadE_P is activated
+  bool stop_on_reload_ep = false;  // experiments 2 and 3: stop when ReloadE_P is activated...
+  bool stop_needs_usable = true;   // ...with an E_P resource in reach (runner.cpp)
 };
 
 struct RunSummary {
