@@ -23,7 +23,7 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_option("--stand", a.stand, "when an executed dorsal act stops translation: never (the paper: the shunt alone), selected (always), usable (its resource in reach)")->capture_default_str();
   sub->add_option("--ventral-readout", a.ventral_readout, "ventral threshold: fixed (--ventral-threshold) or relative (the loop's highest output minus --ventral-margin)")->capture_default_str();
   sub->add_option("--ventral-threshold", a.ventral_threshold, "fixed ventral threshold on EP/SNr (default 0.30)");
-  sub->add_option("--ventral-margin", a.ventral_margin, "relative readout: margin below the loop's highest EP/SNr (default 0.07)");
+  sub->add_option("--ventral-margin", a.ventral_margin, "relative readout: margin below the loop's highest EP/SNr (default 0.05)");
   sub->add_option("--dorsal-threshold", a.dorsal_threshold, "dorsal act executed below this EP/SNr (default 0.005)");
   sub->add_flag("--stop-on-reload-ep", a.stop_on_reload_ep, "end the run when ReloadE_P is activated (experiments 2, 3)");
 }

@@ -38,7 +38,7 @@ struct ReadoutParams {
   // tests/bg_test.cpp); unselected directions sit at 0.6-0.84. 0.26 lets the rest winner
   // move the animat and stops it while a dorsal act is driven.
   double ventral_threshold = 0.30;
-  // The simulation's default is LoopMax (sim::SimParams; README "Ventral readout"): measured
+  // The simulation's default is LoopMax, margin 0.05 (sim::SimParams; README "ventral readout"): measured
   // with `animat bg --loop coupled --persistence` (3 s, a 7-channel bump of peak h, dorsal drive
   // d on one channel), the winner's output and the others' are (winner / others):
   //   d \ h   0.2          0.3          0.5          0.8
