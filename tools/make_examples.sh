@@ -4,7 +4,9 @@
 #   exp1_60s.png         `animat render --at 60s`: exploring, the map's first nodes
 #   exp1_600s.png        `animat render --at 600s`: the map of ten minutes of exploration
 #   exp1.mp4             `animat run --duration 10min --video ... --speed 20`: the first ten
-#                        simulated minutes in 30 s of video (854x480, 30 fps, with captions)
+#                        simulated minutes in 30 s of video with the scene's captions (854x480,
+#                        30 fps, every layer but the sonar rays: they change at every frame and
+#                        cost a third of the file; 1.2 MB instead of 1.8 MB)
 #   coupled_loops.png    the coupled loops at t = 1.6 s: the dorsal drive of 0.8 (from 1.5 s)
 #                        is selected and the STN shunt has silenced the ventral heading
 #   coupled_loops.mp4    the whole 4.5 s of assets/bg/coupled_shunt.csv at 0.5 simulated s
@@ -21,7 +23,7 @@ rm -f "$out/exp1_scene.png"  # made by earlier versions of this script (t = 0, n
 ./build/animat render scenes/exp1.json --at 60s --size 1280x720 --out "$out/exp1_60s.png"
 ./build/animat render scenes/exp1.json --at 600s --size 1280x720 --out "$out/exp1_600s.png"
 ./build/animat run scenes/exp1.json --condition A --duration 10min --out "$tmp/exp1_run" \
-  --video "$out/exp1.mp4" --size 854x480 --fps 30 --speed 20
+  --video "$out/exp1.mp4" --size 854x480 --fps 30 --speed 20 --layers -sonar
 ./build/animat bg --loop coupled --persistence --saliences assets/bg/coupled_shunt.csv --duration 4.5 \
   --out "$tmp/trace.csv" --video "$out/coupled_loops.mp4" --size 960x540 --speed 0.5 \
   --frames "$tmp/frames" --from 1.6 --to 1.6
