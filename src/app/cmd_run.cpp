@@ -10,6 +10,7 @@
 #include "app/capture_cli.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "app/live_run.hpp"
 #include "render/sim_frame.hpp"
 #include "app/run_options.hpp"
 #include "core/errors.hpp"
@@ -31,7 +32,10 @@ void add_run_command(CLI::App& app, Action& run) {
   sub->add_option("--map-out", a->map_out, "save the topological map here at the end");
   auto cap = std::make_shared<CaptureCli>();
   add_capture_options(sub, *cap, "--every", 10.0);
-  sub->callback([a, cap, &run] { run = [a, cap]() {
+  auto script = std::make_shared<std::string>();
+  sub->add_option("--script", *script, "replay a script of live-window actions (README, 'animat view'); screenshots render offscreen");
+  sub->callback([a, cap, script, &run] { run = [a, cap, script]() {
+    if (!script->empty()) return run_scripted(*a, *cap, *script);
     RunSetup setup = make_run_setup(*a);
     const double sample_s = parse_duration_s(a->sample, "--sample");
     if (!(sample_s > 0)) throw InputError("--sample", "expected a positive duration");

@@ -121,6 +121,8 @@ class Navigation {
   Vec36 plan(const PlanMotivations& m) const { return fuse_plan(out_.p, m); }
 
   const NavParams& params() const { return params_; }
+  // Live change of the Hebbian forgetting rate (the live window, scripts); >= 0.
+  void set_hebb_forget_rate_per_s(double r) { params_.hebb_forget_rate_per_s = r; }
   const TopoMap& map() const { return map_; }
   const std::vector<double>& probabilities() const { return post_; }  // one per node
 

@@ -65,6 +65,21 @@ void write_still(const FrameState& s, const RenderOptions& o, GlBackend gl, cons
   out.commit();
 }
 
+StillRenderer::StillRenderer(GlBackend gl, int width_px, int height_px, const std::string& font_path)
+    : ctx_(GlContext::create(gl)), renderer_(std::make_unique<GlRenderer>(width_px, height_px, ctx_->get_proc(), font_path)) {}
+
+StillRenderer::~StillRenderer() {
+  ctx_->make_current();
+  renderer_.reset();  // GL objects go before the context
+}
+
+void StillRenderer::write(const FrameState& s, const RenderOptions& o, const std::string& path) {
+  AtomicFile out(path);  // an unwritable path fails before any rendering
+  ctx_->make_current();  // another context (a capture's) may be current
+  out.write(encode_png(renderer_->render(s, o)));
+  out.commit();
+}
+
 void parse_size(const std::string& text, const std::string& where, int& width, int& height) {
   const size_t x = text.find('x');
   auto num = [&](const std::string& s, int& out) {
@@ -115,8 +130,12 @@ Capture::Capture(const CaptureOptions& o) : opt_(o) {
     vo.codec = opt_.codec;
     video_ = std::make_unique<VideoEncoder>(vo);
   }
-  ctx_ = GlContext::create(opt_.gl);
-  renderer_ = std::make_unique<GlRenderer>(opt_.width_px, opt_.height_px, ctx_->get_proc(), opt_.render.font_path);
+  if (opt_.current_context) {
+    renderer_ = std::make_unique<GlRenderer>(opt_.width_px, opt_.height_px, opt_.current_context, opt_.render.font_path);
+  } else {
+    ctx_ = GlContext::create(opt_.gl);
+    renderer_ = std::make_unique<GlRenderer>(opt_.width_px, opt_.height_px, ctx_->get_proc(), opt_.render.font_path);
+  }
   install_handlers();
   worker_ = std::thread([this] { work(); });
 }
@@ -130,6 +149,7 @@ Capture::~Capture() {
   cv_.notify_all();
   if (worker_.joinable()) worker_.join();
   remove_handlers();
+  if (ctx_) ctx_->make_current();
   renderer_.reset();  // GL objects go before the context
   ctx_.reset();
 }
@@ -144,7 +164,7 @@ const std::string& Capture::codec_name() const {
 long Capture::video_due(double t_s) const {
   if (!video_) return 0;
   // Frames i with i * speed / fps <= t, i.e. floor(t fps / speed) + 1 of them in total.
-  const long total = static_cast<long>(std::floor(t_s * opt_.fps / opt_.speed + kTimeEps)) + 1;
+  const long total = static_cast<long>(std::floor((t_s - opt_.clock_origin_s) * opt_.fps / opt_.speed + kTimeEps)) + 1;
   return std::max(0L, total - video_queued_);
 }
 
@@ -178,6 +198,7 @@ void Capture::add(const FrameState& s, double t_s, long step) {
   }
   rethrow_worker_error();
   job.rgba.resize(static_cast<size_t>(opt_.width_px) * opt_.height_px * 4);
+  if (ctx_) ctx_->make_current();  // another context (a still renderer's) may be current
   renderer_->draw(build_draw_list(s, opt_.render), s);
   renderer_->read_rgba(job.rgba.data());
   job.video_repeats = static_cast<int>(repeats);

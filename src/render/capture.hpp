@@ -52,6 +52,25 @@ struct CaptureOptions {
   GlBackend gl = GlBackend::OSMesa;
   RenderOptions render;     // layers, font (size is taken from width_px/height_px)
   double progress_end_s = 0;  // > 0 and stderr a terminal: a progress bar up to this time
+  // Recording started mid-run (the live window, scripts): video frame i shows simulated time
+  // clock_origin_s + i * speed / fps.
+  double clock_origin_s = 0;
+  // Non-null: render on the context current on the calling thread (the live window's, loaded
+  // through this function) instead of creating an offscreen one; `gl` is then unused.
+  GetProcFn current_context = nullptr;
+};
+
+// Several stills from one offscreen context and renderer (`animat run --script` screenshots).
+class StillRenderer {
+ public:
+  StillRenderer(GlBackend gl, int width_px, int height_px, const std::string& font_path);
+  ~StillRenderer();
+  // Renders `s` with `o` (its size must be the renderer's) and writes a PNG through AtomicFile.
+  void write(const FrameState& s, const RenderOptions& o, const std::string& path);
+
+ private:
+  std::unique_ptr<GlContext> ctx_;
+  std::unique_ptr<GlRenderer> renderer_;
 };
 
 // One still frame to a PNG (through AtomicFile): a context, a renderer, one render.
@@ -87,7 +106,7 @@ class Capture {
   long png_frames() const { return png_count_; }
   const std::string& codec_name() const;
   const CaptureOptions& options() const { return opt_; }
-  const GlContext& context() const { return *ctx_; }
+  const GlContext& context() const { return *ctx_; }  // not with current_context
 
  private:
   struct Job {

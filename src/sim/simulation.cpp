@@ -13,6 +13,7 @@ const char* end_cause_name(EndCause c) {
     case EndCause::ReloadEp: return "reload_Ep";
     case EndCause::Interrupted: return "interrupted";
     case EndCause::NonFinite: return "non_finite";
+    case EndCause::Quit: return "quit";
   }
   return "?";
 }
@@ -105,6 +106,30 @@ void Simulation::set_energy(double E, double Ep) {
 
 void Simulation::tick() {
   if (state_.dead) return;
+  if (bg_step_ == 0) begin_tick();
+  while (bg_step_ < bg_substeps_) bg_substep();
+  end_tick();
+}
+
+bool Simulation::step_bg() {
+  if (state_.dead) return false;
+  if (bg_step_ == 0) begin_tick();
+  bg_substep();
+  if (bg_step_ < bg_substeps_) return false;
+  end_tick();
+  return true;
+}
+
+void Simulation::set_hebbian_gain(double forget_rate_per_s) { nav_->set_hebb_forget_rate_per_s(forget_rate_per_s); }
+
+int Simulation::add_resource(const world::ResourceSpec& spec) {
+  const int i = world_->add_resource(spec);
+  prev_resource_state_.push_back(world_->resources()[static_cast<std::size_t>(i)].state);
+  return i;
+}
+
+// Stages 1-5 of a tick (the world moves, then senses, navigation, motivations, saliences).
+void Simulation::begin_tick() {
   SimState& s = state_;
   s.events.clear();
   const double dt = params_.tick_s;
@@ -151,12 +176,23 @@ void Simulation::tick() {
   in.m = s.motivations;
   control::external_saliences(weights_, in, s.dorsal_external, s.ventral_external);
 
-  // 6. BG loops at their own dt.
-  for (int k = 0; k < bg_substeps_; ++k) {
-    control::add_persistence(weights_, s.dorsal_external, s.ventral_external, s.bg.dorsal.y[bg::P],
-                             s.bg.ventral.y[bg::P], s.dorsal_salience, s.ventral_salience);
-    bg::step(bg_model_, s.bg, s.dorsal_salience, s.ventral_salience);
-  }
+}
+
+// Stage 6: one BG step at the loops' own dt, with the tick's external saliences held.
+void Simulation::bg_substep() {
+  SimState& s = state_;
+  control::add_persistence(weights_, s.dorsal_external, s.ventral_external, s.bg.dorsal.y[bg::P],
+                           s.bg.ventral.y[bg::P], s.dorsal_salience, s.ventral_salience);
+  bg::step(bg_model_, s.bg, s.dorsal_salience, s.ventral_salience);
+  ++bg_step_;
+}
+
+// Stages 7-10: readouts, reflex, motor command, metabolism.
+void Simulation::end_tick() {
+  SimState& s = state_;
+  bg_step_ = 0;
+  const double dt = params_.tick_s;
+  const auto& res = world_->resources();
 
   // 7. Readouts.
   const int prev_act = s.dorsal_act;

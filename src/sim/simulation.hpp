@@ -95,7 +95,7 @@ struct SimEvent {
   std::string detail;  // act or resource label, node index
 };
 
-enum class EndCause { None, Death, MaxDuration, ReloadEp, Interrupted, NonFinite };
+enum class EndCause { None, Death, MaxDuration, ReloadEp, Interrupted, NonFinite, Quit };  // Quit: a script or the window
 const char* end_cause_name(EndCause c);
 
 struct SimState {
@@ -127,7 +127,17 @@ class Simulation {
   Simulation(const world::Scene& scene, const SimParams& params);
   ~Simulation();
 
+  // One tick: the world step and everything after it. Called in the middle of a tick (after
+  // step_bg), it finishes that tick: the remaining BG steps, the readouts and the rest.
   void tick();
+  // One BG step of bg_dt_s (the live window's finest single step). The first BG step of a tick
+  // runs stages 1-5 first (the world moves, the tick's saliences are computed); the last one
+  // runs stages 7-10. In between, the world waits and the loops advance with the tick's
+  // external saliences held, exactly as inside tick(): bg_substeps() calls of step_bg() equal
+  // one tick(). Returns true when this step completed a tick.
+  bool step_bg();
+  int bg_step_in_tick() const { return bg_step_; }  // 0: between ticks
+  int bg_substeps() const { return bg_substeps_; }
   const SimState& state() const { return state_; }
   const world::World& world() const { return *world_; }
   const nav::Navigation& navigation() const { return *nav_; }
@@ -140,6 +150,10 @@ class Simulation {
   void set_salience_weights(const control::SalienceWeights& w) { weights_ = w; }
   void set_energy(double E, double Ep);
   void set_fear(double F) { state_.internal.fear = F; }
+  // The Hebbian forgetting rate of the resource memory (the paper's "gain", NavParams).
+  void set_hebbian_gain(double forget_rate_per_s);
+  // A new resource (World::add_resource); returns its index.
+  int add_resource(const world::ResourceSpec& spec);
   world::World& world_mut() { return *world_; }
   void save_map(const std::string& path) const { nav_->save_map(path); }
 
@@ -155,6 +169,10 @@ class Simulation {
   world::Metabolism metabolism_;
   SimState state_;
   int bg_substeps_ = 50;
+  int bg_step_ = 0;  // BG steps done in the current tick (step_bg); 0 between ticks
+  void begin_tick();
+  void bg_substep();
+  void end_tick();
   ReflexState reflex_state_;
   int prev_usable_[kResourceTypes] = {-1, -1, -1};
   std::vector<world::ResourceState> prev_resource_state_;

@@ -178,6 +178,25 @@ void World::move_resource(int i, Vec2 centre) {
   update_resource_states(true);
 }
 
+int World::add_resource(const ResourceSpec& spec) {
+  if (spec.label.empty()) throw std::invalid_argument("world: a new resource needs a label");
+  if (resource_index(spec.label) >= 0) throw std::invalid_argument("world: a resource labelled '" + spec.label + "' exists already");
+  if (!(spec.size_m > 0) || !(spec.capacity > 0) || !std::isfinite(spec.centre.x) || !std::isfinite(spec.centre.y))
+    throw std::invalid_argument("world: a new resource needs a finite centre, a size > 0 and a capacity > 0");
+  Resource r;
+  r.spec = spec;
+  r.remaining = spec.capacity;
+  resources_.push_back(r);
+  update_resource_states(true);
+  return static_cast<int>(resources_.size()) - 1;
+}
+
+int World::resource_index(const std::string& label) const {
+  for (std::size_t i = 0; i < resources_.size(); ++i)
+    if (resources_[i].spec.label == label) return static_cast<int>(i);
+  return -1;
+}
+
 int step_metabolism(World& w, Metabolism& m, double dt_s, ConsummatoryAct act) {
   int used = -1;
   if (act == ConsummatoryAct::ReloadEp) used = w.usable_resource(ResourceType::Ep);

@@ -104,6 +104,11 @@ class World {
   // Live edits (protocols, the live window): remove or restore a resource, move it.
   void set_removed(int i, bool removed);
   void move_resource(int i, Vec2 centre);
+  // Adds a resource (the live window, scripts); returns its index. Throws std::invalid_argument
+  // if its label is empty or already used, or its size or capacity is not positive.
+  int add_resource(const ResourceSpec& spec);
+  // Index of the resource labelled `label`, -1 if none.
+  int resource_index(const std::string& label) const;
   // Puts the animat at a pose (protocols, tests); clears the contact state.
   void set_pose(const Pose& p);
 
