@@ -1,6 +1,9 @@
 # animat_render: draw list (pure), GL backend (OSMesa / EGL), ImGui overlay, PNG, video, capture.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ANIMAT_GFX REQUIRED IMPORTED_TARGET osmesa egl imgui stb)
+# The live window (live_view.cpp). GLFW dlopens libGL itself at run time: nothing of glvnd is
+# linked, so the OSMesa paths stay as they were (gl_api.hpp).
+pkg_check_modules(ANIMAT_GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(ANIMAT_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 # Shaders: shaders/*.glsl embedded into a generated source at build time.
@@ -23,9 +26,9 @@ set_source_files_properties(${ANIMAT_IMGUI_GL3} PROPERTIES
   COMPILE_OPTIONS "-w;-include;${CMAKE_CURRENT_SOURCE_DIR}/imgui_gl_loader.h")
 
 add_library(animat_render STATIC
-  draw_list.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp overlay.cpp shaders.cpp live.cpp
+  draw_list.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp overlay.cpp shaders.cpp live.cpp live_view.cpp
   image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp
   ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
 target_include_directories(animat_render PRIVATE /usr/include/imgui/backends)
 target_link_libraries(animat_render PUBLIC animat_bg animat_world animat_sim nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE PkgConfig::ANIMAT_GFX PkgConfig::ANIMAT_AV)
+  PRIVATE PkgConfig::ANIMAT_GFX PkgConfig::ANIMAT_AV PkgConfig::ANIMAT_GLFW)

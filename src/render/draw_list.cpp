@@ -356,6 +356,7 @@ DrawList build_draw_list(const FrameState& st, const RenderOptions& o) {
     wm.y0 = st.arena_min_m.y;
     wm.ox = area.x0 + (area.w() - aw * wm.scale) / 2;
     wm.oy = area.y1 - (area.h() - ah * wm.scale) / 2;
+    d.world_px = {wm.scale, wm.ox, wm.oy, wm.x0, wm.y0};
     build_world(b, st, o, wm);
   }
   if (!l.dorsal.empty()) build_dorsal(b, st.dorsal, inset(l.dorsal, gap));

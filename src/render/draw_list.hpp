@@ -110,8 +110,16 @@ struct Layout {
   Box world, overlay, dorsal, ventral, caption;
 };
 
+// The world panel's mapping, screen = (ox + (x - x0) scale, oy - (y - y0) scale); scale 0: no
+// world panel. The live window maps clicks back to metres with it.
+struct WorldPixels {
+  double scale = 0, ox = 0, oy = 0, x0 = 0, y0 = 0;
+  Vec2 to_world(P2 p) const { return {x0 + (p.x - ox) / scale, y0 + (oy - p.y) / scale}; }
+};
+
 struct DrawList {
   int width_px = 0, height_px = 0;
+  WorldPixels world_px;
   Color background;
   Layout layout;
   std::vector<RectItem> rects;

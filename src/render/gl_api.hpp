@@ -64,7 +64,8 @@ namespace animat::render {
   X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                                  \
   X(PFNGLRENDERBUFFERSTORAGEPROC, RenderbufferStorage)                            \
   X(PFNGLMAPBUFFERRANGEPROC, MapBufferRange)                                      \
-  X(PFNGLUNMAPBUFFERPROC, UnmapBuffer)
+  X(PFNGLUNMAPBUFFERPROC, UnmapBuffer)                                            \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)
 
 struct GlApi {
 #define ANIMAT_GL_MEMBER(type, name) type name = nullptr;

@@ -18,7 +18,9 @@
 // code stays fully checked. Linked into every binary that creates a context.
 extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() {
   return "leak:libOSMesa.so\nleak:libEGL_mesa.so\nleak:libgallium\nleak:libglapi.so\nleak:libLLVM\n"
-         "leak:swrast_dri.so\nleak:libGLdispatch.so\nleak:libEGL.so\n";
+         "leak:swrast_dri.so\nleak:libGLdispatch.so\nleak:libEGL.so\n"
+         // The live window (animat view): GLFW, Xlib/XCB and Mesa's GLX keep theirs too.
+         "leak:libglfw.so\nleak:libX11.so\nleak:libxcb\nleak:libGLX_mesa.so\nleak:libGLX.so\nleak:libGL.so\n";
 }
 // And keep stderr to our one line on errors (no "Suppressions used" table at exit).
 extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_options() { return "print_suppressions=0"; }

@@ -49,6 +49,7 @@ class GlRenderer {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  unsigned framebuffer() const { return fbo_; }  // the offscreen FBO the frame is drawn into
 
   // Draws the list (and the overlay values of `state`) into the framebuffer.
   void draw(const DrawList& d, const FrameState& state);

@@ -1,0 +1,478 @@
+// The live window (see live_view.hpp). Sections: window and context, hit tests, nucleus
+// history, controls, main loop.
+#include "render/live_view.hpp"
+
+#include "render/gl_api.hpp"  // before GLFW: GLFW_INCLUDE_NONE keeps GL/gl.h out
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <limits>
+#include <numbers>
+
+#include "core/errors.hpp"
+#include "render/draw_list.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/image.hpp"
+#include "render/imgui_gl.hpp"
+#include "render/live.hpp"
+#include "sim/session.hpp"
+
+namespace animat::render {
+
+namespace {
+
+constexpr const char* kWhere = "animat view";
+constexpr const char* kHeadless = "run headless instead: animat run SCENE --video FILE.mp4 (or --script FILE)";
+
+// ---- window and context ---------------------------------------------------------------------
+std::string g_glfw_error;
+void on_glfw_error(int, const char* text) { g_glfw_error = text ? text : "?"; }
+void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+
+struct Glfw {
+  GLFWwindow* window = nullptr;
+  Glfw(int w, int h, const std::string& title) {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) throw InputError(kWhere, std::string("no display (DISPLAY is not set); ") + kHeadless);
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit()) throw InputError(kWhere, "no display (glfwInit failed: " + g_glfw_error + "); " + kHeadless);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    window = glfwCreateWindow(w, h, title.c_str(), nullptr, nullptr);
+    if (!window) {
+      glfwTerminate();
+      throw InputError(kWhere, "cannot open an OpenGL 3.3 core window (" + g_glfw_error + "); " + kHeadless);
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    try {
+      load_gl(glfw_proc);
+    } catch (const std::exception& e) {
+      glfwDestroyWindow(window);
+      glfwTerminate();
+      throw InputError(kWhere, e.what());
+    }
+  }
+  ~Glfw() {
+    glfwDestroyWindow(window);
+    glfwTerminate();
+  }
+};
+
+// ---- hit tests on the frame's draw list ------------------------------------------------------
+// A resource under the pixel, by the squares the frame drew (present or outlined).
+int resource_at(const FrameState& f, const DrawList& d, P2 p) {
+  if (!(d.world_px.scale > 0)) return -1;
+  for (int i = static_cast<int>(f.resources.size()) - 1; i >= 0; --i) {
+    const Resource& r = f.resources[static_cast<std::size_t>(i)];
+    const Vec2 w = d.world_px.to_world(p);
+    if (std::abs(w.x - r.centre_m.x) <= r.size_m / 2 && std::abs(w.y - r.centre_m.y) <= r.size_m / 2) return i;
+  }
+  return -1;
+}
+
+// Dorsal channel under the pixel: the bar column nearest in x inside the dorsal panel.
+int dorsal_at(const DrawList& d, P2 p) {
+  if (!d.layout.dorsal.contains(p)) return -1;
+  int best = -1;
+  float best_dx = std::numeric_limits<float>::infinity();
+  for (const RectItem& r : d.rects) {
+    if (r.tag != Tag::DorsalSalience && r.tag != Tag::DorsalEp) continue;
+    const float dx = std::abs(p.x - (r.min.x + r.max.x) / 2);
+    if (dx < best_dx) best_dx = dx, best = r.index;
+  }
+  return best;
+}
+
+// Ventral channel under the pixel: the EP/SNr sector whose angular range holds the direction.
+int ventral_at(const DrawList& d, P2 p) {
+  if (!d.layout.ventral.contains(p)) return -1;
+  for (const SectorItem& s : d.sectors) {
+    if (s.tag != Tag::VentralEp) continue;
+    const double r = std::hypot(p.x - s.centre.x, p.y - s.centre.y);
+    if (r < 0.1 * s.r_outer_px + 4) continue;  // the centre: no direction
+    double a = std::atan2(p.y - s.centre.y, p.x - s.centre.x);
+    // Half a channel either side (the drawn sector covers 0.84 of it).
+    const double mid = (s.a0_rad + s.a1_rad) / 2, half = (s.a1_rad - s.a0_rad) / 2 / 0.84;
+    double da = std::remainder(a - mid, 2 * std::numbers::pi);
+    if (std::abs(da) <= half) return s.index;
+  }
+  return -1;
+}
+
+// ---- nucleus history of every channel, one sample per tick -----------------------------------
+struct NucleusHistory {
+  static constexpr double kSeconds = 10;
+  std::size_t keep = 200;
+  std::deque<std::vector<float>> dorsal, ventral;  // per tick: nucleus * channels + channel
+  void observe(const sim::SimState& s, double tick_s) {
+    keep = static_cast<std::size_t>(std::lround(kSeconds / tick_s));
+    auto pack = [](const bg::LoopState& l) {
+      std::vector<float> v;
+      for (int n = 0; n < bg::kNucleusCount; ++n)
+        for (int k = 0; k < l.y[n].size(); ++k) v.push_back(static_cast<float>(l.y[n][k]));
+      return v;
+    };
+    dorsal.push_back(pack(s.bg.dorsal));
+    ventral.push_back(pack(s.bg.ventral));
+    while (dorsal.size() > keep) dorsal.pop_front(), ventral.pop_front();
+  }
+  std::vector<float> series(bool is_dorsal, int channel, int nucleus, int channels) const {
+    const auto& h = is_dorsal ? dorsal : ventral;
+    std::vector<float> out;
+    out.reserve(h.size());
+    for (const auto& v : h) out.push_back(v[static_cast<std::size_t>(nucleus * channels + channel)]);
+    return out;
+  }
+};
+
+sim::ScriptAction action(sim::ActionKind k) {
+  sim::ScriptAction a;
+  a.kind = k;
+  return a;
+}
+
+sim::ScriptAction set_action(sim::LiveParam p, double v) {
+  sim::ScriptAction a = action(sim::ActionKind::Set);
+  a.param = p;
+  a.value = v;
+  return a;
+}
+
+}  // namespace
+
+// ---- main loop ---------------------------------------------------------------------------------
+sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::StopRule& rule, const ViewOptions& o) {
+  const int W = o.render.width_px, H = o.render.height_px;
+  Glfw glfw(W, H, o.title.empty() ? std::string("animat view") : o.title);
+  GLint major = 0, minor = 0;
+  gl.GetIntegerv(GL_MAJOR_VERSION, &major);
+  gl.GetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33) throw InputError(kWhere, "the window's OpenGL is older than 3.3 core");
+
+  auto frame_renderer = std::make_unique<GlRenderer>(W, H, glfw_proc, o.render.font_path);
+  CaptureOptions rec = o.record;
+  rec.width_px = W;
+  rec.height_px = H;
+  rec.current_context = glfw_proc;
+  LiveFrames live(sim, o.render, rec);
+
+  // The controls: their own ImGui context, GLFW input, the same OpenGL3 backend.
+  struct Controls {
+    ImGuiContext* previous = ImGui::GetCurrentContext();
+    ImGuiContext* ui = ImGui::CreateContext();
+    bool gl_ok = false;
+    explicit Controls(GLFWwindow* w) {
+      ImGui::SetCurrentContext(ui);
+      ImGui::GetIO().IniFilename = nullptr;
+      ImGui::StyleColorsDark();
+      ImGui_ImplGlfw_InitForOpenGL(w, true);
+      gl_ok = imgui_gl_init(glfw_proc);
+    }
+    ~Controls() {
+      ImGui::SetCurrentContext(ui);
+      if (gl_ok) imgui_gl_shutdown();
+      ImGui_ImplGlfw_Shutdown();
+      ImGui::DestroyContext(ui);
+      ImGui::SetCurrentContext(previous);
+    }
+  } controls(glfw.window);
+  ImGuiContext* ui = controls.ui;
+  if (!controls.gl_ok) throw InputError(kWhere, "Dear ImGui's OpenGL3 backend failed on the window");
+
+  NucleusHistory history;
+  bool plot_dorsal = false;
+  int plot_channel = -1;
+  std::string status;  // last message of the controls (a saved still, an error)
+  std::unique_ptr<sim::Session> session;
+  sim::SessionHooks hooks;
+  live.install(hooks);
+  auto on_tick_live = hooks.on_tick;
+  hooks.on_tick = [&] {
+    on_tick_live();
+    history.observe(sim.state(), sim.params().tick_s);
+  };
+  hooks.screenshot = [&](const std::string& path) {
+    const FrameState f = live.frame(session->speed());
+    write_png(frame_renderer->render(f, live.options()), path);
+    status = "saved " + path;
+    std::printf("animat view: screenshot %s at t = %g s\n", path.c_str(), sim.state().t_s);
+  };
+  hooks.plot = [&](bool dorsal, int channel) {
+    plot_dorsal = dorsal;
+    plot_channel = channel;
+  };
+  session = std::make_unique<sim::Session>(sim, std::move(script), hooks, rule);
+  sim::Session& ses = *session;
+  // The user's actions are the script's actions, applied now; their errors go to the status line.
+  auto user = [&](const sim::ScriptAction& a) {
+    try {
+      ses.apply(a);
+    } catch (const std::exception& e) {
+      status = e.what();
+    }
+  };
+
+  const double tick_s = sim.params().tick_s;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  double last_wall = wall(), budget_s = 0;
+  long frames = 0;
+  float fps_shown = 0;
+  double fps_mark = last_wall;
+  long fps_frames = 0;
+  int dragging = -1;
+  int placing = -1;  // resource type to add at the next click, -1: none
+  float speed_ui = 1.0f;
+  double jump_ui = 60;
+  char still_name[256] = "still.png", video_name[256] = "recording.mp4";
+
+  while (!glfwWindowShouldClose(glfw.window) && !ses.ended()) {
+    glfwPollEvents();
+    ses.fire_due();
+    // Ticks for this frame.
+    const double now = wall();
+    const double dt = std::min(0.25, now - last_wall);
+    last_wall = now;
+    if (ses.running()) {
+      const bool flat_out = ses.jumping() || std::isinf(ses.speed());
+      budget_s = flat_out ? std::numeric_limits<double>::infinity() : budget_s + dt * ses.speed();
+      const double frame_end = now + 1.0 / 30.0;
+      while (ses.running() && budget_s >= tick_s && !ses.ended() && wall() < frame_end) {
+        ses.advance();
+        budget_s -= tick_s;
+        ses.fire_due();
+      }
+      if (flat_out || budget_s > 4 * tick_s) budget_s = 0;  // never catch up a backlog
+    } else {
+      budget_s = 0;
+    }
+
+    // The frame, into the renderer's FBO, then onto the window.
+    const FrameState f = live.frame(ses.speed());
+    const DrawList d = build_draw_list(f, live.options());
+    frame_renderer->draw(d, f);
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
+    glfwGetFramebufferSize(glfw.window, &fb_w, &fb_h);
+    glfwGetWindowSize(glfw.window, &win_w, &win_h);
+    const double fit = std::min(static_cast<double>(fb_w) / W, static_cast<double>(fb_h) / H);
+    const int dw = static_cast<int>(W * fit), dh = static_cast<int>(H * fit);
+    const int dx = (fb_w - dw) / 2, dy = (fb_h - dh) / 2;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.Viewport(0, 0, fb_w, fb_h);
+    gl.ClearColor(0, 0, 0, 1);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, frame_renderer->framebuffer());
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl.BlitFramebuffer(0, 0, W, H, dx, dy, dx + dw, dy + dh, GL_COLOR_BUFFER_BIT, fit == 1.0 ? GL_NEAREST : GL_LINEAR);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+
+    // Controls.
+    ImGui::SetCurrentContext(ui);
+    imgui_gl_new_frame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    ImGuiIO& io = ImGui::GetIO();
+    // Mouse on the frame (window coordinates -> frame pixels).
+    const double px_per_win = win_w > 0 ? static_cast<double>(fb_w) / win_w : 1.0;
+    const P2 mouse{static_cast<float>((io.MousePos.x * px_per_win - dx) / fit),
+                   static_cast<float>((io.MousePos.y * px_per_win - (fb_h - dy - dh)) / fit)};
+    if (!io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      if (placing >= 0 && d.layout.world.contains(mouse) && d.world_px.scale > 0) {
+        sim::ScriptAction a = action(sim::ActionKind::Add);
+        a.type = static_cast<animat::ResourceType>(placing);
+        const char* names[] = {"E", "Ep", "DA"};
+        for (int n = 1;; ++n) {
+          a.text = std::string(names[placing]) + "_user" + std::to_string(n);
+          if (sim.world().resource_index(a.text) < 0) break;
+        }
+        const Vec2 w = d.world_px.to_world(mouse);
+        a.x_m = w.x, a.y_m = w.y;
+        user(a);
+        placing = -1;
+      } else if (const int r = resource_at(f, d, mouse); r >= 0) {
+        dragging = r;
+      } else if (const int k = dorsal_at(d, mouse); k >= 0) {
+        plot_dorsal = true, plot_channel = k;
+      } else if (const int k2 = ventral_at(d, mouse); k2 >= 0) {
+        plot_dorsal = false, plot_channel = k2;
+      }
+    }
+    if (dragging >= 0) {
+      if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && d.world_px.scale > 0) {
+        const Vec2 w = d.world_px.to_world(mouse);
+        sim::ScriptAction a = action(sim::ActionKind::Move);
+        a.text = sim.world().resources()[static_cast<std::size_t>(dragging)].spec.label;
+        a.x_m = std::clamp(w.x, f.arena_min_m.x, f.arena_max_m.x);
+        a.y_m = std::clamp(w.y, f.arena_min_m.y, f.arena_max_m.y);
+        user(a);
+      } else {
+        dragging = -1;
+      }
+    }
+
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(340, static_cast<float>(std::max(200, win_h - 16))), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.88f);
+    if (ImGui::Begin("controls")) {
+      const sim::SimState& s = sim.state();
+      ImGui::Text("t = %.3f s  tick %ld  BG step %d/%d", s.t_s, s.tick, sim.bg_step_in_tick(), sim.bg_substeps());
+      ImGui::Text("%s  %.0f fps%s", ses.paused() ? (ses.jumping() ? "paused (jumping)" : "paused") : "running", fps_shown,
+                  ses.script().actions.empty() ? "" : ses.script_done() ? "  script done" : "  script running");
+      if (ImGui::Button(ses.paused() ? "Run" : "Pause")) user(action(ses.paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
+      ImGui::SameLine();
+      if (ImGui::Button("Step world")) {
+        sim::ScriptAction a = action(sim::ActionKind::Step);
+        user(a);
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Step BG")) {
+        sim::ScriptAction a = action(sim::ActionKind::Step);
+        a.unit = sim::StepUnit::Bg;
+        user(a);
+      }
+      bool max_speed = std::isinf(ses.speed());
+      if (!max_speed) speed_ui = static_cast<float>(ses.speed());
+      if (ImGui::Checkbox("max", &max_speed)) {
+        sim::ScriptAction a = action(sim::ActionKind::Speed);
+        a.value = max_speed ? std::numeric_limits<double>::infinity() : speed_ui;
+        user(a);
+      }
+      ImGui::SameLine();
+      if (ImGui::SliderFloat("speed", &speed_ui, static_cast<float>(sim::kMinSpeed), static_cast<float>(sim::kMaxSpeed), "x%.1f",
+                             ImGuiSliderFlags_Logarithmic)) {
+        sim::ScriptAction a = action(sim::ActionKind::Speed);
+        a.value = std::clamp<double>(speed_ui, sim::kMinSpeed, sim::kMaxSpeed);
+        user(a);
+      }
+      ImGui::InputDouble("##jump", &jump_ui, 10, 60, "%.1f s");
+      ImGui::SameLine();
+      if (ImGui::Button("Jump to") && jump_ui > s.t_s) {
+        sim::ScriptAction a = action(sim::ActionKind::Jump);
+        a.value = jump_ui;
+        user(a);
+      }
+
+      if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const auto& w = sim.salience_weights();
+        float v[6] = {static_cast<float>(w.ventral.plan), static_cast<float>(w.ventral.taxon_ep), static_cast<float>(s.internal.fear),
+                      static_cast<float>(s.internal.energy), static_cast<float>(s.internal.potential_energy),
+                      static_cast<float>(sim.navigation().params().hebb_forget_rate_per_s)};
+        const sim::LiveParam p[6] = {sim::LiveParam::WPlan, sim::LiveParam::WTaxon, sim::LiveParam::Fear,
+                                     sim::LiveParam::E,     sim::LiveParam::Ep,     sim::LiveParam::Gain};
+        const char* label[6] = {"W_plan", "W_taxon", "Fear", "E", "E_P", "Hebbian gain"};
+        const float hi[6] = {1.5f, 1.5f, 1.0f, 1.0f, 1.0f, 1.0f};
+        for (int i = 0; i < 6; ++i)
+          if (ImGui::SliderFloat(label[i], &v[i], 0.0f, hi[i], i == 5 ? "%.4f" : "%.3f")) user(set_action(p[i], v[i]));
+      }
+      if (ImGui::CollapsingHeader("Layers")) {
+        static const char* names[] = {"world", "animat", "camera", "sonar", "trajectories", "map", "dorsal", "ventral", "overlay", "caption"};
+        for (int i = 0; i < 10; ++i) {
+          bool on = (live.options().layers >> i) & 1u;
+          if (ImGui::Checkbox(names[i], &on)) {
+            sim::ScriptAction a = action(sim::ActionKind::Layer);
+            a.text = names[i];
+            a.on = on;
+            user(a);
+          }
+          if (i % 3 != 2) ImGui::SameLine();
+        }
+        ImGui::NewLine();
+      }
+      if (ImGui::CollapsingHeader("Resources")) {
+        ImGui::TextWrapped("Drag a square to move it. Add: pick a type, then click in the arena.");
+        const auto& res = sim.world().resources();
+        for (std::size_t i = 0; i < res.size(); ++i) {
+          ImGui::PushID(static_cast<int>(i));
+          ImGui::Text("%-10s %-9s (%.2f, %.2f)", res[i].spec.label.c_str(), world::resource_state_name(res[i].state), res[i].spec.centre.x,
+                      res[i].spec.centre.y);
+          ImGui::SameLine();
+          if (ImGui::SmallButton(res[i].removed ? "restore" : "remove")) {
+            sim::ScriptAction a = action(res[i].removed ? sim::ActionKind::Restore : sim::ActionKind::Remove);
+            a.text = res[i].spec.label;
+            user(a);
+          }
+          ImGui::PopID();
+        }
+        const char* types[] = {"add E", "add E_P", "add DA"};
+        for (int t = 0; t < 3; ++t) {
+          if (t) ImGui::SameLine();
+          if (ImGui::RadioButton(types[t], placing == t)) placing = placing == t ? -1 : t;
+        }
+      }
+      if (ImGui::CollapsingHeader("Record")) {
+        ImGui::InputText("##still", still_name, sizeof still_name);
+        ImGui::SameLine();
+        if (ImGui::Button("Save still")) {
+          sim::ScriptAction a = action(sim::ActionKind::Screenshot);
+          a.text = still_name;
+          user(a);
+        }
+        ImGui::InputText("##video", video_name, sizeof video_name);
+        ImGui::SameLine();
+        if (ImGui::Button(live.recording() ? "Stop recording" : "Record")) {
+          sim::ScriptAction a = action(live.recording() ? sim::ActionKind::RecordStop : sim::ActionKind::RecordStart);
+          a.text = video_name;
+          user(a);
+          if (a.kind == sim::ActionKind::RecordStop) status = std::string("wrote ") + video_name;
+        }
+        if (live.recording()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording %s", live.recording_path().c_str());
+      }
+      if (plot_channel >= 0 && ImGui::CollapsingHeader("Nuclei", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const int channels = plot_dorsal ? control::kDorsalChannels : control::kVentralChannels;
+        ImGui::Text("%s channel %d, last %.0f s (click a channel in the frame)", plot_dorsal ? "dorsal" : "ventral", plot_channel,
+                    NucleusHistory::kSeconds);
+        for (int n = 0; n < bg::kNucleusCount; ++n) {
+          const std::vector<float> y = history.series(plot_dorsal, plot_channel, n, channels);
+          ImGui::PlotLines(kNucleusNames[static_cast<std::size_t>(n)], y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f,
+                           ImVec2(250, 26));
+        }
+      }
+      if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
+    }
+    ImGui::End();
+    ImGui::Render();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    imgui_gl_render(ImGui::GetDrawData());
+    if (ses.ended() && !o.window_png.empty()) {
+      // The whole window as the user sees it (frame and controls), for docs and tests.
+      Image img;
+      img.width = fb_w;
+      img.height = fb_h;
+      img.rgba.resize(static_cast<std::size_t>(fb_w) * fb_h * 4);
+      gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+      gl.ReadPixels(0, 0, fb_w, fb_h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+      std::vector<std::uint8_t> flipped(img.rgba.size());
+      const std::size_t stride = static_cast<std::size_t>(fb_w) * 4;
+      for (int y = 0; y < fb_h; ++y)
+        std::copy_n(img.rgba.data() + (fb_h - 1 - y) * stride, stride, flipped.data() + y * stride);
+      img.rgba = std::move(flipped);
+      write_png(img, o.window_png);
+    }
+    glfwSwapBuffers(glfw.window);
+    ++frames, ++fps_frames;
+    if (wall() - fps_mark >= 0.5) {
+      fps_shown = static_cast<float>(fps_frames / (wall() - fps_mark));
+      fps_mark = wall();
+      fps_frames = 0;
+    }
+  }
+  const double wall_s = wall();
+  if (!ses.ended()) ses.end(sim::EndCause::Quit);  // the window was closed
+  live.record_stop();
+  if (o.print_fps)
+    std::printf("animat view: %ld frames in %.2f s: %.1f fps (%dx%d)\n", frames, wall_s, wall_s > 0 ? frames / wall_s : 0.0, W, H);
+  return ses.summary(wall_s);
+}
+
+}  // namespace animat::render

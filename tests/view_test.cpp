@@ -1,0 +1,151 @@
+// Tests of the live window and of scripts end to end (issue 7): `animat run --script` with
+// offscreen screenshots, strict script errors, `animat view` without a display, and, under a
+// private Xvfb started by tools/with_xvfb.sh, a scripted window session whose screenshot
+// equals the headless frame of the same script.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#include "render/image.hpp"
+#include "test_util.hpp"
+
+using namespace animat;
+using namespace animat::test;
+
+namespace {
+
+const std::string kScene = std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json";
+
+// `animat ARGS` with a prefix (a wrapper such as tools/with_xvfb.sh, or `env -u DISPLAY`).
+RunResult run_with(const std::string& prefix, const std::string& args, const std::filesystem::path& dir) {
+  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = prefix + " '" + ANIMAT_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+const std::string kXvfb = std::string("bash '") + ANIMAT_SOURCE_DIR + "/tools/with_xvfb.sh'";
+
+// The scripted session of the issue: run, pause, change a weight, step (a world step and two
+// BG steps), screenshot, quit. {SHOT} is replaced by the screenshot's path.
+std::string session_script(const std::string& shot) {
+  return "# issue 7 test session\n"
+         "at 0 speed 20\n"
+         "at 1.5 pause\n"
+         "at 1.5 set W_plan 0.45\n"
+         "at 1.5 set Fear 0.2\n"
+         "at 1.5 step\n"
+         "at 1.5 step 2 bg\n"
+         "at 1.5 layer sonar off\n"
+         "at 1.5 screenshot " + shot + "\n"
+         "at 1.5 quit\n";
+}
+
+}  // namespace
+
+TEST(RunScript, ScreenshotsRenderTheScriptedStateOffscreen) {
+  const auto dir = scratch_dir("run_script");
+  write_file(dir / "s.txt", "at 1 screenshot " + (dir / "a.png").string() + "\nat 1 layer sonar off\nat 1 layer map off\n" +
+                                "at 1 screenshot " + (dir / "b.png").string() + "\nat 2 quit\n");
+  const RunResult r = run_animat("run " + kScene + " --script '" + (dir / "s.txt").string() + "' --out '" + (dir / "out").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("screenshot " + (dir / "a.png").string() + " at t = 1 s"), std::string::npos) << r.out;
+  const render::Image a = render::read_png((dir / "a.png").string()), b = render::read_png((dir / "b.png").string());
+  EXPECT_EQ(a.width, 1280);
+  EXPECT_EQ(a.height, 720);
+  // Same state, two layers fewer: some pixels change, most do not.
+  const render::ImageDiff d = render::compare(a, b, 0);
+  EXPECT_GT(d.pixels_over, 100);
+  EXPECT_LT(d.fraction_over, 0.2);
+  // The run ended by the script, at the first tick at or after 2 s, with its files.
+  const std::string summary = read_file(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"end_cause\": \"quit\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"survival_s\": 2.0"), std::string::npos) << summary;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "trace.csv"));
+}
+
+TEST(RunScript, BadLinesAreOneLineErrorsAndWriteNothing) {
+  const auto dir = scratch_dir("run_script_bad");
+  struct Case {
+    std::string text, expected;
+  } cases[] = {
+      {"at 1 pause\n# fine\nat 2 jmp\n", "s.txt:3: unknown action 'jmp'"},
+      {"at 1 layer sonr off\n", "s.txt:1: unknown layer 'sonr'"},
+      {"at 1 move Ep9 1 1\n", "s.txt:1: no resource labelled 'Ep9'"},
+      {"at 1 pause\nat 2 screenshot x.png\n", "s.txt:2: this action waits for t = 2 s while the run is paused"},
+  };
+  for (const Case& c : cases) {
+    write_file(dir / "s.txt", c.text);
+    const RunResult r = run_animat("run " + kScene + " --script '" + (dir / "s.txt").string() + "' --out '" + (dir / "out").string() + "'", dir);
+    EXPECT_EQ(r.exit_code, 2) << c.text;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << c.text;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  }
+  // The window rejects a bad line the same way, before opening (no display needed).
+  write_file(dir / "s.txt", "at 1 pause\nat 2 jmp\n");
+  const RunResult v = run_with("env -u DISPLAY", "view " + kScene + " --script '" + (dir / "s.txt").string() + "'", dir);
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_EQ(count_lines(v.err), 1) << v.err;
+  EXPECT_NE(v.err.find("s.txt:2: unknown action 'jmp'"), std::string::npos) << v.err;
+}
+
+TEST(View, WithoutADisplayItSaysSoInOneLine) {
+  const auto dir = scratch_dir("view_nodisplay");
+  const RunResult r = run_with("env -u DISPLAY", "view " + kScene, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("animat run SCENE --video"), std::string::npos) << r.err;
+  // A display that does not exist: glfwInit fails, same one line.
+  const RunResult r2 = run_with("env DISPLAY=:987", "view " + kScene, dir);
+  EXPECT_EQ(r2.exit_code, 2);
+  EXPECT_EQ(count_lines(r2.err), 1) << r2.err;
+  EXPECT_NE(r2.err.find("glfwInit failed"), std::string::npos) << r2.err;
+}
+
+TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
+  const auto dir = scratch_dir("view_window");
+  write_file(dir / "w.txt", session_script((dir / "window.png").string()));
+  write_file(dir / "h.txt", session_script((dir / "headless.png").string()));
+  const RunResult w = run_with(kXvfb, "view " + kScene + " --script '" + (dir / "w.txt").string() + "' --print-fps --window-png '" +
+                                          (dir / "whole.png").string() + "'",
+                               dir);
+  if (w.exit_code == 3) GTEST_SKIP() << "no Xvfb: " << w.err;
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_NE(w.out.find("animat view: screenshot"), std::string::npos) << w.out;
+  EXPECT_EQ(w.out.find(" 0 frames in"), std::string::npos) << w.out;  // the window drew frames
+  EXPECT_NE(w.out.find("quit at t = 1.6 s"), std::string::npos) << w.out;
+  const RunResult h = run_animat("run " + kScene + " --script '" + (dir / "h.txt").string() + "' --out '" + (dir / "out").string() + "'", dir);
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+
+  const render::Image win = render::read_png((dir / "window.png").string());
+  const render::Image head = render::read_png((dir / "headless.png").string());
+  ASSERT_EQ(win.width, head.width);
+  ASSERT_EQ(win.height, head.height);
+  // Tolerance: every channel of every pixel within 2 levels (the window's context is Mesa's
+  // llvmpipe through GLX, the headless one llvmpipe through OSMesa; measured: identical).
+  const render::ImageDiff d = render::compare(win, head, 2);
+  EXPECT_EQ(d.pixels_over, 0) << "max channel difference " << d.max_channel_diff;
+  EXPECT_LE(d.max_channel_diff, 2);
+
+  // The window itself: the same frame with the controls on top. Outside the controls panel
+  // (top left) it is the frame; inside, the controls change it.
+  const render::Image whole = render::read_png((dir / "whole.png").string());
+  ASSERT_EQ(whole.width, head.width);
+  ASSERT_EQ(whole.height, head.height);
+  long panel_diff = 0, rest_diff = 0;
+  for (int y = 0; y < whole.height; ++y)
+    for (int x = 0; x < whole.width; ++x) {
+      const bool differs = std::memcmp(whole.pixel(x, y), win.pixel(x, y), 3) != 0;
+      (x < 360 ? panel_diff : rest_diff) += differs;
+    }
+  EXPECT_GT(panel_diff, 10000);
+  EXPECT_EQ(rest_diff, 0);
+}
