@@ -5,9 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
 
+#include "render/draw_list.hpp"
 #include "render/image.hpp"
+#include "render/live.hpp"
+#include "render/sim_frame.hpp"
+#include "sim/simulation.hpp"
+#include "world/scene.hpp"
 #include "test_util.hpp"
 
 using namespace animat;
@@ -33,10 +39,12 @@ const std::string kXvfb = std::string("bash '") + ANIMAT_SOURCE_DIR + "/tools/wi
 
 // The scripted session of the issue: run, pause, change a weight, step (a world step and two
 // BG steps), screenshot, quit. {SHOT} is replaced by the screenshot's path.
-std::string session_script(const std::string& shot) {
+std::string session_script(const std::string& shot, const std::string& video) {
   return "# issue 7 test session\n"
          "at 0 speed 20\n"
+         "at 0.5 record start " + video + "\n"
          "at 1.5 pause\n"
+         "at 1.5 record stop\n"
          "at 1.5 set W_plan 0.45\n"
          "at 1.5 set Fear 0.2\n"
          "at 1.5 step\n"
@@ -112,8 +120,8 @@ TEST(View, WithoutADisplayItSaysSoInOneLine) {
 
 TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
   const auto dir = scratch_dir("view_window");
-  write_file(dir / "w.txt", session_script((dir / "window.png").string()));
-  write_file(dir / "h.txt", session_script((dir / "headless.png").string()));
+  write_file(dir / "w.txt", session_script((dir / "window.png").string(), (dir / "window.mp4").string()));
+  write_file(dir / "h.txt", session_script((dir / "headless.png").string(), (dir / "headless.mp4").string()));
   const RunResult w = run_with(kXvfb, "view " + kScene + " --script '" + (dir / "w.txt").string() + "' --print-fps --window-png '" +
                                           (dir / "whole.png").string() + "'",
                                dir);
@@ -125,6 +133,13 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
   const RunResult h = run_animat("run " + kScene + " --script '" + (dir / "h.txt").string() + "' --out '" + (dir / "out").string() + "'", dir);
   ASSERT_EQ(h.exit_code, 0) << h.err;
 
+  // Both recorded 1 simulated second through render::Capture (at --speed 10 and 30 fps: 4
+  // frames): complete MP4 files.
+  for (const char* v : {"window.mp4", "headless.mp4"}) {
+    const std::string mp4 = read_file(dir / v);
+    EXPECT_GT(mp4.size(), 2000u) << v;
+    EXPECT_NE(mp4.substr(0, 16).find("ftyp"), std::string::npos) << v;
+  }
   const render::Image win = render::read_png((dir / "window.png").string());
   const render::Image head = render::read_png((dir / "headless.png").string());
   ASSERT_EQ(win.width, head.width);
@@ -148,4 +163,43 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
     }
   EXPECT_GT(panel_diff, 10000);
   EXPECT_EQ(rest_diff, 0);
+}
+
+TEST(View, ClicksMapToTheResourceAndTheChannelDrawnThere) {
+  const world::Scene scene = world::load_scene(kScene);
+  sim::Simulation s(scene, sim::SimParams{});
+  render::SimFrameBuilder b;
+  for (int k = 0; k < 5; ++k) s.tick(), b.observe(s);
+  const render::FrameState f = b.frame(s, 1.0);
+  const render::RenderOptions o;
+  const render::DrawList d = render::build_draw_list(f, o);
+  ASSERT_GT(d.world_px.scale, 0);
+  for (std::size_t i = 0; i < f.resources.size(); ++i) {
+    const auto& c = f.resources[i].centre_m;
+    const render::P2 px{static_cast<float>(d.world_px.ox + (c.x - d.world_px.x0) * d.world_px.scale),
+                        static_cast<float>(d.world_px.oy - (c.y - d.world_px.y0) * d.world_px.scale)};
+    EXPECT_EQ(render::resource_at(f, d, px), static_cast<int>(i));
+    const render::Vec2 back = d.world_px.to_world(px);
+    EXPECT_NEAR(back.x, c.x, 1e-3);
+    EXPECT_NEAR(back.y, c.y, 1e-3);
+    // 0.3 m off the square: nothing.
+    EXPECT_EQ(render::resource_at(f, d, {px.x + static_cast<float>(0.6 * d.world_px.scale), px.y}), -1);
+  }
+  int dorsal_bars = 0, ventral_sectors = 0;
+  for (const auto& r : d.rects)
+    if (r.tag == render::Tag::DorsalEp) {
+      ++dorsal_bars;
+      EXPECT_EQ(render::dorsal_channel_at(d, {(r.min.x + r.max.x) / 2, r.max.y - 1}), r.index);
+    }
+  for (const auto& sec : d.sectors)
+    if (sec.tag == render::Tag::VentralEp) {
+      ++ventral_sectors;
+      const double mid = (sec.a0_rad + sec.a1_rad) / 2, rr = sec.r_inner_px + 10;
+      const render::P2 p{static_cast<float>(sec.centre.x + rr * std::cos(mid)), static_cast<float>(sec.centre.y + rr * std::sin(mid))};
+      EXPECT_EQ(render::ventral_channel_at(d, p), sec.index);
+    }
+  EXPECT_EQ(dorsal_bars, 2);
+  EXPECT_EQ(ventral_sectors, 36);
+  EXPECT_EQ(render::dorsal_channel_at(d, {1, 1}), -1);
+  EXPECT_EQ(render::ventral_channel_at(d, {1, 1}), -1);
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "render/capture.hpp"
+#include "render/draw_list.hpp"
 #include "render/sim_frame.hpp"
 #include "sim/session.hpp"
 
@@ -44,5 +45,12 @@ class LiveFrames {
   std::unique_ptr<Capture> capture_;
   std::string recording_path_;
 };
+
+// What a click at pixel `p` of a frame hits (-1: nothing): the resource whose square holds
+// it, the dorsal channel whose bars are nearest in x inside the dorsal panel, the ventral
+// channel whose direction holds it in the polar panel.
+int resource_at(const FrameState& f, const DrawList& d, P2 p);
+int dorsal_channel_at(const DrawList& d, P2 p);
+int ventral_channel_at(const DrawList& d, P2 p);
 
 }  // namespace animat::render

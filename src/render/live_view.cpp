@@ -69,47 +69,6 @@ struct Glfw {
   }
 };
 
-// ---- hit tests on the frame's draw list ------------------------------------------------------
-// A resource under the pixel, by the squares the frame drew (present or outlined).
-int resource_at(const FrameState& f, const DrawList& d, P2 p) {
-  if (!(d.world_px.scale > 0)) return -1;
-  for (int i = static_cast<int>(f.resources.size()) - 1; i >= 0; --i) {
-    const Resource& r = f.resources[static_cast<std::size_t>(i)];
-    const Vec2 w = d.world_px.to_world(p);
-    if (std::abs(w.x - r.centre_m.x) <= r.size_m / 2 && std::abs(w.y - r.centre_m.y) <= r.size_m / 2) return i;
-  }
-  return -1;
-}
-
-// Dorsal channel under the pixel: the bar column nearest in x inside the dorsal panel.
-int dorsal_at(const DrawList& d, P2 p) {
-  if (!d.layout.dorsal.contains(p)) return -1;
-  int best = -1;
-  float best_dx = std::numeric_limits<float>::infinity();
-  for (const RectItem& r : d.rects) {
-    if (r.tag != Tag::DorsalSalience && r.tag != Tag::DorsalEp) continue;
-    const float dx = std::abs(p.x - (r.min.x + r.max.x) / 2);
-    if (dx < best_dx) best_dx = dx, best = r.index;
-  }
-  return best;
-}
-
-// Ventral channel under the pixel: the EP/SNr sector whose angular range holds the direction.
-int ventral_at(const DrawList& d, P2 p) {
-  if (!d.layout.ventral.contains(p)) return -1;
-  for (const SectorItem& s : d.sectors) {
-    if (s.tag != Tag::VentralEp) continue;
-    const double r = std::hypot(p.x - s.centre.x, p.y - s.centre.y);
-    if (r < 0.1 * s.r_outer_px + 4) continue;  // the centre: no direction
-    double a = std::atan2(p.y - s.centre.y, p.x - s.centre.x);
-    // Half a channel either side (the drawn sector covers 0.84 of it).
-    const double mid = (s.a0_rad + s.a1_rad) / 2, half = (s.a1_rad - s.a0_rad) / 2 / 0.84;
-    double da = std::remainder(a - mid, 2 * std::numbers::pi);
-    if (std::abs(da) <= half) return s.index;
-  }
-  return -1;
-}
-
 // ---- nucleus history of every channel, one sample per tick -----------------------------------
 struct NucleusHistory {
   static constexpr double kSeconds = 10;
@@ -302,9 +261,9 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
         placing = -1;
       } else if (const int r = resource_at(f, d, mouse); r >= 0) {
         dragging = r;
-      } else if (const int k = dorsal_at(d, mouse); k >= 0) {
+      } else if (const int k = dorsal_channel_at(d, mouse); k >= 0) {
         plot_dorsal = true, plot_channel = k;
-      } else if (const int k2 = ventral_at(d, mouse); k2 >= 0) {
+      } else if (const int k2 = ventral_channel_at(d, mouse); k2 >= 0) {
         plot_dorsal = false, plot_channel = k2;
       }
     }
