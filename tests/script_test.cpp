@@ -293,3 +293,39 @@ TEST(World, AddResourceIsSeenAndStrict) {
   w.move_resource(2, {0.5, 2.5});
   EXPECT_EQ(w.usable_resource(ResourceType::E), -1);
 }
+
+TEST(Script, FormattedActionsParseBackToThemselves) {
+  const Script s = parse_script(R"(at 0 speed max
+at 0.05 speed 0.3
+at 1 pause
+at 1 step 3 bg
+at 1 step 2 tick
+at 1 jump 61.25
+at 1 set W_taxon 0.123456789
+at 1 set Ep 0.5
+at 1 screenshot a.png
+at 1 record start b.mp4
+at 1 record stop
+at 1 layer map on
+at 1 move Ep1 1.0000001 2
+at 1 remove E1
+at 1 restore E1
+at 1 add DA D7 3 1
+at 1 plot dorsal 1
+at 1 resume
+at 2 quit
+)", "s.txt", no_layers_known);
+  std::string text;
+  for (const auto& a : s.actions) text += format_action(a, a.at_s) + "\n";
+  const Script back = parse_script(text, "log.txt", no_layers_known);
+  ASSERT_EQ(back.actions.size(), s.actions.size());
+  for (std::size_t i = 0; i < s.actions.size(); ++i) {
+    const ScriptAction &a = s.actions[i], &b = back.actions[i];
+    EXPECT_EQ(format_action(b, b.at_s), format_action(a, a.at_s));
+    EXPECT_EQ(a.kind, b.kind);
+    EXPECT_EQ(a.at_s, b.at_s);
+    EXPECT_EQ(a.value, b.value) << i;
+    EXPECT_EQ(a.x_m, b.x_m);
+    EXPECT_EQ(a.text, b.text);
+  }
+}

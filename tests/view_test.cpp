@@ -123,7 +123,7 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
   write_file(dir / "w.txt", session_script((dir / "window.png").string(), (dir / "window.mp4").string()));
   write_file(dir / "h.txt", session_script((dir / "headless.png").string(), (dir / "headless.mp4").string()));
   const RunResult w = run_with(kXvfb, "view " + kScene + " --script '" + (dir / "w.txt").string() + "' --print-fps --window-png '" +
-                                          (dir / "whole.png").string() + "'",
+                                          (dir / "whole.png").string() + "' --log-actions '" + (dir / "log.txt").string() + "'",
                                dir);
   if (w.exit_code == 3) GTEST_SKIP() << "no Xvfb: " << w.err;
   ASSERT_EQ(w.exit_code, 0) << w.err;
@@ -163,6 +163,18 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
     }
   EXPECT_GT(panel_diff, 10000);
   EXPECT_EQ(rest_diff, 0);
+
+  // The window's log of the session is a script that replays it headless to the same frame
+  // (it writes the screenshot under the window's name again).
+  const std::string log = read_file(dir / "log.txt");
+  EXPECT_NE(log.find("at 1.500000 set W_plan 0.45"), std::string::npos) << log;
+  // One world step from 1.5 s, then two BG steps: the first starts the tick of 1.6 s.
+  EXPECT_NE(log.find("at 1.550000 step 2 bg\nat 1.600000 layer sonar off"), std::string::npos) << log;
+  EXPECT_NE(log.find("at 1.600000 quit"), std::string::npos) << log;
+  std::filesystem::rename(dir / "window.png", dir / "window_first.png");
+  const RunResult replay = run_animat("run " + kScene + " --script '" + (dir / "log.txt").string() + "' --out '" + (dir / "out2").string() + "'", dir);
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  EXPECT_EQ(render::compare(render::read_png((dir / "window.png").string()), win, 0).pixels_over, 0);
 }
 
 TEST(View, ClicksMapToTheResourceAndTheChannelDrawnThere) {

@@ -21,6 +21,7 @@ void add_view_command(CLI::App& app, Action& run) {
   auto script = std::make_shared<std::string>();
   auto print_fps = std::make_shared<bool>(false);
   auto window_png = std::make_shared<std::string>();
+  auto log_actions = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("view", "Open the live window on a scene (run, pause, step, parameters, recording)");
   add_run_options(sub, *a);
   sub->add_option("--script", *script, "replay a script of actions (README, 'animat view')");
@@ -31,9 +32,10 @@ void add_view_command(CLI::App& app, Action& run) {
   sub->add_option("--speed", cap->speed, "simulated seconds per video second of recordings")->capture_default_str();
   sub->add_option("--codec", cap->codec, "codec of recordings: auto | libx264 | mpeg4")->capture_default_str();
   sub->add_flag("--print-fps", *print_fps, "print the window's frame rate at the end");
+  sub->add_option("--log-actions", *log_actions, "at the end, write every action of the session (script and user) as a script to FILE");
   sub->add_option("--window-png", *window_png, "at the end, save the whole window (frame and controls) to this PNG");
   cap->speed = 10;
-  sub->callback([a, cap, script, print_fps, window_png, &run] { run = [a, cap, script, print_fps, window_png]() {
+  sub->callback([a, cap, script, print_fps, window_png, log_actions, &run] { run = [a, cap, script, print_fps, window_png, log_actions]() {
     // Everything is checked before the window opens.
     RunSetup setup = make_run_setup(*a);
     const LiveRenderSetup live = make_live_render_setup(*cap);
@@ -48,6 +50,7 @@ void add_view_command(CLI::App& app, Action& run) {
     vo.record = live.record;
     vo.print_fps = *print_fps;
     vo.window_png = *window_png;
+    vo.log_actions = *log_actions;
     vo.title = "animat view - " + setup.scene.name;
     sim::Simulation simulation(setup.scene, setup.params);
     const sim::RunSummary r = render::run_view(simulation, std::move(s), setup.rule, vo);

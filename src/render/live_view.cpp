@@ -17,6 +17,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_renderer.hpp"
@@ -171,6 +172,13 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
     plot_dorsal = dorsal;
     plot_channel = channel;
   };
+  std::string log = "# animat view --log-actions: every action of the session, replayable with --script\n";
+  bool logged_quit = false;
+  if (!o.log_actions.empty())
+    hooks.applied = [&](const sim::ScriptAction& a, double t_s) {
+      log += sim::format_action(a, t_s) + "\n";
+      logged_quit = logged_quit || a.kind == sim::ActionKind::Quit;
+    };
   session = std::make_unique<sim::Session>(sim, std::move(script), hooks, rule);
   sim::Session& ses = *session;
   // The user's actions are the script's actions, applied now; their errors go to the status line.
@@ -428,6 +436,12 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   }
   const double wall_s = wall();
   if (!ses.ended()) ses.end(sim::EndCause::Quit);  // the window was closed
+  if (!o.log_actions.empty()) {
+    if (!logged_quit) log += sim::format_action(action(sim::ActionKind::Quit), sim.state().t_s) + "\n";
+    AtomicFile f(o.log_actions);
+    f.write(log);
+    f.commit();
+  }
   live.record_stop();
   if (o.print_fps)
     std::printf("animat view: %ld frames in %.2f s: %.1f fps (%dx%d)\n", frames, wall_s, wall_s > 0 ? frames / wall_s : 0.0, W, H);

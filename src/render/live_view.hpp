@@ -27,6 +27,7 @@ struct ViewOptions {
   bool print_fps = false;   // print frames, wall time and frames per second at the end
   std::string title;
   std::string window_png;   // non-empty: the last window frame, controls included, to this PNG
+  std::string log_actions;  // non-empty: every action applied (script and user) as a script
 };
 
 // Opens the window and runs the session until the script or the user quits, the window is

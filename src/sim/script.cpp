@@ -205,6 +205,38 @@ Script load_script(const std::string& path, const LayerCheck& check_layer) {
   return parse_script(ss.str(), path, check_layer);
 }
 
+std::string format_action(const ScriptAction& a, double at_s) {
+  char t[64];
+  std::snprintf(t, sizeof t, "at %.6f ", at_s);
+  auto num = [](double v) {  // the shortest text that reads back as the same double
+    char b[64];
+    const auto r = std::to_chars(b, b + sizeof b, v);
+    return std::string(b, r.ptr);
+  };
+  std::string line = t;
+  switch (a.kind) {
+    case ActionKind::Pause: return line + "pause";
+    case ActionKind::Resume: return line + "resume";
+    case ActionKind::Quit: return line + "quit";
+    case ActionKind::Step: return line + "step " + std::to_string(a.count) + (a.unit == StepUnit::Tick ? " tick" : " bg");
+    case ActionKind::Speed: return line + "speed " + (std::isinf(a.value) ? std::string("max") : num(a.value));
+    case ActionKind::Jump: return line + "jump " + num(a.value);
+    case ActionKind::Set: return line + "set " + live_param_name(a.param) + " " + num(a.value);
+    case ActionKind::Screenshot: return line + "screenshot " + a.text;
+    case ActionKind::RecordStart: return line + "record start " + a.text;
+    case ActionKind::RecordStop: return line + "record stop";
+    case ActionKind::Layer: return line + "layer " + a.text + (a.on ? " on" : " off");
+    case ActionKind::Move: return line + "move " + a.text + " " + num(a.x_m) + " " + num(a.y_m);
+    case ActionKind::Remove: return line + "remove " + a.text;
+    case ActionKind::Restore: return line + "restore " + a.text;
+    case ActionKind::Add:
+      return line + "add " + (a.type == ResourceType::E ? "E" : a.type == ResourceType::Ep ? "Ep" : "DA") + " " + a.text + " " + num(a.x_m) +
+             " " + num(a.y_m);
+    case ActionKind::Plot: return line + "plot " + a.text + " " + std::to_string(a.channel);
+  }
+  return line;
+}
+
 void check_script(const Script& s, const world::Scene& scene, double tick_s, int bg_substeps, bool headless) {
   std::set<std::string> labels;
   for (const auto& r : scene.resources) labels.insert(r.label);

@@ -71,6 +71,10 @@ Script parse_script(const std::string& text, const std::string& path, const Laye
 // Reads and parses FILE (InputError(FILE, ...) if unreadable).
 Script load_script(const std::string& path, const LayerCheck& check_layer);
 
+// The script line of an action at `at_s` (parse_script reads it back as the same action): the
+// window writes the user's actions with it (`animat view --log-actions FILE`).
+std::string format_action(const ScriptAction& a, double at_s);
+
 // Checks the script against the scene before anything runs: moved/removed labels exist (in
 // the scene or added earlier), added labels are new, and, for a headless run, that no action
 // waits while the run is paused (the clock is followed exactly: ticks of tick_s, bg_substeps

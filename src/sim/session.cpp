@@ -67,6 +67,12 @@ void Session::advance() {
 
 void Session::apply(const ScriptAction& a) {
   if (ended()) return;
+  const double t_s = sim_.state().t_s;
+  apply_now(a);
+  if (hooks_.applied) hooks_.applied(a, t_s);
+}
+
+void Session::apply_now(const ScriptAction& a) {
   const std::string where = a.line > 0 ? location(script_.path, a.line) : std::string("animat view");
   auto resource = [&](const std::string& label) {
     const int i = sim_.world().resource_index(label);

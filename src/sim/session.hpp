@@ -29,6 +29,8 @@ struct SessionHooks {
   std::function<void()> record_stop;
   std::function<void(const std::string& layer, bool on)> layer;
   std::function<void(bool dorsal, int channel)> plot;
+  // After every action applied (script's or user's), at the simulated time it was applied.
+  std::function<void(const ScriptAction& a, double t_s)> applied;
 };
 
 class Session {
@@ -73,6 +75,7 @@ class Session {
   double jump_to_s_ = -1;
   EndCause cause_ = EndCause::None;
   std::string error_;
+  void apply_now(const ScriptAction& a);
   void step_tick();
   void step_bg();
   void after_tick();
