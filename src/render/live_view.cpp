@@ -66,7 +66,12 @@ struct Glfw {
   }
   ~Glfw() {
     glfwDestroyWindow(window);
+#if !defined(__SANITIZE_ADDRESS__)
+    // Under ASan GLFW is left to process exit (as EGL in gl_context.cpp): glfwTerminate
+    // unloads libGL and Mesa's GLX driver, and LeakSanitizer can then no longer attribute (and
+    // suppress) the driver's own process-lifetime allocations ("unknown module").
     glfwTerminate();
+#endif
   }
 };
 
