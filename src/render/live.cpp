@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "world/scene.hpp"
 
 namespace animat::render {
 
@@ -20,10 +21,13 @@ void LiveFrames::on_tick() {
   if (!capture_) return;
   const double t = sim_.state().t_s;
   const long step = sim_.state().tick;
-  if (capture_->wants(t, step)) capture_->add(builder_.frame(sim_, record_.speed), t, step);
+  if (capture_->wants(t, step)) capture_->add(builder_.frame(sim_, record_.speed, caption()), t, step);
 }
 
-FrameState LiveFrames::frame(double speed_factor) const { return builder_.frame(sim_, speed_factor); }
+// The scene's caption in effect, as `animat run --video` draws it.
+std::string LiveFrames::caption() const { return world::caption_at(sim_.scene().captions, sim_.state().t_s); }
+
+FrameState LiveFrames::frame(double speed_factor) const { return builder_.frame(sim_, speed_factor, caption()); }
 
 void LiveFrames::set_layer(const std::string& name, bool on, const std::string& where) {
   const std::uint32_t bit = parse_layers(name, where);
@@ -41,7 +45,7 @@ void LiveFrames::record_start(const std::string& path) {
   capture_ = std::make_unique<Capture>(co);
   recording_path_ = path;
   const double t = sim_.state().t_s;
-  capture_->add(builder_.frame(sim_, record_.speed), t, sim_.state().tick);  // the first frame: now
+  capture_->add(builder_.frame(sim_, record_.speed, caption()), t, sim_.state().tick);  // the first frame: now
 }
 
 void LiveFrames::record_stop() {

@@ -22,8 +22,8 @@ class LiveFrames {
 
   // After every completed tick: the builder, and the recording if one runs.
   void on_tick();
-  // The frame of the current state; `speed_factor` is what the overlay shows (the session's
-  // real-time factor).
+  // The frame of the current state, with the scene's caption in effect; `speed_factor` is
+  // what the overlay shows (the session's real-time factor).
   FrameState frame(double speed_factor) const;
   const RenderOptions& options() const { return opt_; }
   // Switches one layer by its --layers name (InputError(where) if unknown).
@@ -44,6 +44,7 @@ class LiveFrames {
   SimFrameBuilder builder_;
   std::unique_ptr<Capture> capture_;
   std::string recording_path_;
+  std::string caption() const;
 };
 
 // What a click at pixel `p` of a frame hits (-1: nothing): the resource whose square holds

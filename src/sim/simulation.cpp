@@ -175,7 +175,6 @@ void Simulation::begin_tick() {
   in.bka = &s.nav.bka;
   in.m = s.motivations;
   control::external_saliences(weights_, in, s.dorsal_external, s.ventral_external);
-
 }
 
 // Stage 6: one BG step at the loops' own dt, with the tick's external saliences held.
