@@ -402,14 +402,14 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
       }
       if (plot_channel >= 0 && ImGui::CollapsingHeader("Nuclei", ImGuiTreeNodeFlags_DefaultOpen)) {
         const int channels = plot_dorsal ? control::kDorsalChannels : control::kVentralChannels;
-        ImGui::Text("%s channel %d, last %.0f s (click a channel in the frame)", plot_dorsal ? "dorsal" : "ventral", plot_channel,
-                    NucleusHistory::kSeconds);
+        ImGui::Text("%s channel %d, last %.0f s", plot_dorsal ? "dorsal" : "ventral", plot_channel, NucleusHistory::kSeconds);
         for (int n = 0; n < bg::kNucleusCount; ++n) {
           const std::vector<float> y = history.series(plot_dorsal, plot_channel, n, channels);
           ImGui::PlotLines(kNucleusNames[static_cast<std::size_t>(n)], y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f,
                            ImVec2(250, 26));
         }
       }
+      if (plot_channel < 0) ImGui::TextDisabled("click a dorsal bar or a ventral direction: its nuclei");
       if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
     }
     ImGui::End();
