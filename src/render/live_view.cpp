@@ -293,6 +293,18 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
       }
     }
 
+    // Keys (when no text field has the keyboard): space run/pause, right arrow one world step,
+    // down arrow one BG step.
+    if (!io.WantCaptureKeyboard) {
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
+        user(action(ses.paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) user(action(sim::ActionKind::Step));
+      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) {
+        sim::ScriptAction a = action(sim::ActionKind::Step);
+        a.unit = sim::StepUnit::Bg;
+        user(a);
+      }
+    }
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(340, static_cast<float>(std::max(200, win_h - 16))), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.88f);
