@@ -3,6 +3,7 @@
 
 #include <functional>
 
+#include "render/sim_frame.hpp"
 #include "sim/experiment.hpp"
 #include "sim/plot.hpp"
 #include "sim/runner.hpp"
@@ -130,6 +131,31 @@ TEST(Simulation, StandRuleDecidesWhetherAnActExecutedAwayFromItsResourceStopsThe
   EXPECT_GT(executed, 0);
   EXPECT_EQ(moved, 0);
   EXPECT_FALSE(reached);
+}
+
+// The overlay says why the animat stands: here it reloads E_P in reach (the stand rule).
+TEST(Simulation, OverlaySaysWhyTheAnimatStands) {
+  Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]})", 1.0, 0.1), SimParams{});
+  render::SimFrameBuilder frames;
+  int reloading = 0;
+  for (int i = 0; i < 20 * 30; ++i) {
+    sim.tick();
+    frames.observe(sim);
+    const render::FrameState f = frames.frame(sim, 1.0);
+    if (sim.state().motor.translate) {
+      EXPECT_TRUE(f.overlay.heading_rad.has_value());
+      continue;
+    }
+    EXPECT_FALSE(f.overlay.heading_rad.has_value());
+    if (sim.state().dorsal_act == control::kReloadEp && !sim.state().reflex && sim.state().bg_heading_rad) {
+      EXPECT_EQ(f.overlay.stand_reason, "reloading");
+      ++reloading;
+    }
+    if (!sim.state().bg_heading_rad && !sim.state().reflex) {
+      EXPECT_EQ(f.overlay.stand_reason, "no ventral channel disinhibited");
+    }
+  }
+  EXPECT_GT(reloading, 20);
 }
 
 TEST(Simulation, ShortExp1RunIsDeterministic) {

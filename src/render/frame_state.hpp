@@ -110,6 +110,7 @@ struct OverlayValues {
   std::vector<std::pair<std::string, double>> motivations;  // name, value 0..1
   std::string selected_act;                                  // "" : none
   std::optional<double> heading_rad;
+  std::string stand_reason = "stands still";  // shown when heading_rad is empty
   double speed_factor = 1;  // simulated seconds per video second
   std::vector<float> E_history, Ep_history, D_history;  // oldest first, 0..1
 };

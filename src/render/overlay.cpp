@@ -54,7 +54,7 @@ void draw_overlay(const OverlayValues& v, const Box& box, float scale) {
     deg = std::fmod(std::fmod(deg, 360.0) + 360.0, 360.0);
     ImGui::Text("heading: %.1f deg", deg);
   } else {
-    ImGui::TextUnformatted("heading: none (stands still)");
+    ImGui::Text("heading: none (%s)", v.stand_reason.c_str());
   }
   ImGui::EndGroup();
   if (!v.E_history.empty() || !v.Ep_history.empty() || !v.D_history.empty()) {

@@ -67,6 +67,11 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   if (s.motivations.da > 0) o.motivations.push_back({"m(DA) = F", s.motivations.da});
   o.selected_act = s.dorsal_act == control::kReloadE ? "ReloadE" : s.dorsal_act == control::kReloadEp ? "ReloadE_P" : "";
   if (s.motor.translate) o.heading_rad = s.motor.heading_rad;
+  // Why the animat does not translate: the reflex turning it, a reload in reach (the stand
+  // rule), or no ventral channel disinhibited.
+  if (s.reflex) o.stand_reason = "reflex turning";
+  else if (s.bg_heading_rad && s.dorsal_act >= 0) o.stand_reason = "reloading";
+  else if (!s.bg_heading_rad) o.stand_reason = "no ventral channel disinhibited";
   o.speed_factor = speed_factor;
   o.E_history.assign(e_.begin(), e_.end());
   o.Ep_history.assign(ep_.begin(), ep_.end());
