@@ -35,10 +35,11 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return d;
 }
 
-// Runs `animat ARGS` (ARGS already shell-quoted) and captures exit code, stdout, stderr.
-inline RunResult run_animat(const std::string& args, const std::filesystem::path& dir) {
+// Runs `PREFIX animat ARGS` (ARGS already shell-quoted; PREFIX a wrapper such as
+// tools/with_xvfb.sh or `env -u DISPLAY`, or empty) and captures exit code, stdout, stderr.
+inline RunResult run_with(const std::string& prefix, const std::string& args, const std::filesystem::path& dir) {
   const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + ANIMAT_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cmd = prefix + " '" + ANIMAT_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -46,6 +47,9 @@ inline RunResult run_animat(const std::string& args, const std::filesystem::path
   r.err = read_file(err);
   return r;
 }
+
+// Runs `animat ARGS` (ARGS already shell-quoted) and captures exit code, stdout, stderr.
+inline RunResult run_animat(const std::string& args, const std::filesystem::path& dir) { return run_with("", args, dir); }
 
 inline int count_lines(const std::string& s) {
   int n = 0;

@@ -23,18 +23,6 @@ namespace {
 
 const std::string kScene = std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json";
 
-// `animat ARGS` with a prefix (a wrapper such as tools/with_xvfb.sh, or `env -u DISPLAY`).
-RunResult run_with(const std::string& prefix, const std::string& args, const std::filesystem::path& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = prefix + " '" + ANIMAT_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
-
 const std::string kXvfb = std::string("bash '") + ANIMAT_SOURCE_DIR + "/tools/with_xvfb.sh'";
 
 // The scripted session of the issue: run, pause, change a weight, step (a world step and two

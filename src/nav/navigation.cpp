@@ -27,31 +27,30 @@ double wrap_pi(double a) {
 }
 
 // Current sonar range interpolated at allocentric direction dir (sonar k at heading + k 45 deg).
-double sonar_at(const Perception& in, double dir_rad) {
-  double f = std::fmod(dir_rad - in.compass_heading_rad, kTwoPi);
+double sonar_at(const Perception& in, double dir_rad) { return SonarView{in.sonar_m, in.compass_heading_rad}.at(dir_rad); }
+
+// The two sonars either side of allocentric direction dir, and the weight of the second.
+struct SonarPair {
+  std::size_t k0, k1;
+  double w;
+};
+SonarPair sonar_pair(double dir_rad, double heading_rad) {
+  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
   if (f < 0) f += kTwoPi;
   f /= kSonarStepRad;
-  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
-  const double w = f - std::floor(f);
-  return (1.0 - w) * in.sonar_m[static_cast<std::size_t>(k0)] + w * in.sonar_m[static_cast<std::size_t>(k1)];
+  const int k0 = static_cast<int>(f) % kSonars;
+  return {static_cast<std::size_t>(k0), static_cast<std::size_t>((k0 + 1) % kSonars), f - std::floor(f)};
 }
 }  // namespace
 
 double SonarView::min_at(double dir_rad) const {
-  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
-  if (f < 0) f += kTwoPi;
-  f /= kSonarStepRad;
-  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
-  return std::min(range_m[static_cast<std::size_t>(k0)], range_m[static_cast<std::size_t>(k1)]);
+  const SonarPair p = sonar_pair(dir_rad, heading_rad);
+  return std::min(range_m[p.k0], range_m[p.k1]);
 }
 
 double SonarView::at(double dir_rad) const {
-  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
-  if (f < 0) f += kTwoPi;
-  f /= kSonarStepRad;
-  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
-  const double w = f - std::floor(f);
-  return (1.0 - w) * range_m[static_cast<std::size_t>(k0)] + w * range_m[static_cast<std::size_t>(k1)];
+  const SonarPair p = sonar_pair(dir_rad, heading_rad);
+  return (1.0 - p.w) * range_m[p.k0] + p.w * range_m[p.k1];
 }
 
 // ---- Construction -----------------------------------------------------------------------------
@@ -443,22 +442,22 @@ void Navigation::ensure_plan_cache() const {
     const auto n = static_cast<std::size_t>(map_.size());
     std::vector<int> place(n, -1);
     int places = 0;
+    auto goal = [&](std::size_t i) { return map_.nodes()[i].assoc[r] >= params_.plan_min_weight; };
+    auto near = [&](std::size_t a, std::size_t b) {
+      const Node& u = map_.nodes()[a];
+      const Node& v = map_.nodes()[b];
+      return !params_.plan_per_place || std::hypot(v.x_m - u.x_m, v.y_m - u.y_m) <= params_.plan_place_radius_m;
+    };
     for (std::size_t g = 0; g < n; ++g) {
-      if (map_.nodes()[g].assoc[r] < params_.plan_min_weight || place[g] >= 0) continue;
-      const int id = params_.plan_per_place ? places++ : (places = 1, 0);
+      if (!goal(g) || place[g] >= 0) continue;
+      const int id = places++;
       std::vector<std::size_t> stack{g};
       place[g] = id;
       while (!stack.empty()) {
         const std::size_t u = stack.back();
         stack.pop_back();
-        for (std::size_t v = 0; v < n; ++v) {
-          if (place[v] >= 0 || map_.nodes()[v].assoc[r] < params_.plan_min_weight) continue;
-          if (params_.plan_per_place && std::hypot(map_.nodes()[v].x_m - map_.nodes()[u].x_m,
-                                                   map_.nodes()[v].y_m - map_.nodes()[u].y_m) > params_.plan_place_radius_m)
-            continue;
-          place[v] = id;
-          stack.push_back(v);
-        }
+        for (std::size_t v = 0; v < n; ++v)
+          if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
       }
     }
     fields_c_[r].assign(static_cast<std::size_t>(places), {});
