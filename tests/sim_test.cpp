@@ -197,6 +197,25 @@ TEST(Experiment, ResultsDoNotDependOnJobs) {
   EXPECT_EQ(s0.size() + s1.size(), plan.runs.size());
 }
 
+TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
+  const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+  const auto d = test::scratch_dir("seeds");
+  const ExperimentPlan own = plan_experiment("exp3_tmaze", scenes, 1, 1.0, d.string());
+  const ExperimentPlan k1 = plan_experiment("exp3_tmaze", scenes, 1, 1.0, d.string(), 1);
+  const ExperimentPlan k1b = plan_experiment("exp3_tmaze", scenes, 1, 1.0, d.string(), 1);
+  const ExperimentPlan k2 = plan_experiment("exp3_tmaze", scenes, 1, 1.0, d.string(), 2);
+  ASSERT_EQ(own.scenes.size(), 3u);
+  for (std::size_t i = 0; i < own.scenes.size(); ++i) {
+    EXPECT_EQ(own.scenes[i].seed, world::load_scene(own.scene_paths[i]).seed);
+    EXPECT_EQ(k1.scenes[i].seed, scene_seed(own.scenes[i].seed, 1));
+    EXPECT_EQ(k1.scenes[i].seed, k1b.scenes[i].seed);
+    EXPECT_NE(k1.scenes[i].seed, own.scenes[i].seed);
+    EXPECT_NE(k1.scenes[i].seed, k2.scenes[i].seed);
+    EXPECT_NE(k1.mappings[i].seed, own.mappings[i].seed);
+  }
+  EXPECT_NE(k1.runs[0].params.seed, own.runs[0].params.seed);
+}
+
 TEST(Experiment, UnknownExperimentIsAnInputError) {
   EXPECT_THROW(plan_experiment("exp9", std::string(ANIMAT_SOURCE_DIR) + "/scenes", 0, 1.0, "/tmp"), InputError);
 }

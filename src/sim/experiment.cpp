@@ -35,6 +35,7 @@ std::uint64_t run_seed(std::uint64_t scene_seed, const std::string& exp, int row
 int add_scene(ExperimentPlan& p, const std::string& dir, const std::string& file) {
   const std::string path = (fs::path(dir) / file).string();
   p.scenes.push_back(world::load_scene(path));
+  p.scenes.back().seed = scene_seed(p.scenes.back().seed, p.seed_index);
   p.scene_paths.push_back(path);
   return static_cast<int>(p.scenes.size()) - 1;
 }
@@ -87,10 +88,17 @@ void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& map_path
 
 }  // namespace
 
+std::uint64_t scene_seed(std::uint64_t own, int seed_index) {
+  if (seed_index == 0) return own;
+  const std::string key = "scene seed " + std::to_string(seed_index);
+  return derive_seed(own, key.c_str());
+}
+
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
-                               double runs_scale, const std::string& out_dir) {
+                               double runs_scale, const std::string& out_dir, int seed_index) {
   ExperimentPlan p;
   p.name = name;
+  p.seed_index = seed_index;
   if (name == "exp1") {
     const int sc = add_scene(p, scenes_dir, "exp1.json");
     const world::Scene& s = p.scenes[sc];

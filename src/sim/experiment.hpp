@@ -54,12 +54,17 @@ struct ExperimentPlan {
   std::vector<MappingSpec> mappings;
   std::vector<RunSpec> runs;
   std::vector<std::string> row_labels;
+  int seed_index = 0;  // which of the scene seeds (see scene_seed)
 };
 
 // runs_override > 0 replaces every row's run count; runs_scale multiplies the paper's counts
-// (rounded, at least 1). Map files go to out_dir/maps/.
+// (rounded, at least 1). Map files go to out_dir/maps/. seed_index 0 keeps every scene's own
+// `seed`; k > 0 replaces it by scene_seed(seed, k): N indices give N maps and run sets
+// (`animat reproduce --seeds N`).
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
-                               double runs_scale, const std::string& out_dir);
+                               double runs_scale, const std::string& out_dir, int seed_index = 0);
+// The k-th scene seed: the scene's own for k = 0, else derived from it (deterministic).
+std::uint64_t scene_seed(std::uint64_t own, int seed_index);
 
 struct RunRow {
   int index = 0, row = 0, replicate = 0;
