@@ -77,3 +77,59 @@ TEST(Summary, MeanSdMedian) {
   EXPECT_DOUBLE_EQ(s.min, 2);
   EXPECT_DOUBLE_EQ(s.max, 9);
 }
+
+TEST(Wilson, TextbookValues) {
+  // 13 / 15: Wilson 95 % [0.6212, 0.9626] (Newcombe 1998's method 3).
+  const Interval a = wilson_interval(13, 15);
+  EXPECT_NEAR(a.lo, 0.6212, 5e-4);
+  EXPECT_NEAR(a.hi, 0.9626, 5e-4);
+  // 0 / 10: [0, 0.2775]; 10 / 10 mirrors it.
+  EXPECT_DOUBLE_EQ(wilson_interval(0, 10).lo, 0.0);
+  EXPECT_NEAR(wilson_interval(0, 10).hi, 0.2775, 5e-4);
+  EXPECT_NEAR(wilson_interval(10, 10).lo, 1 - 0.2775, 5e-4);
+  const Interval none = wilson_interval(0, 0);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_EQ(none.hi, 1.0);
+}
+
+TEST(MedianInterval, OrderStatisticRanks) {
+  // n = 10: P(B <= 1) = 11/1024, P(B <= 2) = 56/1024 > 0.025: ranks 2 and 9, coverage 0.9785.
+  std::vector<double> v{9, 1, 8, 2, 7, 3, 6, 4, 5, 10};
+  const MedianInterval m = median_interval(v);
+  EXPECT_EQ(m.lower_rank, 2);
+  EXPECT_EQ(m.lo, 2);
+  EXPECT_EQ(m.hi, 9);
+  EXPECT_NEAR(m.coverage, 1 - 22.0 / 1024, 1e-12);
+  // n = 20: ranks 6 and 15 (P(B <= 5) = 0.0207).
+  std::vector<double> w;
+  for (int i = 1; i <= 20; ++i) w.push_back(i);
+  EXPECT_EQ(median_interval(w).lower_rank, 6);
+  EXPECT_EQ(median_interval(w).hi, 15);
+  // n = 5: no 95 % interval exists; the range, coverage 1 - 2/32.
+  const MedianInterval s = median_interval({3, 1, 2, 5, 4});
+  EXPECT_EQ(s.lo, 1);
+  EXPECT_EQ(s.hi, 5);
+  EXPECT_NEAR(s.coverage, 1 - 2.0 / 32, 1e-12);
+}
+
+TEST(SignTest, ExactBinomial) {
+  EXPECT_NEAR(sign_test_two_sided(10, 0), 2.0 / 1024, 1e-15);
+  EXPECT_NEAR(sign_test_two_sided(2, 8), 2 * 56.0 / 1024, 1e-12);
+  EXPECT_DOUBLE_EQ(sign_test_two_sided(5, 5), 1.0);
+  EXPECT_DOUBLE_EQ(sign_test_two_sided(0, 0), 1.0);
+}
+
+TEST(StudentT, CriticalValues) {
+  // Table values: t(0.975, 10) = 2.228139, t(0.995, 10) = 3.169273, t(0.975, 1) = 12.7062.
+  EXPECT_NEAR(student_t_two_sided(2.228139, 10), 0.05, 1e-6);
+  EXPECT_NEAR(student_t_two_sided(-3.169273, 10), 0.01, 1e-6);
+  EXPECT_NEAR(student_t_two_sided(12.7062, 1), 0.05, 1e-5);
+  EXPECT_DOUBLE_EQ(student_t_two_sided(0, 5), 1.0);
+}
+
+TEST(Welch, FromSummaries) {
+  // Equal sds and sizes: Welch equals Student with df = 2n - 2. Means 0 and 1, sd 1, n = 6:
+  // t = 1 / sqrt(1/3) = 1.7321, df = 10, p = 0.113937 (numerical quadrature of the t density).
+  EXPECT_NEAR(welch_t_two_sided(0, 1, 6, 1, 1, 6), 0.113937, 1e-6);
+  EXPECT_DOUBLE_EQ(welch_t_two_sided(1, 1, 1, 2, 1, 6), 1.0);
+}

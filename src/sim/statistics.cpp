@@ -84,4 +84,87 @@ Summary summarize(std::vector<double> v) {
   return s;
 }
 
+Interval wilson_interval(int k, int n, double z) {
+  if (n <= 0) return {0.0, 1.0};
+  const double p = static_cast<double>(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1 + z2 / n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+namespace {
+// P(B <= k) for B ~ Binomial(n, 1/2).
+double binomial_half_cdf(int k, int n) {
+  double p = 0;
+  for (int i = 0; i <= k; ++i) p += std::exp(log_choose(n, i) - n * std::log(2.0));
+  return std::min(1.0, p);
+}
+}  // namespace
+
+MedianInterval median_interval(std::vector<double> v, double level) {
+  MedianInterval m;
+  const int n = static_cast<int>(v.size());
+  if (n == 0) return m;
+  std::sort(v.begin(), v.end());
+  int l = 1;  // rank 1 (the range) has coverage 1 - 2 / 2^n
+  while (l + 1 <= (n + 1) / 2 && 1 - 2 * binomial_half_cdf(l, n) >= level) ++l;
+  m.lower_rank = l;
+  m.coverage = 1 - 2 * binomial_half_cdf(l - 1, n);
+  m.lo = v[l - 1];
+  m.hi = v[n - l];
+  return m;
+}
+
+double sign_test_two_sided(int above, int below) {
+  const int n = above + below;
+  if (n == 0) return 1.0;
+  return std::min(1.0, 2 * binomial_half_cdf(std::min(above, below), n));
+}
+
+namespace {
+// Continued fraction of the regularised incomplete beta (modified Lentz).
+double beta_fraction(double a, double b, double x) {
+  const double tiny = 1e-300;
+  double c = 1, d = 1 - (a + b) * x / (a + 1);
+  d = 1 / (std::abs(d) < tiny ? tiny : d);
+  double h = d;
+  for (int m = 1; m <= 300; ++m) {
+    for (int odd = 0; odd < 2; ++odd) {
+      const double num = odd ? -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))
+                             : m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m));
+      d = 1 + num * d;
+      d = 1 / (std::abs(d) < tiny ? tiny : d);
+      c = 1 + num / c;
+      if (std::abs(c) < tiny) c = tiny;
+      h *= d * c;
+      if (odd && std::abs(d * c - 1) < 1e-15) return h;
+    }
+  }
+  return h;
+}
+
+// I_x(a, b).
+double regularized_beta(double a, double b, double x) {
+  if (x <= 0) return 0;
+  if (x >= 1) return 1;
+  const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log(1 - x));
+  if (x < (a + 1) / (a + b + 2)) return front * beta_fraction(a, b, x) / a;
+  return 1 - front * beta_fraction(b, a, 1 - x) / b;
+}
+}  // namespace
+
+double student_t_two_sided(double t, double df) {
+  if (!(df > 0) || !std::isfinite(t)) return std::isinf(t) ? 0.0 : 1.0;
+  return regularized_beta(df / 2, 0.5, df / (df + t * t));
+}
+
+double welch_t_two_sided(double mean1, double sd1, int n1, double mean2, double sd2, int n2) {
+  if (n1 < 2 || n2 < 2) return 1.0;
+  const double v1 = sd1 * sd1 / n1, v2 = sd2 * sd2 / n2;
+  if (v1 + v2 <= 0) return mean1 == mean2 ? 1.0 : 0.0;
+  const double t = (mean1 - mean2) / std::sqrt(v1 + v2);
+  const double df = (v1 + v2) * (v1 + v2) / (v1 * v1 / (n1 - 1) + v2 * v2 / (n2 - 1));
+  return student_t_two_sided(t, df);
+}
+
 }  // namespace animat::sim
