@@ -5,7 +5,6 @@
 
 #include "render/sim_frame.hpp"
 #include "sim/experiment.hpp"
-#include "sim/plot.hpp"
 #include "sim/runner.hpp"
 #include "sim/simulation.hpp"
 #include "test_util.hpp"
@@ -218,23 +217,4 @@ TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
 
 TEST(Experiment, UnknownExperimentIsAnInputError) {
   EXPECT_THROW(plan_experiment("exp9", std::string(ANIMAT_SOURCE_DIR) + "/scenes", 0, 1.0, "/tmp"), InputError);
-}
-
-TEST(Plot, ChartsAreWrittenWithInk) {
-  const auto d = test::scratch_dir("plot");
-  Canvas c(200, 100);
-  c.text(10, 10, "E_P 0.5", {0, 0, 0}, 2);
-  int ink = 0;
-  for (int y = 0; y < 100; ++y)
-    for (int x = 0; x < 200; ++x) ink += c.at(x, y).r == 0;
-  EXPECT_GT(ink, 50);
-  EXPECT_GT(Canvas::text_width("abc", 2), Canvas::text_width("a", 2));
-  bar_chart((d / "b.png").string(), "t", "share", {"row 1", "row 2"}, {{"paper", {}, {0.2, 0.8}, {100, 100, 100}}});
-  strip_chart((d / "s.png").string(), "t", "s", {"A", "B"}, {{1, 2, 3}, {4, 5}}, {2.0, std::nan("")});
-  line_chart((d / "l.png").string(), "t", "x", "y", {{"E", {0, 1, 2}, {0.1, 0.5, 0.9}, {200, 0, 0}}}, 0, 1);
-  for (const char* f : {"b.png", "s.png", "l.png"}) {
-    const std::string bytes = test::read_file(d / f);
-    ASSERT_GT(bytes.size(), 100u) << f;
-    EXPECT_EQ(bytes.substr(1, 3), "PNG") << f;
-  }
 }

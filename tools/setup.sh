@@ -16,7 +16,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev
   libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
   libglfw3-dev xvfb xauth
-  fonts-dejavu-core     # overlay font file
+  libcairo2-dev         # Cairo: the report's figures (PNG, SVG)
+  fonts-dejavu-core     # overlay and figure font
 )
 
 missing=()

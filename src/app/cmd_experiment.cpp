@@ -15,8 +15,9 @@
 #include "app/interrupt.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "report/report.hpp"
+#include "sim/analysis.hpp"
 #include "sim/experiment.hpp"
-#include "sim/plot.hpp"
 
 namespace animat::app {
 namespace {
@@ -41,6 +42,8 @@ struct ExpArgs {
   bool runs_given = false;
   double runs_scale = 1.0;
   int jobs = 0;
+  int seeds = 1;       // reproduce: scene seed indices 0 .. seeds - 1
+  int seed_index = 0;  // the one run_one plans with (sim::plan_experiment)
 };
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -58,6 +61,7 @@ void check_args(const ExpArgs& a) {
   if (a.runs_given && a.runs <= 0) throw InputError("--runs", "expected a positive number of runs per row, got " + std::to_string(a.runs));
   if (!(a.runs_scale > 0)) throw InputError("--runs-scale", "expected a positive factor");
   if (a.jobs < 0) throw InputError("--jobs", "expected a positive number of worker threads");
+  if (a.seeds < 1) throw InputError("--seeds", "expected a positive number of scene seeds, got " + std::to_string(a.seeds));
 }
 
 struct Outcome {
@@ -68,7 +72,7 @@ struct Outcome {
 
 // Runs one experiment into out_dir.
 Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
-  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir);
+  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index);
   const int jobs = a.jobs > 0 ? a.jobs : default_jobs();
   auto [shard, shards] = a.shard.empty() ? std::pair{0, 1} : parse_shard(a.shard);
   // Probe the output directory before hours of work.
@@ -76,9 +80,10 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
   { AtomicFile probe((fs::path(out_dir) / ".probe").string()); }
-  if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(name + " maps"));
+  const std::string what = (a.seeds > 1 ? "seed " + std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) + " " : "") + name;
+  if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"));
   const std::atomic<bool>& interrupt = install_sigint();
-  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &interrupt, progress_bar(name + " runs"));
+  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &interrupt, progress_bar(what + " runs"));
   restore_sigint();
   nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
                                  {"scenes", a.scenes}, {"shard", shard + 1}, {"shards", shards},
@@ -92,63 +97,18 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   return {plan, rows, an};
 }
 
-// Fraction of rows of `row` whose choice is `c` (NaN for an empty row).
-double share(const std::vector<sim::RunRow>& rows, int row, const std::string& c) {
-  int n = 0, k = 0;
-  for (const auto& r : rows)
-    if (r.row == row) ++n, k += r.choice == c;
-  return n ? static_cast<double>(k) / n : std::nan("");
-}
-
-// The report's figures; returns Markdown image lines.
-std::string plots(const std::string& out, const std::vector<std::pair<std::string, Outcome>>& done) {
-  std::string md;
-  const sim::Rgb ours{31, 119, 180}, paper{160, 160, 160};
-  for (const auto& [name, o] : done) {
-    if (name == "exp1") {
-      std::vector<std::vector<double>> v(2);
-      for (const auto& r : o.rows) v[r.row].push_back(r.survival_s);
-      sim::strip_chart((fs::path(out) / "exp1_survival.png").string(), "Experiment 1: survival time per run",
-                       "survival (s)", {"A: taxon + planning", "B: taxon only"}, v, {14431.5, 4908.0});
-      md += "![Experiment 1 survival](exp1_survival.png)\n\n";
-      // E and E_P of a typical run: the first condition-A run, replayed.
-      const sim::RunSpec& spec = o.plan.runs.front();
-      sim::Simulation s(o.plan.scenes[spec.scene], spec.params);
-      sim::Series e{"E", {}, {}, {214, 39, 40}}, ep{"E_P", {}, {}, {31, 119, 180}};
-      sim::run_to_end(s, spec.rule, nullptr, nullptr, [&](const sim::Simulation& sm) {
-        if (sm.state().tick % 200 == 0) {
-          e.x.push_back(sm.state().t_s), e.y.push_back(sm.state().internal.energy);
-          ep.x.push_back(sm.state().t_s), ep.y.push_back(sm.state().internal.potential_energy);
-        }
-      });
-      sim::line_chart((fs::path(out) / "exp1_energy.png").string(), "Experiment 1, condition A, run 0: E and E_P",
-                      "time (s)", "level", {e, ep}, 0.0, 1.0);
-      md += "![E and E_P of a typical run](exp1_energy.png)\n\n";
-    } else if (name == "exp2_new" || name == "exp3_danger" || name == "exp3_tmaze") {
-      std::vector<std::string> cats;
-      sim::Series p{"paper", {}, {}, paper}, w{"ours", {}, {}, ours};
-      const auto& pj = o.analysis.results["paper"];
-      for (std::size_t row = 0; row < o.plan.row_labels.size(); ++row) {
-        const std::string& label = o.plan.row_labels[row];
-        cats.push_back(label);
-        w.y.push_back(share(o.rows, static_cast<int>(row), "Ep1"));
-        double pv = std::nan("");
-        if (pj.contains(label)) {
-          const std::string a = pj[label][0], b = pj[label][1];
-          if (a == "all") pv = 1.0;
-          else pv = std::stod(a) / (std::stod(a) + std::stod(b));
-        }
-        p.y.push_back(pv);
-      }
-      const std::string file = name + "_choices.png";
-      sim::bar_chart((fs::path(out) / file).string(),
-                     name == "exp3_tmaze" ? "Experiment 3.2: share choosing the left branch (E_P only)"
-                                          : "Share of runs choosing E_P1",
-                     "share", cats, {p, w});
-      md += "![" + name + " choices](" + file + ")\n\n";
+// E and E_P of a typical run for the report: the first condition-A run of exp 1, replayed.
+report::LineChart energy_chart(const Outcome& o) {
+  const sim::RunSpec& spec = o.plan.runs.front();
+  sim::Simulation s(o.plan.scenes[spec.scene], spec.params);
+  report::Line e{"E", {0.84, 0.15, 0.16}, {}, {}}, ep{"E_P", {0.12, 0.47, 0.71}, {}, {}};
+  sim::run_to_end(s, spec.rule, nullptr, nullptr, [&](const sim::Simulation& sm) {
+    if (sm.state().tick % 200 == 0) {
+      e.x.push_back(sm.state().t_s), e.y.push_back(sm.state().internal.energy);
+      ep.x.push_back(sm.state().t_s), ep.y.push_back(sm.state().internal.potential_energy);
     }
-  }
-  return md;
+  });
+  return {"Experiment 1, condition A, run 0: E and E_P", "time (s)", "level", {e, ep}, 0.0, 1.0};
 }
 
 void add_experiment_command(CLI::App& app, Action& run) {
@@ -171,10 +131,16 @@ void add_experiment_command(CLI::App& app, Action& run) {
   });
 }
 
+// Output folder of one experiment at scene seed index k: DIR/NAME for k = 0, DIR/seed_K/NAME.
+std::string seed_dir(const std::string& out, int k, const std::string& name) {
+  return (k == 0 ? fs::path(out) / name : fs::path(out) / ("seed_" + std::to_string(k)) / name).string();
+}
+
 void add_reproduce_command(CLI::App& app, Action& run) {
   auto a = std::make_shared<ExpArgs>();
   CLI::App* sub = app.add_subcommand("reproduce", "Run all five experiments and write one report");
   sub->add_option("--runs-scale", a->runs_scale, "multiply the paper's run counts by K")->capture_default_str();
+  sub->add_option("--seeds", a->seeds, "run every experiment at N scene seeds (the first: the scenes' own)")->capture_default_str();
   sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
   sub->add_option("--out", a->out, "output directory")->default_str("out/reproduce");
   sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
@@ -182,19 +148,22 @@ void add_reproduce_command(CLI::App& app, Action& run) {
     run = [a]() {
       check_args(*a);
       const std::string out = a->out.empty() ? "out/reproduce" : a->out;
-      std::string report = "# Reproduction of Girard et al. (2005)\n\nGenerated by `animat reproduce --runs-scale " +
-                           std::to_string(a->runs_scale) + "`. Paper numbers from MODEL.md §6.\n\n";
-      std::vector<std::pair<std::string, Outcome>> done;
-      for (const auto& name : sim::experiment_names()) {
-        done.emplace_back(name, run_one(*a, name, (fs::path(out) / name).string()));
-        report += done.back().second.analysis.markdown + "\n";
-        if (interrupted()) break;
+      std::ostringstream cmd;
+      cmd << "animat reproduce --runs-scale " << a->runs_scale << " --seeds " << a->seeds;
+      report::ReportInput in{cmd.str(), {}, std::nullopt};
+      for (int k = 0; k < a->seeds && !interrupted(); ++k) {
+        ExpArgs ak = *a;
+        ak.seed_index = k;
+        in.seeds.push_back({k, {}});
+        for (const auto& name : sim::experiment_names()) {
+          Outcome o = run_one(ak, name, seed_dir(out, k, name));
+          if (k == 0 && name == "exp1" && !interrupted()) in.energy = energy_chart(o);
+          in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});
+          if (interrupted()) break;
+        }
       }
-      report += "## Figures\n\n" + plots(out, done);
-      AtomicFile f((fs::path(out) / "report.md").string());
-      f.write(report);
-      f.commit();
-      std::printf("animat reproduce: report in %s/report.md\n", out.c_str());
+      report::write_report(out, in);
+      std::printf("animat reproduce: report in %s/report.md and %s/index.html (figures in %s/figures/)\n", out.c_str(), out.c_str(), out.c_str());
       return 0;
     };
   });

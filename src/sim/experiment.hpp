@@ -20,7 +20,6 @@
 #pragma once
 #include <atomic>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -85,14 +84,6 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
 std::string rows_csv(const std::vector<RunRow>& rows);
 std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& file);
 
-struct Analysis {
-  nlohmann::ordered_json results;  // results.json
-  std::string markdown;            // the table, paper beside ours, and the test
-};
-// `extra` carries experiment-level measurements (exp2_exhausted: direct_path_s).
-Analysis analyse(const std::string& name, const std::vector<RunRow>& rows, const ExperimentPlan& plan);
-
-// Writes runs.csv, results.json and results.md into out_dir (atomically).
-void write_experiment_outputs(const std::string& out_dir, const std::vector<RunRow>& rows, const Analysis& a);
+// The analysis of the rows (analyse, write_experiment_outputs) is in sim/analysis.hpp.
 
 }  // namespace animat::sim
