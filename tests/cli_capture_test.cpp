@@ -143,7 +143,7 @@ TEST_F(CliCapture, CtrlCLeavesAPlayableVideo) {
   EXPECT_EQ(WEXITSTATUS(status), 130) << log;
   EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(partial));
-  EXPECT_FALSE(fs::exists(csv));  // the trace would be partial: not written
+  EXPECT_TRUE(fs::exists(csv));  // the trace up to the stop (issue 13)
   const animat::render::VideoProbe p = animat::render::probe_video(v.string());
   EXPECT_GT(p.frames, 0);
   EXPECT_EQ(p.width, 320);

@@ -1,11 +1,7 @@
 // End-to-end tests of `animat run`, `animat experiment` and `animat merge`.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "test_util.hpp"
 
@@ -54,34 +50,6 @@ TEST(CliRun, BadArguments) {
   EXPECT_FALSE(fs::exists(d / "o" / "trace.csv"));
   write_file(d / "file", "x");
   expect_clean_error(run_animat("run '" + kExp1 + "' --duration 1s --out '" + (d / "file" / "sub").string() + "'", d), "sub");
-}
-
-TEST(CliRun, CtrlCLeavesCompleteFiles) {
-  const auto d = scratch_dir("run_sigint");
-  const std::string out = (d / "o").string();
-  const std::string cmd = std::string("'") + ANIMAT_BINARY + "' run '" + kExp1 + "' --duration 4h --out '" + out + "' >/dev/null 2>&1";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait until the run has started (the recorder opened its trace; a sanitizer build on a busy
-  // machine can take longer than a fixed delay just to start), then let it run a little.
-  for (int k = 0; k < 400 && !fs::exists(fs::path(out) / "trace.csv.partial"); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0);
-  const auto j = nlohmann::json::parse(read_file(fs::path(out) / "summary.json"));
-  EXPECT_EQ(j["end_cause"], "interrupted");
-  const std::string trace = read_file(fs::path(out) / "trace.csv");
-  EXPECT_GT(count_lines(trace), 10);
-  EXPECT_EQ(trace.back(), '\n');
-  EXPECT_FALSE(fs::exists(fs::path(out) / "trace.csv.partial"));
 }
 
 TEST(CliExperiment, BadArguments) {

@@ -2,6 +2,9 @@
 // optionally watch them: --video streams an MP4 of the dorsal bars and the ventral polar panel,
 // --frames writes one PNG + JSON per chosen step (render/capture.hpp). The default --speed is
 // 0.1 simulated second per video second (slow motion): the loops settle within ~0.1 s.
+// SIGINT/SIGTERM stop the trace after the current step: the CSV holds every row up to it, the
+// video and frames are finalised, exit 130 / 143. A killed process leaves the CSV's .partial
+// holding the whole rows of every 1 MB chunk bg/trace.cpp handed over.
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -11,6 +14,7 @@
 #include "bg/trace.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 #include "render/bg_frame.hpp"
 #include "render/capture.hpp"
 
@@ -42,6 +46,7 @@ void add_bg_command(CLI::App& app, Action& run) {
   add_capture_options(sub, *cap, "--frames-every", 0.1);
   // Set the action only when this subcommand is the one parsed (several commands register).
   sub->callback([a, cap, &run] { run = [a, cap]() {
+    const stop::StopScope stop_scope;
     bg::TraceOptions opt;
     opt.loop = bg::parse_loop_kind(a->loop);
     opt.preset = bg::preset(a->preset);
@@ -56,6 +61,7 @@ void add_bg_command(CLI::App& app, Action& run) {
     const bg::Schedule sched = bg::load_schedule(a->saliences);
     bg::validate(opt, sched);  // before any output exists
     std::unique_ptr<render::Capture> capture;
+    opt.observer = [](const bg::TraceStep&) { return !stop::requested(); };
     if (cap->enabled()) {
       render::CaptureOptions co = cap->options();
       co.progress_end_s = opt.duration_s;
@@ -72,7 +78,7 @@ void add_bg_command(CLI::App& app, Action& run) {
           fs.overlay.heading_rad = fs.ventral.heading_rad;
           capture->add(fs, ts.t_s, ts.step);
         }
-        return !render::Capture::interrupted();
+        return !stop::requested();
       };
     }
     AtomicFile out(a->out);  // removed again if anything below throws
@@ -86,14 +92,12 @@ void add_bg_command(CLI::App& app, Action& run) {
       if (!cap->frames.empty())
         std::fprintf(f, "animat bg: wrote %ld PNG frames and frames.csv in %s\n", capture->png_frames(), cap->frames.c_str());
     };
-    if (r.stopped) {
-      // Interrupted (Ctrl-C): the video and frames are finalised; the CSV would be partial.
-      out.discard();
-      std::fprintf(stderr, "animat bg: interrupted at t = %g s; trace not written\n", r.steps * opt.dt_s);
-      report_capture(stderr);
-      return 130;
-    }
     out.commit();
+    if (r.stopped) {
+      std::fprintf(stderr, "animat bg: interrupted by a signal at t = %g s; wrote %s up to then\n", r.steps * opt.dt_s, a->out.c_str());
+      report_capture(stderr);
+      return stop::exit_code();
+    }
     std::printf("animat bg: wrote %s\n", a->out.c_str());
     report_capture(stdout);
     return 0;

@@ -1,6 +1,5 @@
 // `animat experiment NAME`, `animat reproduce`, `animat merge DIR...`: the paper's protocols
 // over seeded runs (see sim/experiment.hpp).
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,9 +11,9 @@
 #include <thread>
 
 #include "app/commands.hpp"
-#include "app/interrupt.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 #include "report/report.hpp"
 #include "sim/analysis.hpp"
 #include "sim/experiment.hpp"
@@ -82,9 +81,7 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   { AtomicFile probe((fs::path(out_dir) / ".probe").string()); }
   const std::string what = (a.seeds > 1 ? "seed " + std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) + " " : "") + name;
   if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"));
-  const std::atomic<bool>& interrupt = install_sigint();
-  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &interrupt, progress_bar(what + " runs"));
-  restore_sigint();
+  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &stop::flag(), progress_bar(what + " runs"));
   nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
                                  {"scenes", a.scenes}, {"shard", shard + 1}, {"shards", shards},
                                  {"total_runs", plan.runs.size()}};
@@ -93,7 +90,7 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   AtomicFile m((fs::path(out_dir) / "shard.json").string());
   m.write(meta.dump(2) + "\n");
   m.commit();
-  if (interrupted()) std::fprintf(stderr, "interrupted: runs after Ctrl-C ended early (end_cause interrupted)\n");
+  if (stop::requested()) std::fprintf(stderr, "interrupted: runs after Ctrl-C ended early (end_cause interrupted)\n");
   return {plan, rows, an};
 }
 
@@ -151,15 +148,15 @@ void add_reproduce_command(CLI::App& app, Action& run) {
       std::ostringstream cmd;
       cmd << "animat reproduce --runs-scale " << a->runs_scale << " --seeds " << a->seeds;
       report::ReportInput in{cmd.str(), {}, std::nullopt};
-      for (int k = 0; k < a->seeds && !interrupted(); ++k) {
+      for (int k = 0; k < a->seeds && !stop::requested(); ++k) {
         ExpArgs ak = *a;
         ak.seed_index = k;
         in.seeds.push_back({k, {}});
         for (const auto& name : sim::experiment_names()) {
           Outcome o = run_one(ak, name, seed_dir(out, k, name));
-          if (k == 0 && name == "exp1" && !interrupted()) in.energy = energy_chart(o);
+          if (k == 0 && name == "exp1" && !stop::requested()) in.energy = energy_chart(o);
           in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});
-          if (interrupted()) break;
+          if (stop::requested()) break;
         }
       }
       report::write_report(out, in);

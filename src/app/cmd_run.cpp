@@ -1,7 +1,6 @@
 // `animat run SCENE`: one headless simulation, as fast as the machine allows, recorded into
-// DIR (trace.csv, events.csv, summary.json; see sim/runner.hpp). Ctrl-C stops it cleanly with
-// complete files up to that moment.
-#include <csignal>
+// DIR (trace.csv, events.csv, summary.json; see sim/runner.hpp). SIGINT or SIGTERM stops it
+// cleanly with complete files up to that moment (exit 130 / 143, core/stop.hpp).
 #include <functional>
 #include <cstdio>
 #include <memory>
@@ -9,11 +8,11 @@
 
 #include "app/capture_cli.hpp"
 #include "app/commands.hpp"
-#include "app/interrupt.hpp"
 #include "app/live_run.hpp"
 #include "render/sim_frame.hpp"
 #include "app/run_options.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 #include "core/units.hpp"
 #include "sim/runner.hpp"
 #include "world/scene.hpp"
@@ -35,6 +34,7 @@ void add_run_command(CLI::App& app, Action& run) {
   auto script = std::make_shared<std::string>();
   sub->add_option("--script", *script, "replay a script of live-window actions (README, 'animat view'); screenshots render offscreen");
   sub->callback([a, cap, script, &run] { run = [a, cap, script]() {
+    const stop::StopScope stop_scope;  // the finalisation below is not cut by a signal either
     if (!script->empty()) return run_scripted(*a, *cap, *script);
     RunSetup setup = make_run_setup(*a);
     const double sample_s = parse_duration_s(a->sample, "--sample");
@@ -47,23 +47,20 @@ void add_run_command(CLI::App& app, Action& run) {
     }
     sim::Recorder rec(a->out, sample_s, a->channels);
     sim::Simulation simulation(setup.scene, setup.params);
-    const std::atomic<bool>& interrupt = install_sigint();
     std::function<void(const sim::Simulation&)> on_tick;
     render::SimFrameBuilder frames;
     if (cap->enabled()) {
-      capture = std::make_unique<render::Capture>(co);  // installs its own Ctrl-C handler
+      capture = std::make_unique<render::Capture>(co);
       on_tick = [&](const sim::Simulation& sm) {
         frames.observe(sm);
         const double t = sm.state().t_s;
         const long step = sm.state().tick;
         if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed, world::caption_at(sm.scene().captions, t)), t, step);
-        if (render::Capture::interrupted()) request_interrupt();
       };
     }
-    const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &interrupt, on_tick);
+    const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &stop::flag(), on_tick);
     if (capture) capture->finish();
     capture.reset();
-    restore_sigint();
     rec.finish(s);
     if (!cap->video.empty()) std::printf("animat run: wrote video %s\n", cap->video.c_str());
     if (!cap->frames.empty()) std::printf("animat run: wrote PNG frames and frames.csv in %s\n", cap->frames.c_str());

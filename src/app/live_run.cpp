@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "app/interrupt.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 #include "core/units.hpp"
 #include "render/live.hpp"
 #include "sim/session.hpp"
@@ -49,7 +49,7 @@ int run_scripted(const RunArgs& a, const CaptureCli& cap, const std::string& scr
 
   sim::Recorder rec(a.out, sample_s, a.channels);
   sim::Simulation simulation(setup.scene, setup.params);
-  const std::atomic<bool>& interrupt = install_sigint();
+  const std::atomic<bool>& interrupt = stop::flag();  // cmd_run holds the stop scope
   std::unique_ptr<render::Capture> capture;
   if (cap.enabled()) capture = std::make_unique<render::Capture>(co);
   render::SimFrameBuilder video_frames;  // the --video/--frames capture's own, as without a script
@@ -67,7 +67,6 @@ int run_scripted(const RunArgs& a, const CaptureCli& cap, const std::string& scr
       const double t = simulation.state().t_s;
       const long step = simulation.state().tick;
       if (capture->wants(t, step)) capture->add(video_frames.frame(simulation, co.speed), t, step);
-      if (render::Capture::interrupted()) request_interrupt();
     }
   };
   hooks.screenshot = [&](const std::string& path) {
@@ -102,7 +101,6 @@ int run_scripted(const RunArgs& a, const CaptureCli& cap, const std::string& scr
   if (capture) capture->finish();
   capture.reset();
   stills.reset();
-  restore_sigint();
   const sim::RunSummary s = session->summary(wall);
   rec.finish(s);
   if (!cap.video.empty()) std::printf("animat run: wrote video %s\n", cap.video.c_str());

@@ -1,12 +1,13 @@
 // `animat`: the command-line entry point. Parses the subcommand, runs it, and turns every
 // InputError into one line on stderr with exit code 2 (no half-written output: commands write
-// through AtomicFile).
+// through AtomicFile). A command stopped by SIGINT or SIGTERM exits with 130 or 143.
 #include <cstdio>
 #include <exception>
 #include <map>
 
 #include "app/commands.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 
 namespace animat::app {
 
@@ -42,7 +43,9 @@ int main(int argc, char** argv) {
     return animat::kExitBadInput;
   }
   try {
-    return run ? run() : 0;
+    const int rc = run ? run() : 0;
+    // Stopped by SIGINT/SIGTERM (core/stop.hpp) with its files finalised: 128 + the signal.
+    return rc == 0 && animat::stop::requested() ? animat::stop::exit_code() : rc;
   } catch (const animat::InputError& e) {
     std::fprintf(stderr, "animat: error: %s\n", e.what());
     return animat::kExitBadInput;

@@ -46,6 +46,9 @@ void append_double(std::string& out, double v) {
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
   f_ = std::fopen(partial_.c_str(), "wb");
   if (!f_) throw InputError(path_, std::string("cannot create output file: ") + std::strerror(errno));
+  // Unbuffered: each write() reaches the file whole, so a process killed between writes
+  // leaves a .partial that ends where a write ended (callers write whole rows, in chunks).
+  std::setvbuf(f_, nullptr, _IONBF, 0);
 }
 
 AtomicFile::~AtomicFile() { discard(); }

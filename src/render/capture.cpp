@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/stop.hpp"
 #include "render/draw_list.hpp"
 #include "render/frame_json.hpp"
 #include "render/gl_renderer.hpp"
@@ -20,28 +20,8 @@ namespace animat::render {
 
 namespace {
 
-// ---- signals: Ctrl-C finalises the capture instead of killing it ----------------------------
-std::atomic<bool> g_interrupted{false};
-struct sigaction g_old_int, g_old_term;
-int g_handlers = 0;  // Captures alive (handlers installed once)
-
-extern "C" void on_signal(int) { g_interrupted.store(true); }
-
-void install_handlers() {
-  if (g_handlers++ > 0) return;
-  g_interrupted.store(false);
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &g_old_int);
-  sigaction(SIGTERM, &sa, &g_old_term);
-}
-
-void remove_handlers() {
-  if (--g_handlers > 0) return;
-  sigaction(SIGINT, &g_old_int, nullptr);
-  sigaction(SIGTERM, &g_old_term, nullptr);
-}
+// Signals: while a Capture lives, SIGINT and SIGTERM set core/stop.hpp's flag (polled through
+// Capture::interrupted()) so the video and frames are finalised instead of lost.
 
 constexpr double kTimeEps = 1e-9;
 
@@ -136,7 +116,7 @@ Capture::Capture(const CaptureOptions& o) : opt_(o) {
     ctx_ = GlContext::create(opt_.gl);
     renderer_ = std::make_unique<GlRenderer>(opt_.width_px, opt_.height_px, ctx_->get_proc(), opt_.render.font_path);
   }
-  install_handlers();
+  stop::enter();
   worker_ = std::thread([this] { work(); });
 }
 
@@ -148,13 +128,13 @@ Capture::~Capture() {
   }
   cv_.notify_all();
   if (worker_.joinable()) worker_.join();
-  remove_handlers();
+  stop::leave();
   if (ctx_) ctx_->make_current();
   renderer_.reset();  // GL objects go before the context
   ctx_.reset();
 }
 
-bool Capture::interrupted() { return g_interrupted.load(); }
+bool Capture::interrupted() { return stop::requested(); }
 
 const std::string& Capture::codec_name() const {
   static const std::string none;

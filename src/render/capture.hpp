@@ -98,8 +98,8 @@ class Capture {
   // Waits for the worker, finalises the video and frames.csv. Rethrows a worker failure.
   void finish();
 
-  // True once SIGINT or SIGTERM arrived while this Capture lives (its handler is installed
-  // by the constructor and the previous one restored by the destructor).
+  // True once SIGINT or SIGTERM arrived (core/stop.hpp; a Capture holds a stop scope for its
+  // lifetime, so the signal stops the loop instead of killing the process).
   static bool interrupted();
 
   long video_frames() const { return video_queued_; }

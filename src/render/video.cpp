@@ -92,7 +92,16 @@ void VideoEncoder::open() {
 
   const int io = avio_open(&fmt_->pb, partial_.c_str(), AVIO_FLAG_WRITE);
   if (io < 0) throw InputError(o.path, "cannot create output file: " + av_error(io));
-  check(avformat_write_header(fmt_, nullptr), "cannot write the video header");
+  // MP4/MOV are fragmented (a moof per key frame, every 2 s of video) so that a killed process
+  // leaves a .partial that plays up to its last whole fragment; a finished file is renamed.
+  AVDictionary* mux = nullptr;
+  const std::string fmt_name = fmt_->oformat->name;
+  if (fmt_name.find("mp4") != std::string::npos || fmt_name.find("mov") != std::string::npos)
+    av_dict_set(&mux, "movflags", "frag_keyframe+empty_moov+default_base_moof", 0);
+  av_dict_set(&mux, "flush_packets", "1", 0);  // each fragment reaches the file when it is cut
+  const int header = avformat_write_header(fmt_, &mux);
+  av_dict_free(&mux);
+  check(header, "cannot write the video header");
   header_written_ = true;
 
   frame_ = av_frame_alloc();

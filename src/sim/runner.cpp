@@ -12,12 +12,18 @@ namespace animat::sim {
 
 namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kFlushPeriodS = 1.0;  // wall time between flushes of the partial files
+double wall_now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 const char* act_label(int a) { return a == control::kReloadE ? "ReloadE" : a == control::kReloadEp ? "ReloadEp" : "none"; }
 }  // namespace
 
 Recorder::Recorder(const std::string& dir, double sample_s, bool channels)
-    : dir_(dir), sample_s_(sample_s), next_sample_s_(sample_s), channels_(channels) {
+    : dir_(dir), sample_s_(sample_s), next_sample_s_(sample_s), last_flush_s_(wall_now_s()), channels_(channels) {
   std::error_code ec;
+  for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(p, ec); p = p.parent_path()) {
+    created_.insert(created_.begin(), p.string());
+    if (p == p.parent_path()) break;
+  }
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError(dir, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
@@ -34,7 +40,20 @@ Recorder::Recorder(const std::string& dir, double sample_s, bool channels)
   ebuf_ = "t,event,detail\n";
 }
 
-Recorder::~Recorder() = default;
+Recorder::~Recorder() {
+  if (finished_) return;
+  trace_.reset();  // removes the .partial files
+  events_.reset();
+  std::error_code ec;
+  for (auto it = created_.rbegin(); it != created_.rend(); ++it) std::filesystem::remove(*it, ec);  // only if empty
+}
+
+void Recorder::write_out() {
+  trace_->write(buf_);
+  events_->write(ebuf_);
+  buf_.clear();
+  ebuf_.clear();
+}
 
 void Recorder::row(const Simulation& sim) {
   const SimState& s = sim.state();
@@ -81,20 +100,22 @@ void Recorder::record(const Simulation& sim) {
     next_sample_s_ += sample_s_;
     if (next_sample_s_ <= s.t_s) next_sample_s_ = s.t_s + sample_s_;  // sample < tick
   }
-  if (buf_.size() > (1u << 20)) trace_->write(buf_), buf_.clear();
-  if (ebuf_.size() > (1u << 16)) events_->write(ebuf_), ebuf_.clear();
+  if (buf_.size() > (1u << 20) || ebuf_.size() > (1u << 16)) write_out();
+  // A clock read every 16 ticks; only whole rows ever reach the files.
+  if (s.tick % 16 == 0 && wall_now_s() - last_flush_s_ >= kFlushPeriodS) {
+    write_out();
+    last_flush_s_ = wall_now_s();
+  }
 }
 
 void Recorder::finish(const RunSummary& summary) {
-  trace_->write(buf_);
-  events_->write(ebuf_);
-  buf_.clear();
-  ebuf_.clear();
+  write_out();
   AtomicFile js(dir_ + "/summary.json");
   js.write(summary_json(summary));
   trace_->commit();
   events_->commit();
   js.commit();
+  finished_ = true;
 }
 
 std::string summary_json(const RunSummary& s) {

@@ -1,6 +1,8 @@
 // Running one simulation to its end and recording it (`animat run`, experiments).
 //
-// Files of a recorded run (all written through AtomicFile: complete or absent):
+// Files of a recorded run (all written through AtomicFile: complete, or absent after an error;
+// trace.csv.partial and events.csv.partial are flushed about every second of wall time, so a
+// killed process (SIGKILL) leaves them holding whole rows up to about its last second):
 //   trace.csv    one row per sample period (at t = k * sample, k >= 1): t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,
 //                m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex
 //                [, dorsal.ep.K ..., ventral.ep.K ..., dorsal.s.K ..., ventral.s.K ... with channels:
@@ -16,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/csv.hpp"
 #include "sim/simulation.hpp"
@@ -46,19 +49,25 @@ struct RunSummary {
 
 class Recorder {
  public:
-  // Creates DIR if needed; throws InputError if it cannot be written.
+  // Creates DIR if needed; throws InputError if it cannot be written. Destroyed without
+  // finish() (an error), it removes its partial files and the folders it created if empty.
   Recorder(const std::string& dir, double sample_s, bool channels);
   ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
   void record(const Simulation& sim);  // after each tick
   void finish(const RunSummary& summary);  // writes summary.json and commits every file
 
  private:
   std::string dir_;
-  double sample_s_, next_sample_s_ = 0.0;
+  std::vector<std::string> created_;  // folders made by the constructor, deepest last
+  bool finished_ = false;
+  double sample_s_, next_sample_s_ = 0.0, last_flush_s_ = 0.0;
   bool channels_;
   std::unique_ptr<AtomicFile> trace_, events_;
   std::string buf_, ebuf_;
   void row(const Simulation& sim);
+  void write_out();
 };
 
 // Runs until death, the stop rule or `interrupt` becomes true. `on_tick` (optional) is called

@@ -1,0 +1,177 @@
+// End-to-end tests of what a stop leaves behind (issue 13): real SIGINT, SIGTERM and SIGKILL
+// sent to `animat run`, `run --video`, `bg`, `bg --video` at several delays after the command
+// has started writing. A handled signal finalises every file up to the stop and exits with
+// 128 + the signal; SIGKILL leaves `.partial` files holding whole rows (flushed about every
+// second) and a fragmented MP4 that decodes up to its last fragment. Each case runs a second
+// or two.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "core/csv.hpp"
+#include "render/video.hpp"
+#include "test_util.hpp"
+
+using namespace animat::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kScenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+const std::string kExp1 = kScenes + "/exp1.json";
+const std::string kSchedule = std::string(ANIMAT_SOURCE_DIR) + "/assets/bg/gpr_switching.csv";
+
+// Starts `animat ARGS` (shell-quoted) in the background with its output discarded.
+pid_t spawn(const std::string& args) {
+  const std::string cmd = std::string("exec '") + ANIMAT_BINARY + "' " + args + " >/dev/null 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits until `marker` exists (the command has started writing; a sanitizer build on a loaded
+// machine can take seconds just to start) and holds at least `min_bytes`, then `delay_ms`
+// more, sends `sig` and returns the exit status as the shell would report it (128 + signal
+// for a process killed by a signal).
+int stop_after(pid_t pid, const fs::path& marker, int delay_ms, int sig, std::uintmax_t min_bytes = 0) {
+  std::error_code ec;
+  for (int k = 0; k < 600; ++k) {
+    if (fs::exists(marker) && fs::file_size(marker, ec) >= min_bytes && !ec) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  kill(pid, sig);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Every line ends with '\n' and has `fields` comma-separated fields; returns the line count.
+int whole_rows(const std::string& text, size_t fields) {
+  EXPECT_FALSE(text.empty());
+  if (text.empty()) return 0;
+  EXPECT_EQ(text.back(), '\n');
+  int n = 0;
+  size_t start = 0;
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;
+    EXPECT_EQ(animat::split_csv_line(std::string_view(text).substr(start, end - start)).size(), fields) << "line " << n + 1;
+    ++n;
+    start = end + 1;
+  }
+  return n;
+}
+
+constexpr size_t kTraceFields = 17;
+
+struct Case {
+  int sig;
+  int delay_ms;
+};
+
+}  // namespace
+
+TEST(Stop, RunOnSigintOrSigtermFinalisesEveryFile) {
+  for (const Case c : {Case{SIGINT, 0}, Case{SIGTERM, 300}, Case{SIGINT, 900}}) {
+    SCOPED_TRACE("signal " + std::to_string(c.sig) + " after " + std::to_string(c.delay_ms) + " ms");
+    const auto d = scratch_dir("stop_run");
+    const fs::path out = d / "o";
+    const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --out '" + out.string() + "'");
+    EXPECT_EQ(stop_after(pid, out / "trace.csv.partial", c.delay_ms, c.sig), 128 + c.sig);
+    const auto j = nlohmann::json::parse(read_file(out / "summary.json"));
+    EXPECT_EQ(j["end_cause"], "interrupted");
+    const int rows = whole_rows(read_file(out / "trace.csv"), kTraceFields);
+    // The trace holds every sample up to the stop: header + t / 0.1 s rows.
+    EXPECT_EQ(rows, 1 + static_cast<int>(std::floor(j["survival_s"].get<double>() / 0.1 + 1e-6)));
+    for (const char* f : {"trace.csv.partial", "events.csv.partial"}) EXPECT_FALSE(fs::exists(out / f)) << f;
+    EXPECT_TRUE(fs::exists(out / "events.csv"));
+  }
+}
+
+TEST(Stop, RunKilledLeavesTheTraceFlushedToAboutTheLastSecond) {
+  // One row every 5 simulated seconds: without the clock the rows would sit in the 1 MB
+  // buffer until the end.
+  for (const int delay_ms : {1300, 2300}) {
+    SCOPED_TRACE(delay_ms);
+    const auto d = scratch_dir("stop_run_kill");
+    const fs::path out = d / "o";
+    const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --sample 5s --out '" + out.string() + "'");
+    EXPECT_EQ(stop_after(pid, out / "trace.csv.partial", delay_ms, SIGKILL), 128 + SIGKILL);
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    EXPECT_FALSE(fs::exists(out / "trace.csv"));
+    EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields), 2);  // header + rows
+  }
+}
+
+TEST(Stop, RunVideoOnSignalFinalisesTheVideo) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig);
+    const auto d = scratch_dir("stop_video");
+    const fs::path out = d / "o", video = d / "v.mp4";
+    const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --size 320x180 --out '" + out.string() + "' --video '" +
+                            video.string() + "'");
+    EXPECT_EQ(stop_after(pid, video.string() + ".partial", 500, sig), 128 + sig);
+    EXPECT_FALSE(fs::exists(video.string() + ".partial"));
+    EXPECT_GT(animat::render::probe_video(video.string()).frames, 0);
+    EXPECT_EQ(nlohmann::json::parse(read_file(out / "summary.json"))["end_cause"], "interrupted");
+    whole_rows(read_file(out / "trace.csv"), kTraceFields);
+  }
+}
+
+TEST(Stop, RunVideoKilledPlaysUpToItsLastFragment) {
+  const auto d = scratch_dir("stop_video_kill");
+  const fs::path out = d / "o", video = d / "v.mp4", partial = d / "v.mp4.partial";
+  // --fps 10: a key frame, hence a fragment, every 20 frames (2 s of video, 20 simulated s).
+  const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --size 160x96 --fps 10 --out '" + out.string() + "' --video '" +
+                          video.string() + "'");
+  // ftyp + the empty moov are under 1 KB: wait for the first fragment.
+  EXPECT_EQ(stop_after(pid, partial, 1100, SIGKILL, 2048), 128 + SIGKILL);  // the trace has been flushed once
+  EXPECT_FALSE(fs::exists(video));
+  EXPECT_GE(animat::render::probe_video(partial.string()).frames, 20);
+  EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields), 1);
+}
+
+TEST(Stop, BgOnSignalWritesTheCsvUpToTheStop) {
+  for (const Case c : {Case{SIGINT, 0}, Case{SIGTERM, 400}}) {
+    SCOPED_TRACE(c.sig);
+    const auto d = scratch_dir("stop_bg");
+    const fs::path csv = d / "t.csv";
+    const pid_t pid = spawn("bg --loop dorsal --saliences '" + kSchedule + "' --duration 100000 --every 100 --out '" + csv.string() + "'");
+    EXPECT_EQ(stop_after(pid, csv.string() + ".partial", c.delay_ms, c.sig), 128 + c.sig);
+    EXPECT_FALSE(fs::exists(csv.string() + ".partial"));
+    const std::string text = read_file(csv);
+    const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
+    EXPECT_GE(whole_rows(text, fields), 2);
+  }
+}
+
+TEST(Stop, BgVideoOnSignalWritesTheCsvAndTheVideo) {
+  const auto d = scratch_dir("stop_bg_video");
+  const fs::path csv = d / "t.csv", video = d / "v.mp4";
+  const pid_t pid = spawn("bg --loop dorsal --saliences '" + kSchedule + "' --duration 100000 --size 160x96 --out '" +
+                          csv.string() + "' --video '" + video.string() + "'");
+  EXPECT_EQ(stop_after(pid, video.string() + ".partial", 300, SIGTERM), 128 + SIGTERM);
+  const std::string text = read_file(csv);
+  const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
+  EXPECT_GE(whole_rows(text, fields), 2);
+  EXPECT_GT(animat::render::probe_video(video.string()).frames, 0);
+}
+
+TEST(Stop, BgKilledLeavesWholeRows) {
+  const auto d = scratch_dir("stop_bg_kill");
+  const fs::path csv = d / "t.csv";
+  const pid_t pid = spawn("bg --loop dorsal --saliences '" + kSchedule + "' --duration 100000 --out '" + csv.string() + "'");
+  EXPECT_EQ(stop_after(pid, csv.string() + ".partial", 0, SIGKILL, 1u << 20), 128 + SIGKILL);
+  const std::string text = read_file(csv.string() + ".partial");
+  const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
+  EXPECT_GE(whole_rows(text, fields), 2);
+}
