@@ -211,7 +211,7 @@ TEST(CliRender, CaptionsReachTheFrameJsonOfRunFrames) {
 
 TEST(CliRender, CaptionAtTIsDrawnInTheCaptionBoxOnly) {
   // The same frame at T = 1 s with and without a caption in effect: the pictures differ, and
-  // only inside the caption box.
+  // only inside the caption band (reserved in both: the scene has captions).
   const fs::path dir = scratch_dir("render_captions_still");
   write_file(dir / "with.json", with_captions({{{"t_s", 0.5}, {"text", "The animat explores its environment"}, {"duration_s", 1}}}));
   write_file(dir / "without.json", with_captions({{{"t_s", 1.5}, {"text", "Not yet"}, {"duration_s", 1}}}));
@@ -228,7 +228,10 @@ TEST(CliRender, CaptionAtTIsDrawnInTheCaptionBoxOnly) {
   o.width_px = 640;
   o.height_px = 360;
   const animat::world::World w(animat::world::load_scene(kExp1));
-  const render::Box box = render::build_draw_list(render::world_frame(w), o).layout.caption;
+  render::FrameState f = render::world_frame(w);
+  f.caption_band = true;
+  const render::Box box = render::build_draw_list(f, o).layout.caption;
+  ASSERT_FALSE(box.empty());
   long inside = 0, inside_diff = 0, outside_diff = 0;
   for (int y = 0; y < 360; ++y)
     for (int x = 0; x < 640; ++x) {
@@ -240,5 +243,5 @@ TEST(CliRender, CaptionAtTIsDrawnInTheCaptionBoxOnly) {
       outside_diff += !in && diff;
     }
   EXPECT_EQ(outside_diff, 0);
-  EXPECT_GT(inside_diff, inside / 2);  // the box's translucent background covers the world
+  EXPECT_GT(inside_diff, 300) << "the caption's text, of " << inside << " pixels in the band";
 }

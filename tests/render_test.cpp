@@ -2,7 +2,9 @@
 // the overlay, PNG/JSON output, the video encoder (decoded back through libavformat) and the
 // Capture pipeline. GL tests run on OSMesa (and on EGL surfaceless when the machine has it).
 //
-// Golden images: tests/golden/*.png, 640x360, ImGui's built-in font (no installed font file).
+// Golden images: tests/golden/*.png, one per layer alone and one with all layers at 1280x720
+// and 854x480 (the video sizes), plus the bare loops at 640x360; ImGui's built-in font (no
+// installed font file).
 // Tolerance, per pixel: a pixel matches when every RGBA channel is within 16 levels of the
 // reference; at most 0.5% of the pixels may differ by more (room for rasteriser rounding
 // differences between Mesa/llvmpipe versions, not for a missing or moved item).
@@ -65,6 +67,7 @@ FrameState test_scene() {
   for (int i = 0; i < 4; ++i) s.map.links.push_back({i, i + 1});
   s.map.planned_direction_rad = kPi / 2;
   s.dorsal.salience = {0.4, 0.7};
+  s.dorsal.drive = {0.2, 0.5};  // persistence 0.2 on both
   s.dorsal.nucleus[kEpIndex] = {0.14, 0.0};
   s.dorsal.threshold = 0.045;
   s.dorsal.selected = 1;
@@ -91,6 +94,20 @@ FrameState test_scene() {
     o.D_history.push_back(i / 50.0f);
   }
   s.caption = "The animat heads for the E_P resource it remembers.";
+  s.caption_band = true;
+  // Timeline: 20 columns of 0.5 s over a 10 s span; dorsal channel 1 disinhibited in the last 5,
+  // ventral channel 9 throughout, channel 10 just above its threshold.
+  s.timeline.span_s = 10;
+  s.timeline.sample_s = 0.5;
+  s.timeline.dorsal_channels = 2;
+  s.timeline.ventral_channels = 36;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<float> row(38, -2.0f);
+    if (i >= 15) row[1] = 0.8f;
+    row[2 + 9] = 0.5f;
+    row[2 + 10] = -0.05f;
+    s.timeline.rows.push_back(row);
+  }
   return s;
 }
 
@@ -156,12 +173,26 @@ TEST(DrawList, KnownSceneHasTheExpectedItems) {
   EXPECT_EQ(count_tag(d.circles, Tag::MapNode), 5);
   EXPECT_EQ(count_tag(d.lines, Tag::MapLink), 4);
   EXPECT_EQ(count_tag(d.circles, Tag::MapAssociation), 2);
-  EXPECT_EQ(count_tag(d.lines, Tag::PlannedDirection), 3);
-  // BG: 2 dorsal channels (salience + EP bars, thresholds), the selected one highlighted;
-  // 36 ventral channels, disinhibition only where EP < threshold, the threshold circle, arrow.
-  EXPECT_EQ(count_tag(d.rects, Tag::DorsalSalience), 2);
+  // The three headings: one arrow (3 segments) each in the world (index 0) and in the ventral
+  // panel (index 1), in their own colours.
+  for (Tag t : {Tag::PlannedDirection, Tag::VentralHeading, Tag::MotorHeading}) {
+    EXPECT_EQ(count_tag(d.lines, t), 6) << static_cast<int>(t);
+    for (const LineItem& l : d.lines)
+      if (l.tag == t) { EXPECT_TRUE(l.index == 0 ? d.layout.world.contains(l.a) : d.layout.ventral.contains(l.a)); }
+  }
+  // BG: 2 dorsal channels (drive, persistence stacked on it, EP bars, thresholds on the main
+  // axis and the zoomed strip), the selected one highlighted; 36 ventral channels,
+  // disinhibition only where EP < threshold, the threshold circle.
+  EXPECT_EQ(count_tag(d.rects, Tag::DorsalDrive), 2);
+  EXPECT_EQ(count_tag(d.rects, Tag::DorsalPersistence), 2);
+  for (const RectItem& r : d.rects)
+    if (r.tag == Tag::DorsalPersistence) {
+      EXPECT_EQ(r.color, palette::kPersistence);
+      for (const RectItem& drive : d.rects)
+        if (drive.tag == Tag::DorsalDrive && drive.index == r.index) { EXPECT_FLOAT_EQ(r.max.y, drive.min.y) << "stacked"; }
+    }
   EXPECT_EQ(count_tag(d.rects, Tag::DorsalEp), 2);
-  EXPECT_EQ(count_tag(d.lines, Tag::DorsalThreshold), 2);
+  EXPECT_EQ(count_tag(d.lines, Tag::DorsalThreshold), 3);
   ASSERT_EQ(count_tag(d.rects, Tag::DorsalSelected), 1);
   for (const RectItem& r : d.rects) {
     if (r.tag == Tag::DorsalSelected) { EXPECT_EQ(r.index, 1); }
@@ -173,9 +204,47 @@ TEST(DrawList, KnownSceneHasTheExpectedItems) {
   EXPECT_GT(below, 0);
   EXPECT_LT(below, 36);
   EXPECT_EQ(count_tag(d.circles, Tag::VentralThreshold), 1);
-  EXPECT_EQ(count_tag(d.lines, Tag::VentralHeading), 3);
-  EXPECT_TRUE(d.overlay);
-  EXPECT_EQ(d.caption, s.caption);
+  // Printed values: the drive and persistence of each dorsal channel, both thresholds.
+  auto has_text = [&](const std::string& t) {
+    return std::any_of(d.texts.begin(), d.texts.end(), [&](const TextItem& x) { return x.text == t; });
+  };
+  EXPECT_TRUE(has_text("drive 0.5"));
+  EXPECT_TRUE(has_text("pers. 0.2"));
+  EXPECT_TRUE(has_text("near 0: T = 0.045"));
+  EXPECT_TRUE(has_text("T = 0.26"));
+  EXPECT_TRUE(has_text("choice 90 deg"));
+  // Timeline: 5 cells of dorsal channel 1, 20 of ventral channel 9, 20 gray ones of channel 10.
+  long d1 = 0, v9 = 0, v10 = 0;
+  for (const RectItem& r : d.rects)
+    if (r.tag == Tag::TimelineCell) d1 += r.index == 1, v9 += r.index == 11, v10 += r.index == 12 && r.color.r == palette::kEpOut.r;
+  EXPECT_EQ(d1, 5);
+  EXPECT_EQ(v9, 20);
+  EXPECT_EQ(v10, 20);
+  EXPECT_TRUE(has_text(s.caption));
+  EXPECT_FALSE(d.layout.legend.empty());
+}
+
+TEST(DrawList, PanelsNeverOverlapAndNothingCoversTheArena) {
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{854, 480}, std::pair{640, 360}}) {
+    RenderOptions o = small();
+    o.width_px = w, o.height_px = h;
+    const DrawList d = build_draw_list(test_scene(), o);
+    const Layout& l = d.layout;
+    const Box boxes[] = {l.world, l.legend, l.overlay, l.dorsal, l.ventral, l.timeline, l.caption};
+    for (const Box& a : boxes) {
+      EXPECT_FALSE(a.empty());
+      EXPECT_GE(a.x0, 0);
+      EXPECT_LE(a.x1, w);
+      EXPECT_LE(a.y1, h);
+      for (const Box& b : boxes) {
+        if (&a == &b) continue;
+        const bool overlap = a.x0 < b.x1 - 0.01f && b.x0 < a.x1 - 0.01f && a.y0 < b.y1 - 0.01f && b.y0 < a.y1 - 0.01f;
+        EXPECT_FALSE(overlap) << w << "x" << h;
+      }
+    }
+    // Every text is at least kMinTextPx and inside the frame.
+    for (const TextItem& t : d.texts) EXPECT_GE(t.size_px, kMinTextPx) << t.text;
+  }
 }
 
 TEST(DrawList, GeometryFollowsTheWorld) {
@@ -224,13 +293,13 @@ TEST(DrawList, LayersSwitchOff) {
   const DrawList d = build_draw_list(s, small(kLayerAll & ~(kLayerSonar | kLayerCamera | kLayerOverlay | kLayerCaption)));
   EXPECT_EQ(count_tag(d.lines, Tag::SonarRay), 0);
   EXPECT_EQ(count_tag(d.sectors, Tag::CameraCell), 0);
-  EXPECT_FALSE(d.overlay);
-  EXPECT_TRUE(d.caption.empty());
+  EXPECT_TRUE(d.layout.overlay.empty());
+  EXPECT_TRUE(d.layout.caption.empty());
+  EXPECT_EQ(count_tag(d.texts, Tag::Caption), 0);
   EXPECT_EQ(count_tag(d.lines, Tag::Wall), 5);
   EXPECT_LT(d.size(), all.size());
   const DrawList none = build_draw_list(s, small(0));
   EXPECT_EQ(none.size(), 0u);
-  EXPECT_FALSE(none.overlay);
 }
 
 TEST(DrawList, WithoutAWorldTheVentralPanelTakesTheLeftSquare) {
@@ -240,7 +309,7 @@ TEST(DrawList, WithoutAWorldTheVentralPanelTakesTheLeftSquare) {
   const DrawList d = build_draw_list(s, small());
   EXPECT_TRUE(d.layout.world.empty());
   EXPECT_EQ(d.layout.ventral.x0, 0);
-  EXPECT_EQ(d.layout.ventral.h(), 360);
+  EXPECT_EQ(d.layout.ventral.h(), 360);  // no caption band: the frame has no caption
   EXPECT_EQ(count_tag(d.lines, Tag::Wall), 0);
   EXPECT_EQ(count_tag(d.circles, Tag::AnimatBody), 0);
   EXPECT_EQ(count_tag(d.sectors, Tag::VentralEp), 36);
@@ -254,7 +323,7 @@ TEST(DrawList, BadValuesAreClampedNotPropagated) {
   const DrawList d = build_draw_list(s, small());
   for (const RectItem& r : d.rects) {
     EXPECT_TRUE(std::isfinite(r.min.y) && std::isfinite(r.max.y));
-    if (r.tag == Tag::DorsalSalience) { EXPECT_GE(r.min.y, d.layout.dorsal.y0); }
+    if (r.tag == Tag::DorsalDrive || r.tag == Tag::DorsalPersistence) { EXPECT_GE(r.min.y, d.layout.dorsal.y0); }
   }
   EXPECT_EQ(count_tag(d.lines, Tag::MapLink), 4);
   EXPECT_THROW(build_draw_list(s, RenderOptions{0, 10}), std::invalid_argument);
@@ -351,9 +420,21 @@ void check_golden(const Image& img, const std::string& name) {
 }
 }  // namespace
 
-TEST_F(Gl, GoldenFullScene) {
-  GlRenderer r(640, 360, ctx->get_proc(), "");
-  check_golden(r.render(test_scene(), small()), "scene_640x360.png");
+// One golden per layer alone and one with every layer, at the two sizes videos use.
+TEST_F(Gl, GoldenPerLayerAtBothVideoSizes) {
+  static const std::pair<const char*, std::uint32_t> layers[] = {
+      {"all", kLayerAll},       {"world", kLayerWorld},       {"animat", kLayerAnimat},   {"camera", kLayerCamera},
+      {"sonar", kLayerSonar},   {"trajectories", kLayerTrajectories}, {"map", kLayerMap}, {"dorsal", kLayerDorsal},
+      {"ventral", kLayerVentral}, {"overlay", kLayerOverlay}, {"caption", kLayerCaption}, {"legend", kLayerLegend},
+      {"timeline", kLayerTimeline}};
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{854, 480}}) {
+    GlRenderer r(w, h, ctx->get_proc(), "");
+    for (const auto& [name, bits] : layers) {
+      RenderOptions o = small(bits);
+      o.width_px = w, o.height_px = h;
+      check_golden(r.render(test_scene(), o), std::string(name) + "_" + std::to_string(w) + "x" + std::to_string(h) + ".png");
+    }
+  }
 }
 
 TEST_F(Gl, GoldenLoopsOnly) {
@@ -364,6 +445,56 @@ TEST_F(Gl, GoldenLoopsOnly) {
   s.overlay.selected_act = "channel 1";
   GlRenderer r(640, 360, ctx->get_proc(), "");
   check_golden(r.render(s, small()), "loops_640x360.png");
+}
+
+// No text leaves its panel, measured with the font the frames use (the installed TrueType
+// font), at both video sizes, for the test scene and its variants with the longest rows: the
+// m(DA) motivation, a stand reason, a long title and a long caption.
+TEST_F(Gl, NoTextLeavesItsPanel) {
+  const std::string font = RenderOptions{}.font_path;
+  if (!fs::is_regular_file(font)) GTEST_SKIP() << "no " << font << " (tools/setup.sh installs it)";
+  std::vector<FrameState> frames(3, test_scene());
+  frames[1].overlay.motivations = {{"m(E)", 0.3}, {"m(E_P)", 0.7}, {"m(BKA) = D", 0.2}, {"m(DA) = F", 0.4}};
+  frames[1].overlay.heading_rad.reset();
+  frames[1].overlay.stand_reason = "no channel disinhibited";
+  frames[1].map.planned_direction_rad.reset();
+  frames[1].ventral.heading_rad.reset();
+  frames[2].overlay.title = "exp3_tmaze_1.5  seed 12345  condition B";
+  frames[2].overlay.speed_factor = 0.125;
+  frames[2].caption = std::string(60, 'x') + " The animat reloads E_P at the nearest source it remembers, then converts it at E. " +
+                      "The dorsal output for ReloadE_P falls below its threshold.";
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{854, 480}}) {
+    GlRenderer r(w, h, ctx->get_proc(), font);
+    RenderOptions o;
+    o.width_px = w, o.height_px = h;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const DrawList d = build_draw_list(frames[i], o);
+      ASSERT_GT(d.texts.size(), 60u);
+      for (const std::string& e : r.text_overflows(d)) ADD_FAILURE() << w << "x" << h << " frame " << i << ": " << e;
+    }
+  }
+}
+
+// The check itself finds a text that leaves its panel.
+TEST_F(Gl, TextOverflowIsFound) {
+  GlRenderer r(640, 360, ctx->get_proc(), "");
+  DrawList d;
+  d.width_px = 640, d.height_px = 360;
+  TextItem t{{100, 100}, "inside", palette::kText, 13, Align::Left, Tag::Label, -1, Box{90, 90, 300, 200}, 0};
+  d.texts.push_back(t);
+  EXPECT_TRUE(r.text_overflows(d).empty());
+  const Box b = r.text_box(t);
+  EXPECT_GT(b.w(), 20);
+  EXPECT_GE(b.h(), 13);
+  t.text = std::string(40, 'W');  // wider than the 210 px panel
+  d.texts.push_back(t);
+  t.text = "right";
+  t.pos = {300, 150};
+  t.align = Align::Right;  // ends at the panel's edge: inside
+  d.texts.push_back(t);
+  const auto over = r.text_overflows(d);
+  ASSERT_EQ(over.size(), 1u);
+  EXPECT_NE(over[0].find("WWW"), std::string::npos) << over[0];
 }
 
 TEST_F(Gl, RenderingIsDeterministicAndTopRowFirst) {
@@ -387,18 +518,20 @@ TEST_F(Gl, OverlayRegionIsNotBackground) {
   GlRenderer r(640, 360, ctx->get_proc(), "");
   const FrameState s = test_scene();
   const Image with = r.render(s, small());
-  const Image without = r.render(s, small(kLayerAll & ~kLayerOverlay));
+  const Image without = r.render(s, small(kLayerWorld));
   const Box box = build_draw_list(s, small()).layout.overlay;
   ASSERT_FALSE(box.empty());
   const Color bg = build_draw_list(s, small()).background;
-  long differ = 0, not_bg = 0, n = 0;
+  long differ = 0, not_bg = 0, bright = 0, n = 0;
   for (int y = static_cast<int>(box.y0); y < static_cast<int>(box.y1); ++y)
     for (int x = static_cast<int>(box.x0); x < static_cast<int>(box.x1); ++x, ++n) {
       not_bg += !is_background(with.pixel(x, y), bg);
+      bright += with.pixel(x, y)[0] > 150 || with.pixel(x, y)[1] > 150;
       differ += std::memcmp(with.pixel(x, y), without.pixel(x, y), 3) != 0;
     }
-  EXPECT_GT(not_bg, n * 9 / 10) << "the overlay window fills its box";
-  EXPECT_GT(differ, n / 2) << "and it is the overlay that does";
+  EXPECT_GT(not_bg, n * 9 / 10) << "the overlay panel fills its box";
+  EXPECT_GT(differ, n * 9 / 10) << "and it is the overlay that does (the world alone leaves the box empty)";
+  EXPECT_GT(bright, n / 20) << "with text and bars in it";
 }
 
 TEST_F(Gl, PngRoundTrips) {

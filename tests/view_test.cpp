@@ -138,19 +138,18 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
   EXPECT_EQ(d.pixels_over, 0) << "max channel difference " << d.max_channel_diff;
   EXPECT_LE(d.max_channel_diff, 2);
 
-  // The window itself: the same frame with the controls on top. Outside the controls panel
-  // (top left) it is the frame; inside, the controls change it.
+  // The window itself: the controls docked in a 360 px column on the left, then the frame,
+  // untouched (nothing covers it).
   const render::Image whole = render::read_png((dir / "whole.png").string());
-  ASSERT_EQ(whole.width, head.width);
+  ASSERT_EQ(whole.width, head.width + 360);
   ASSERT_EQ(whole.height, head.height);
-  long panel_diff = 0, rest_diff = 0;
-  for (int y = 0; y < whole.height; ++y)
-    for (int x = 0; x < whole.width; ++x) {
-      const bool differs = std::memcmp(whole.pixel(x, y), win.pixel(x, y), 3) != 0;
-      (x < 360 ? panel_diff : rest_diff) += differs;
-    }
-  EXPECT_GT(panel_diff, 10000);
-  EXPECT_EQ(rest_diff, 0);
+  long panel_lit = 0, frame_diff = 0;
+  for (int y = 0; y < whole.height; ++y) {
+    for (int x = 0; x < 360; ++x) panel_lit += whole.pixel(x, y)[0] > 0 || whole.pixel(x, y)[2] > 0;
+    for (int x = 360; x < whole.width; ++x) frame_diff += std::memcmp(whole.pixel(x, y), win.pixel(x - 360, y), 3) != 0;
+  }
+  EXPECT_GT(panel_lit, 10000);
+  EXPECT_EQ(frame_diff, 0);
 
   // The window's log of the session is a script that replays it headless to the same frame
   // (it writes the screenshot under the window's name again).
@@ -163,6 +162,21 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
   const RunResult replay = run_animat("run " + kScene + " --script '" + (dir / "log.txt").string() + "' --out '" + (dir / "out2").string() + "'", dir);
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_EQ(render::compare(render::read_png((dir / "window.png").string()), win, 0).pixels_over, 0);
+}
+
+// SIGTERM closes the window as the user would: the action log (written line by line) keeps
+// every action applied, and gets its quit line.
+TEST(View, SigtermKeepsTheActionLog) {
+  const auto dir = scratch_dir("view_sigterm");
+  write_file(dir / "s.txt", "at 0 speed 1\nat 0.1 set W_plan 0.45\n");
+  const RunResult w = run_with(kXvfb + " timeout --preserve-status -s TERM 5", "view " + kScene + " --script '" + (dir / "s.txt").string() +
+                                                                   "' --log-actions '" + (dir / "log.txt").string() + "'",
+                               dir);
+  if (w.exit_code == 3) GTEST_SKIP() << "no Xvfb: " << w.err;
+  EXPECT_EQ(w.exit_code, 0) << w.err;
+  const std::string log = read_file(dir / "log.txt");
+  EXPECT_NE(log.find("at 0.100000 set W_plan 0.45"), std::string::npos) << log;
+  EXPECT_NE(log.find(" quit"), std::string::npos) << log;
 }
 
 TEST(View, ClicksMapToTheResourceAndTheChannelDrawnThere) {

@@ -1,9 +1,14 @@
-// `animat render SCENE --out FILE.png [--at T]`: one still frame of a scene, for docs and tests
-// (issue 6). The frame is the simulation's at T (condition A, the scene's seed), drawn exactly
-// as `animat run --video` draws it: world, animat, trajectories, map, both loops, overlay, and
-// the scene's caption in effect at T (world::caption_at).
+// `animat render SCENE --out FILE.png [--at T] [--seed N] [--condition A|B] [--map-in MAP]`:
+// one still frame of a scene, for docs and tests (issue 6). The frame is the simulation's at T
+// (the scene's seed and condition A unless given), drawn exactly as `animat run --video` draws
+// it: world, animat, trajectories, map, both loops, overlay, legend, timeline and the scene's
+// caption in effect at T (world::caption_at). Experiments 2 and 3 test on a pre-built map:
+// --map-in loads one (from `animat experiment`'s maps/ or `animat run --phase mapping
+// --map-out`), so the still shows the test as the experiment runs it.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -24,7 +29,8 @@ namespace {
 
 void add_render_command(CLI::App& app, Action& run) {
   struct Args {
-    std::string scene, out, at = "0", size = "1280x720", gl = "osmesa", layers = "all", phase = "test";
+    std::string scene, out, at = "0", size = "1280x720", gl = "osmesa", layers = "all", phase = "test", condition = "A", map_in;
+    std::optional<std::uint64_t> seed;
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("render", "Render one still frame of a scene to a PNG");
@@ -32,6 +38,9 @@ void add_render_command(CLI::App& app, Action& run) {
   sub->add_option("--out", a->out, "output PNG")->required();
   sub->add_option("--at", a->at, "simulated time of the frame (90s, 2min, ...)")->capture_default_str();
   sub->add_option("--phase", a->phase, "protocol phase: mapping | test")->capture_default_str();
+  sub->add_option("--seed", a->seed, "random seed (default: the scene's)");
+  sub->add_option("--condition", a->condition, "A (taxon + planning) or B (taxon only)")->capture_default_str();
+  sub->add_option("--map-in", a->map_in, "load this map before the first tick (experiments 2 and 3)");
   sub->add_option("--size", a->size, "frame size WIDTHxHEIGHT (even)")->capture_default_str();
   sub->add_option("--gl", a->gl, "offscreen OpenGL: osmesa | egl")->capture_default_str();
   sub->add_option("--layers", a->layers, "layers drawn: all, none, or a list like world,animat or -sonar")->capture_default_str();
@@ -43,19 +52,25 @@ void add_render_command(CLI::App& app, Action& run) {
     const render::GlBackend gl = render::parse_gl_backend(a->gl, "--gl");
     const double at_s = parse_duration_s(a->at, "--at");
     if (a->phase != "mapping" && a->phase != "test") throw InputError("--phase", "expected mapping or test, got '" + a->phase + "'");
+    if (a->condition != "A" && a->condition != "B") throw InputError("--condition", "expected A or B, got '" + a->condition + "'");
+    if (!a->map_in.empty() && !std::filesystem::is_regular_file(a->map_in))
+      throw InputError(a->map_in, "--map-in: no such map file");
     const world::Scene scene = world::load_scene(a->scene);
-    // The frame of the simulation at T (condition A, the scene's seed): the animat has moved,
-    // explored and mapped until then, exactly as `animat run` would.
+    // The frame of the simulation at T: the animat has moved, explored and mapped until then,
+    // exactly as `animat run` would with the same seed, condition and map.
     sim::SimParams sp;
     sp.phase = a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
+    sp.condition = a->condition == "A" ? sim::Condition::A : sim::Condition::B;
+    sp.seed = a->seed ? *a->seed : scene.seed;
+    sp.map_in = a->map_in;
     sim::Simulation simulation(scene, sp);
     render::SimFrameBuilder frames;
     while (simulation.state().t_s < at_s - 1e-9 && !simulation.state().dead) {
       simulation.tick();
       frames.observe(simulation);
     }
-    render::FrameState s = frames.frame(simulation, 1.0, world::caption_at(scene.captions, simulation.state().t_s));
-    s.overlay.title = "scene " + scene.name;
+    // Speed 0: a still (the overlay says so instead of a speed factor).
+    const render::FrameState s = frames.frame(simulation, 0.0, world::caption_at(scene.captions, simulation.state().t_s));
     render::write_still(s, o, gl, a->out);
     std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), simulation.state().t_s, o.width_px,
                 o.height_px);

@@ -26,7 +26,7 @@ set_source_files_properties(${ANIMAT_IMGUI_GL3} PROPERTIES
   COMPILE_OPTIONS "-w;-include;${CMAKE_CURRENT_SOURCE_DIR}/imgui_gl_loader.h")
 
 add_library(animat_render STATIC
-  draw_list.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp overlay.cpp shaders.cpp live.cpp live_view.cpp
+  draw_list.cpp draw_world.cpp draw_panels.cpp draw_overlay.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp shaders.cpp live.cpp live_view.cpp
   image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp
   ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
 target_include_directories(animat_render PRIVATE /usr/include/imgui/backends)

@@ -55,6 +55,8 @@ struct AnimatPose {
   std::vector<SonarRay> sonar;
   double sonar_range_max_m = 5.0;  // MODEL.md §4
   bool reflex = false;             // the avoidance reflex overrides the BG at this tick
+  // The navigation's estimate of the position (world frame); nullopt: none.
+  std::optional<Vec2> estimated_position_m;
 };
 
 struct TrajectoryPoint {
@@ -85,11 +87,15 @@ inline constexpr std::array<const char*, kNuclei> kNucleusNames = {"d1", "d2", "
 inline constexpr int kEpIndex = 4;
 
 struct LoopView {
-  std::vector<double> salience;
+  std::vector<double> salience;  // total input: drive + persistence (thalamo-cortical P feedback)
+  std::vector<double> drive;     // the external part (motivations, perception); empty: unknown
   std::array<std::vector<double>, kNuclei> nucleus;
   double threshold = 0;
   int channels() const { return static_cast<int>(salience.size()); }
   const std::vector<double>& ep() const { return nucleus[kEpIndex]; }
+  bool has_drive() const { return drive.size() == salience.size() && !drive.empty(); }
+  // salience - drive (0 when the drive is unknown).
+  double persistence(int k) const { return has_drive() ? salience[k] - drive[k] : 0.0; }
 };
 
 struct DorsalView : LoopView {
@@ -108,11 +114,24 @@ struct OverlayValues {
   double t_s = 0;
   std::optional<double> E, Ep, D;  // metabolism and disorientation, 0..1
   std::vector<std::pair<std::string, double>> motivations;  // name, value 0..1
-  std::string selected_act;                                  // "" : none
+  std::string selected_act;                                  // executed dorsal act, "" : none
+  // The motor command's heading (after the avoidance reflex); nullopt: the animat does not
+  // translate, for `stand_reason`. Without a world (a BG trace): the ventral readout.
   std::optional<double> heading_rad;
   std::string stand_reason = "stands still";  // shown when heading_rad is empty
-  double speed_factor = 1;  // simulated seconds per video second
-  std::vector<float> E_history, Ep_history, D_history;  // oldest first, 0..1
+  double speed_factor = 1;  // simulated seconds per video second; 0: a still
+  std::vector<float> E_history, Ep_history, D_history;  // oldest first, 0..1, evenly spaced
+  double history_span_s = 0;  // simulated time the histories cover (0: unknown)
+};
+
+// The channel-disinhibition timeline (the "timeline" layer): the last `span_s` of every
+// channel's margin below the threshold, m = (T - y_EP) / T (> 0: disinhibited), sampled every
+// `sample_s`, oldest first; rows[i] has the dorsal channels then the ventral ones.
+struct Timeline {
+  double span_s = 0, sample_s = 0;
+  int dorsal_channels = 0, ventral_channels = 0;
+  std::vector<std::vector<float>> rows;
+  bool empty() const { return rows.empty(); }
 };
 
 struct FrameState {
@@ -126,7 +145,11 @@ struct FrameState {
   DorsalView dorsal;
   VentralView ventral;
   OverlayValues overlay;
+  Timeline timeline;
   std::string caption;  // teaching caption in effect at this frame ("" : none)
+  // Reserve the caption band even when no caption is in effect (a scene with captions), so
+  // that the layout does not jump when one starts.
+  bool caption_band = false;
 
   bool has_world() const { return arena_max_m.x > arena_min_m.x && arena_max_m.y > arena_min_m.y; }
 };
@@ -142,8 +165,10 @@ enum Layer : std::uint32_t {
   kLayerDorsal = 1u << 6,        // dorsal BG panel
   kLayerVentral = 1u << 7,       // ventral BG polar panel
   kLayerOverlay = 1u << 8,       // ImGui overlay
-  kLayerCaption = 1u << 9,       // caption text
-  kLayerAll = (1u << 10) - 1,
+  kLayerCaption = 1u << 9,       // caption band
+  kLayerLegend = 1u << 10,       // legend column: every colour and symbol
+  kLayerTimeline = 1u << 11,     // channel-disinhibition timeline
+  kLayerAll = (1u << 12) - 1,
 };
 
 // Parses "all", "none" or a comma list like "world,animat,-sonar" (a leading '-' removes a

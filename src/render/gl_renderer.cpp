@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -12,7 +13,6 @@
 
 #include "render/gl_api.hpp"
 #include "render/imgui_gl.hpp"
-#include "render/overlay.hpp"
 #include "render/shaders.hpp"
 
 namespace animat::render {
@@ -213,16 +213,23 @@ GlRenderer::GlRenderer(int width_px, int height_px, GetProcFn get_proc, const st
   io.LogFilename = nullptr;
   io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
   const float scale = static_cast<float>(height_) / 720.0f;
-  font_px_ = std::max(8.0f, std::round(15.0f * scale));
+  // One atlas font per text size the draw list uses (nominal 11..16 at 720 px, scaled, never
+  // below kMinTextPx), so that no text is a scaled bitmap of another size.
   std::error_code ec;
-  if (!font_path.empty() && std::filesystem::is_regular_file(font_path, ec))
-    font_ = io.Fonts->AddFontFromFileTTF(font_path.c_str(), font_px_);
-  if (!font_) {
-    ImFontConfig cfg;
-    cfg.SizePixels = 13.0f;
-    font_ = io.Fonts->AddFontDefault(&cfg);
-    font_px_ = 13.0f;
+  const bool ttf = !font_path.empty() && std::filesystem::is_regular_file(font_path, ec);
+  for (float nominal : {11.0f, 12.0f, 13.0f, 14.0f, 15.0f, 16.0f}) {
+    const float px = std::max(kMinTextPx, std::round(nominal * scale));
+    if (std::any_of(fonts_.begin(), fonts_.end(), [&](const auto& f) { return f.first == px; })) continue;
+    ImFont* f = nullptr;
+    if (ttf) f = io.Fonts->AddFontFromFileTTF(font_path.c_str(), px);
+    if (!f) {
+      ImFontConfig cfg;
+      cfg.SizePixels = px;
+      f = io.Fonts->AddFontDefault(&cfg);
+    }
+    fonts_.emplace_back(px, f);
   }
+  io.Fonts->Build();  // glyph metrics now: text_box() may measure before the first frame
   ImGui::StyleColorsDark();
   ImGui::GetStyle().WindowRounding = 0;
   ImGui::GetStyle().ScaleAllSizes(std::max(0.5f, scale));
@@ -250,7 +257,7 @@ GlRenderer::~GlRenderer() {
   if (fbo_) gl.DeleteFramebuffers(1, &fbo_);
 }
 
-void GlRenderer::draw(const DrawList& d, const FrameState& state) {
+void GlRenderer::draw(const DrawList& d, const FrameState&) {
   if (d.width_px != width_ || d.height_px != height_) throw std::invalid_argument("GlRenderer::draw: draw list size differs from the renderer's");
   std::vector<Vertex> v;
   v.reserve((d.rects.size() + d.lines.size() + d.circles.size() + d.sectors.size()) * 6);
@@ -289,10 +296,10 @@ void GlRenderer::draw(const DrawList& d, const FrameState& state) {
     gl.BindVertexArray(0);
     gl.UseProgram(0);
   }
-  draw_imgui(d, state);
+  draw_text(d);
 }
 
-void GlRenderer::draw_imgui(const DrawList& d, const FrameState& state) {
+void GlRenderer::draw_text(const DrawList& d) {
   ImGuiContext* previous = ImGui::GetCurrentContext();
   ImGui::SetCurrentContext(imgui_);
   ImGuiIO& io = ImGui::GetIO();
@@ -302,20 +309,50 @@ void GlRenderer::draw_imgui(const DrawList& d, const FrameState& state) {
   ImGui::NewFrame();
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   for (const TextItem& t : d.texts) {
-    const ImVec2 size = font_->CalcTextSizeA(t.size_px, 1e9f, 0, t.text.c_str());
-    float x = t.pos.x;
-    if (t.align == Align::Centre) x -= size.x / 2;
-    if (t.align == Align::Right) x -= size.x;
-    bg->AddText(font_, t.size_px, ImVec2(std::round(x), std::round(t.pos.y)), IM_COL32(t.color.r, t.color.g, t.color.b, t.color.a),
-                t.text.c_str());
+    const Box b = text_box(t);
+    bg->AddText(font_for(t.size_px), t.size_px, ImVec2(b.x0, b.y0), IM_COL32(t.color.r, t.color.g, t.color.b, t.color.a), t.text.c_str(),
+                nullptr, t.wrap_px);
   }
-  const float scale = static_cast<float>(height_) / 720.0f;
-  if (d.overlay) draw_overlay(state.overlay, d.layout.overlay, scale);
-  if (!d.caption.empty()) draw_caption(d.caption, d.layout.caption, scale);
   ImGui::Render();
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
   imgui_gl_render(ImGui::GetDrawData());
   ImGui::SetCurrentContext(previous);
+}
+
+ImFont* GlRenderer::font_for(float px) const {
+  // The atlas font of this size, or the nearest one.
+  const auto best = std::min_element(fonts_.begin(), fonts_.end(),
+                                     [&](const auto& a, const auto& b) { return std::fabs(a.first - px) < std::fabs(b.first - px); });
+  return best->second;
+}
+
+Box GlRenderer::text_box(const TextItem& t) const {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGui::SetCurrentContext(imgui_);
+  const ImVec2 size = font_for(t.size_px)->CalcTextSizeA(t.size_px, 1e9f, t.wrap_px, t.text.c_str());
+  ImGui::SetCurrentContext(previous);
+  float x = t.pos.x;
+  if (t.align == Align::Centre) x -= size.x / 2;
+  if (t.align == Align::Right) x -= size.x;
+  x = std::round(x);
+  const float y = std::round(t.pos.y);
+  return {x, y, x + size.x, y + size.y};
+}
+
+std::vector<std::string> GlRenderer::text_overflows(const DrawList& d) const {
+  std::vector<std::string> out;
+  for (const TextItem& t : d.texts) {
+    const Box b = text_box(t);
+    const Box p = t.panel.empty() ? Box{0, 0, static_cast<float>(width_), static_cast<float>(height_)} : t.panel;
+    constexpr float kSlack = 0.5f;  // rounding to whole pixels
+    if (b.x0 < p.x0 - kSlack || b.y0 < p.y0 - kSlack || b.x1 > p.x1 + kSlack || b.y1 > p.y1 + kSlack) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "'%.60s' at [%.0f,%.0f]-[%.0f,%.0f] leaves [%.0f,%.0f]-[%.0f,%.0f]", t.text.c_str(), b.x0, b.y0, b.x1,
+                    b.y1, p.x0, p.y0, p.x1, p.y1);
+      out.push_back(buf);
+    }
+  }
+  return out;
 }
 
 void GlRenderer::read_rgba(std::uint8_t* dst) {

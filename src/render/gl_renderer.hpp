@@ -3,15 +3,17 @@
 // A DrawList is drawn into an offscreen framebuffer object: all primitives go into one vertex
 // buffer, grouped by kind (rects, sectors, circles, lines) and sorted by z inside each kind;
 // each kind has its own program (shaders/shape.vert + shaders/<kind>.frag) and is drawn as one
-// contiguous range per z level, so z decides the order across kinds. Text, the ImGui overlay
-// and the caption are drawn last through Dear ImGui (the OpenGL3 backend Debian ships, compiled
-// into this library with our loader). read_rgba() returns the picture top row first.
+// contiguous range per z level, so z decides the order across kinds. Text items (labels, the
+// overlay, the legend, the caption) are drawn last with Dear ImGui's font atlas, one font per
+// size (the OpenGL3 backend Debian ships, compiled into this library with our loader).
+// read_rgba() returns the picture top row first.
 //
 // Requires a current context (GlContext or a window) whose functions are loaded (load_gl).
 #pragma once
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/draw_list.hpp"
@@ -51,12 +53,16 @@ class GlRenderer {
   int height() const { return height_; }
   unsigned framebuffer() const { return fbo_; }  // the offscreen FBO the frame is drawn into
 
-  // Draws the list (and the overlay values of `state`) into the framebuffer.
+  // Draws the list into the framebuffer (`state` is kept for callers; the list holds everything).
   void draw(const DrawList& d, const FrameState& state);
   // Copies the framebuffer into `dst` (width*height*4 bytes, top row first).
   void read_rgba(std::uint8_t* dst);
   // build_draw_list + draw + read_rgba.
   Image render(const FrameState& state, const RenderOptions& o);
+  // Where a text item lands, measured with the font it is drawn with.
+  Box text_box(const TextItem& t) const;
+  // Every text that leaves its panel (TextItem::panel; the frame when empty), described.
+  std::vector<std::string> text_overflows(const DrawList& d) const;
 
  private:
   struct Program {
@@ -67,11 +73,11 @@ class GlRenderer {
   unsigned fbo_ = 0, color_rb_ = 0, vao_ = 0, vbo_ = 0;
   Program programs_[4];
   ImGuiContext* imgui_ = nullptr;
-  ImFont* font_ = nullptr;
-  float font_px_ = 13;
+  std::vector<std::pair<float, ImFont*>> fonts_;  // pixel size, atlas font
+  ImFont* font_for(float px) const;
   std::vector<float> vertices_;
   std::vector<std::uint8_t> row_;  // flip workspace
-  void draw_imgui(const DrawList& d, const FrameState& state);
+  void draw_text(const DrawList& d);
 };
 
 }  // namespace animat::render

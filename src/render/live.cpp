@@ -77,7 +77,7 @@ int dorsal_channel_at(const DrawList& d, P2 p) {
   int best = -1;
   float best_dx = std::numeric_limits<float>::infinity();
   for (const RectItem& r : d.rects) {
-    if (r.tag != Tag::DorsalSalience && r.tag != Tag::DorsalEp) continue;
+    if (r.tag != Tag::DorsalDrive && r.tag != Tag::DorsalEp) continue;
     const float dx = std::abs(p.x - (r.min.x + r.max.x) / 2);
     if (dx < best_dx) best_dx = dx, best = r.index;
   }

@@ -9,6 +9,8 @@
 #include <imgui_impl_glfw.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,6 +33,7 @@ namespace animat::render {
 namespace {
 
 constexpr const char* kWhere = "animat view";
+constexpr int kControlsW = 360;  // width of the controls column, window pixels
 constexpr const char* kHeadless = "run headless instead: animat run SCENE --video FILE.mp4 (or --script FILE)";
 
 // ---- window and context ---------------------------------------------------------------------
@@ -101,6 +104,56 @@ struct NucleusHistory {
   }
 };
 
+// ---- action log, SIGTERM ------------------------------------------------------------------------
+class ActionLog {
+ public:
+  explicit ActionLog(const std::string& path) : path_(path) {
+    if (path.empty()) return;
+    f_ = std::fopen(path.c_str(), "w");
+    if (!f_) throw InputError(path, "--log-actions: cannot write the action log");
+    put("# animat view --log-actions: every action of the session, replayable with --script\n");
+  }
+  ~ActionLog() {
+    if (f_) std::fclose(f_);
+  }
+  ActionLog(const ActionLog&) = delete;
+  ActionLog& operator=(const ActionLog&) = delete;
+  bool open() const { return f_ != nullptr; }
+  bool quit_logged() const { return quit_; }
+  void add(const sim::ScriptAction& a, double t_s) {
+    put(sim::format_action(a, t_s) + "\n");
+    quit_ = quit_ || a.kind == sim::ActionKind::Quit;
+  }
+
+ private:
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  bool quit_ = false;
+  void put(const std::string& line) {
+    if (std::fputs(line.c_str(), f_) < 0 || std::fflush(f_) != 0) throw InputError(path_, "--log-actions: write failed");
+  }
+};
+
+// SIGTERM and SIGINT close the window as the user would (the log gets its quit line, a
+// recording is finished); the previous handlers come back when the window closes.
+std::atomic<bool> g_close{false};
+extern "C" void on_close_signal(int) { g_close.store(true); }
+struct CloseSignals {
+  struct sigaction old_term {}, old_int {};
+  CloseSignals() {
+    g_close.store(false);
+    struct sigaction sa {};
+    sa.sa_handler = on_close_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGTERM, &sa, &old_term);
+    sigaction(SIGINT, &sa, &old_int);
+  }
+  ~CloseSignals() {
+    sigaction(SIGTERM, &old_term, nullptr);
+    sigaction(SIGINT, &old_int, nullptr);
+  }
+};
+
 sim::ScriptAction action(sim::ActionKind k) {
   sim::ScriptAction a;
   a.kind = k;
@@ -119,7 +172,9 @@ sim::ScriptAction set_action(sim::LiveParam p, double v) {
 // ---- main loop ---------------------------------------------------------------------------------
 sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::StopRule& rule, const ViewOptions& o) {
   const int W = o.render.width_px, H = o.render.height_px;
-  Glfw glfw(W, H, o.title.empty() ? std::string("animat view") : o.title);
+  // The controls are docked in a column of their own left of the frame (as the Box2D samples
+  // app does): nothing covers the picture.
+  Glfw glfw(W + kControlsW, H, o.title.empty() ? std::string("animat view") : o.title);
   GLint major = 0, minor = 0;
   gl.GetIntegerv(GL_MAJOR_VERSION, &major);
   gl.GetIntegerv(GL_MINOR_VERSION, &minor);
@@ -177,13 +232,10 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
     plot_dorsal = dorsal;
     plot_channel = channel;
   };
-  std::string log = "# animat view --log-actions: every action of the session, replayable with --script\n";
-  bool logged_quit = false;
-  if (!o.log_actions.empty())
-    hooks.applied = [&](const sim::ScriptAction& a, double t_s) {
-      log += sim::format_action(a, t_s) + "\n";
-      logged_quit = logged_quit || a.kind == sim::ActionKind::Quit;
-    };
+  // The action log is written and flushed line by line, so that a killed window (SIGKILL,
+  // a crash) still leaves every action applied until then.
+  ActionLog log(o.log_actions);
+  if (log.open()) hooks.applied = [&](const sim::ScriptAction& a, double t_s) { log.add(a, t_s); };
   session = std::make_unique<sim::Session>(sim, std::move(script), hooks, rule);
   sim::Session& ses = *session;
   // The user's actions are the script's actions, applied now; their errors go to the status line.
@@ -209,7 +261,8 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   double jump_ui = 60;
   char still_name[256] = "still.png", video_name[256] = "recording.mp4";
 
-  while (!glfwWindowShouldClose(glfw.window) && !ses.ended()) {
+  const CloseSignals close_signals;
+  while (!glfwWindowShouldClose(glfw.window) && !ses.ended() && !g_close.load() && !Capture::interrupted()) {
     glfwPollEvents();
     ses.fire_due();
     // Ticks for this frame.
@@ -237,9 +290,11 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
     int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
     glfwGetFramebufferSize(glfw.window, &fb_w, &fb_h);
     glfwGetWindowSize(glfw.window, &win_w, &win_h);
-    const double fit = std::min(static_cast<double>(fb_w) / W, static_cast<double>(fb_h) / H);
+    // The frame fills what the controls column leaves, at its aspect.
+    const int panel_fb = win_w > 0 ? kControlsW * fb_w / win_w : kControlsW;
+    const double fit = std::min(static_cast<double>(std::max(1, fb_w - panel_fb)) / W, static_cast<double>(fb_h) / H);
     const int dw = static_cast<int>(W * fit), dh = static_cast<int>(H * fit);
-    const int dx = (fb_w - dw) / 2, dy = (fb_h - dh) / 2;
+    const int dx = panel_fb + (fb_w - panel_fb - dw) / 2, dy = (fb_h - dh) / 2;
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl.Viewport(0, 0, fb_w, fb_h);
     gl.ClearColor(0, 0, 0, 1);
@@ -305,10 +360,9 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
         user(a);
       }
     }
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, static_cast<float>(std::max(200, win_h - 16))), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowBgAlpha(0.88f);
-    if (ImGui::Begin("controls")) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kControlsW), static_cast<float>(std::max(1, win_h))), ImGuiCond_Always);
+    if (ImGui::Begin("controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
       const sim::SimState& s = sim.state();
       ImGui::Text("t = %.3f s  tick %ld  BG step %d/%d", s.t_s, s.tick, sim.bg_step_in_tick(), sim.bg_substeps());
       ImGui::Text("%s  %.0f fps%s", ses.paused() ? (ses.jumping() ? "paused (jumping)" : "paused") : "running", fps_shown,
@@ -332,13 +386,18 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
         a.value = max_speed ? std::numeric_limits<double>::infinity() : speed_ui;
         user(a);
       }
+      // The value is printed beside the slider, not inside it where the handle covers it.
       ImGui::SameLine();
-      if (ImGui::SliderFloat("speed", &speed_ui, static_cast<float>(sim::kMinSpeed), static_cast<float>(sim::kMaxSpeed), "x%.1f",
+      ImGui::SetNextItemWidth(150);
+      if (ImGui::SliderFloat("##speed", &speed_ui, static_cast<float>(sim::kMinSpeed), static_cast<float>(sim::kMaxSpeed), "",
                              ImGuiSliderFlags_Logarithmic)) {
         sim::ScriptAction a = action(sim::ActionKind::Speed);
         a.value = std::clamp<double>(speed_ui, sim::kMinSpeed, sim::kMaxSpeed);
         user(a);
       }
+      ImGui::SameLine();
+      if (max_speed) ImGui::TextUnformatted("speed max");
+      else ImGui::Text("speed x%.1f", ses.speed());
       ImGui::InputDouble("##jump", &jump_ui, 10, 60, "%.1f s");
       ImGui::SameLine();
       if (ImGui::Button("Jump to") && jump_ui > s.t_s) {
@@ -360,8 +419,9 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
           if (ImGui::SliderFloat(label[i], &v[i], 0.0f, hi[i], i == 5 ? "%.4f" : "%.3f")) user(set_action(p[i], v[i]));
       }
       if (ImGui::CollapsingHeader("Layers")) {
-        static const char* names[] = {"world", "animat", "camera", "sonar", "trajectories", "map", "dorsal", "ventral", "overlay", "caption"};
-        for (int i = 0; i < 10; ++i) {
+        static const char* names[] = {"world", "animat", "camera", "sonar", "trajectories", "map", "dorsal", "ventral", "overlay", "caption",
+                                      "legend", "timeline"};
+        for (int i = 0; i < 12; ++i) {
           bool on = (live.options().layers >> i) & 1u;
           if (ImGui::Checkbox(names[i], &on)) {
             sim::ScriptAction a = action(sim::ActionKind::Layer);
@@ -421,7 +481,11 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
                            ImVec2(250, 26));
         }
       }
-      if (plot_channel < 0) ImGui::TextDisabled("click a dorsal bar or a ventral direction: its nuclei");
+      if (plot_channel < 0) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("Click a dorsal bar or a ventral direction to plot its nuclei.");
+        ImGui::PopStyleColor();
+      }
       if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
     }
     ImGui::End();
@@ -453,12 +517,7 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   }
   const double wall_s = wall();
   if (!ses.ended()) ses.end(sim::EndCause::Quit);  // the window was closed
-  if (!o.log_actions.empty()) {
-    if (!logged_quit) log += sim::format_action(action(sim::ActionKind::Quit), sim.state().t_s) + "\n";
-    AtomicFile f(o.log_actions);
-    f.write(log);
-    f.commit();
-  }
+  if (log.open() && !log.quit_logged()) log.add(action(sim::ActionKind::Quit), sim.state().t_s);
   live.record_stop();
   if (o.print_fps)
     std::printf("animat view: %ld frames in %.2f s: %.1f fps (%dx%d)\n", frames, wall_s, wall_s > 0 ? frames / wall_s : 0.0, W, H);

@@ -1,5 +1,6 @@
 // The live window of `animat view` (issue 7): a GLFW window with an OpenGL 3.3 core context
-// that draws exactly what capture draws, with Dear ImGui controls on top.
+// that draws exactly what capture draws, with Dear ImGui controls docked in a column left of
+// the frame (never over it).
 //
 // One frame of the window:
 //   session actions due  ->  ticks paced by the speed (real time x speed; "max" and jumps:
@@ -22,7 +23,7 @@
 namespace animat::render {
 
 struct ViewOptions {
-  RenderOptions render;     // frame size (the window opens at this size), layers, font
+  RenderOptions render;     // frame size (the window opens this wide plus the controls column), layers, font
   CaptureOptions record;    // recordings: fps, speed, codec (the context is the window's)
   bool print_fps = false;   // print frames, wall time and frames per second at the end
   std::string title;

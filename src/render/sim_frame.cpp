@@ -1,17 +1,40 @@
 #include "render/sim_frame.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/bg_frame.hpp"
 #include "render/world_frame.hpp"
 
 namespace animat::render {
 
-SimFrameBuilder::SimFrameBuilder(double trail_s, double history_s, double sample_s)
-    : trail_s_(trail_s), history_s_(history_s), sample_s_(sample_s) {}
+SimFrameBuilder::SimFrameBuilder(double trail_s, double history_s, double sample_s, double timeline_s, double timeline_sample_s)
+    : trail_s_(trail_s), history_s_(history_s), sample_s_(sample_s), timeline_s_(timeline_s), timeline_sample_s_(timeline_sample_s) {}
+
+void SimFrameBuilder::observe_timeline(const sim::Simulation& sim) {
+  const sim::SimState& s = sim.state();
+  const auto& dorsal = s.bg.dorsal.y[bg::EP];
+  const auto& ventral = s.bg.ventral.y[bg::EP];
+  dorsal_channels_ = static_cast<int>(dorsal.size());
+  ventral_channels_ = static_cast<int>(ventral.size());
+  const double td = sim.bg_preset().readout.dorsal_threshold, tv = s.ventral_threshold;
+  auto margin = [](double y, double t) { return static_cast<float>(t > 0 ? (t - y) / t : -1.0); };
+  const std::size_t n = static_cast<std::size_t>(dorsal.size() + ventral.size());
+  if (column_.size() != n) column_.assign(n, -1e9f);
+  for (Eigen::Index k = 0; k < dorsal.size(); ++k) column_[k] = std::max(column_[k], margin(dorsal[k], td));
+  for (Eigen::Index k = 0; k < ventral.size(); ++k)
+    column_[dorsal.size() + k] = std::max(column_[dorsal.size() + k], margin(ventral[k], tv));
+  if (s.t_s + 1e-9 < next_column_s_) return;
+  next_column_s_ = s.t_s + timeline_sample_s_;
+  columns_.push_back(std::move(column_));
+  column_.assign(n, -1e9f);
+  const std::size_t keep = static_cast<std::size_t>(std::lround(timeline_s_ / timeline_sample_s_));
+  while (columns_.size() > keep) columns_.pop_front();
+}
 
 void SimFrameBuilder::observe(const sim::Simulation& sim) {
   const sim::SimState& s = sim.state();
+  observe_timeline(sim);
   const auto& start = sim.scene().start;
   if (s.t_s + 1e-9 < next_sample_s_) return;
   next_sample_s_ = s.t_s + sample_s_;
@@ -31,6 +54,7 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   FrameState f = world_frame(sim.world());
   fill_perception(f, s.perception, sim.scene().sensors.sonar_range_m);
   f.animat.reflex = s.reflex;
+  f.animat.estimated_position_m = Vec2{sim.scene().start.x_m + s.nav.x_m, sim.scene().start.y_m + s.nav.y_m};
   f.true_trajectory.assign(truth_.begin(), truth_.end());
   f.estimated_trajectory.assign(estimate_.begin(), estimate_.end());
 
@@ -55,6 +79,13 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   const auto& ro = sim.bg_preset().readout;
   f.dorsal = dorsal_view(s.bg.dorsal, s.dorsal_salience, ro.dorsal_threshold, {"ReloadE", "ReloadE_P"});
   f.ventral = ventral_view(s.bg.ventral, s.ventral_salience, s.ventral_threshold);
+  f.dorsal.drive.assign(s.dorsal_external.data(), s.dorsal_external.data() + s.dorsal_external.size());
+  f.ventral.drive.assign(s.ventral_external.data(), s.ventral_external.data() + s.ventral_external.size());
+  f.timeline.span_s = timeline_s_;
+  f.timeline.sample_s = timeline_sample_s_;
+  f.timeline.dorsal_channels = dorsal_channels_;
+  f.timeline.ventral_channels = ventral_channels_;
+  f.timeline.rows.assign(columns_.begin(), columns_.end());
 
   OverlayValues& o = f.overlay;
   o.title = sim.scene().name + "  seed " + std::to_string(sim.params().seed) + "  condition " +
@@ -71,12 +102,14 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   // rule), or no ventral channel disinhibited.
   if (s.reflex) o.stand_reason = "reflex turning";
   else if (s.bg_heading_rad && s.dorsal_act >= 0) o.stand_reason = "reloading";
-  else if (!s.bg_heading_rad) o.stand_reason = "no ventral channel disinhibited";
+  else if (!s.bg_heading_rad) o.stand_reason = "no channel disinhibited";
   o.speed_factor = speed_factor;
   o.E_history.assign(e_.begin(), e_.end());
   o.Ep_history.assign(ep_.begin(), ep_.end());
   o.D_history.assign(d_.begin(), d_.end());
+  o.history_span_s = e_.size() > 1 ? static_cast<double>(e_.size() - 1) * sample_s_ : 0.0;
   f.caption = caption;
+  f.caption_band = !sim.scene().captions.empty();
   return f;
 }
 

@@ -1,0 +1,155 @@
+// The world panel of the draw list (draw_list.hpp): floor, walls, resources and their labels,
+// trajectories (true and estimated), the topological map, sonar, camera, the animat and its
+// three headings. Colours come from the palette: one per meaning.
+#include "render/draw_builder.hpp"
+
+namespace animat::render::detail {
+
+namespace {
+
+const char* type_name(ResourceType t) {
+  switch (t) {
+    case ResourceType::E: return "E";
+    case ResourceType::Ep: return "E_P";
+    case ResourceType::DA: return "DA";
+  }
+  return "?";
+}
+
+void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixels& wm) {
+  const float s = b.s;
+  const P2 lo = wm(st.arena_min_m), hi = wm(st.arena_max_m);
+  b.rect({lo.x, hi.y, hi.x, lo.y}, {38, 56, 76, 255}, kZFloor, Tag::Floor);
+  for (size_t i = 0; i < st.walls.size(); ++i) {
+    const Wall& w = st.walls[i];
+    const float width = std::max(3.0f * s, wm.len(0.05));
+    // A light halo first, so that dark walls stay visible on the dark floor.
+    b.line(wm(w.a_m), wm(w.b_m), width + 2.0f * s, {110, 130, 150, 255}, kZWorld, Tag::WallHalo, static_cast<int>(i));
+    b.line(wm(w.a_m), wm(w.b_m), width, gray(w.gray), kZWorld, Tag::Wall, static_cast<int>(i));
+  }
+  for (size_t i = 0; i < st.resources.size(); ++i) {
+    const Resource& r = st.resources[i];
+    const P2 c = wm(r.centre_m);
+    const float h = wm.len(r.size_m / 2);
+    const Box box{c.x - h, c.y - h, c.x + h, c.y + h};
+    const Color col = resource_color(r.type);
+    const int idx = static_cast<int>(i);
+    if (r.status == ResourceStatus::Present) {
+      b.rect(box, col, kZWorld, Tag::Resource, idx);
+    } else {
+      // Exhausted: solid outline in the type colour; absent: faint outline.
+      b.outline(box, 2.0f * s, with_alpha(col, r.status == ResourceStatus::Exhausted ? 1.0 : 0.45), kZWorld, Tag::ResourceOutline,
+                idx);
+    }
+    std::string label = r.label.empty() ? type_name(r.type) : r.label;
+    if (r.status == ResourceStatus::Exhausted) label += " (exhausted)";
+    if (r.status == ResourceStatus::Absent) label += " (absent)";
+    // Below the square, or above it when it sits at the bottom of the world panel.
+    const float th = b.row(14);
+    const float y = c.y + h + 2 * s + th <= b.panel.y1 ? c.y + h + 2 * s : c.y - h - 2 * s - th;
+    // Kept inside the panel horizontally (centred unless that would cross an edge).
+    const float half = 0.5f * b.px(14) * 0.62f * static_cast<float>(label.size());
+    const float x = std::clamp(c.x, b.panel.x0 + half + 2 * s, b.panel.x1 - half - 2 * s);
+    b.text({x, y}, label, 14, Align::Centre, palette::kText, Tag::Label, idx);
+  }
+}
+
+void build_trajectories(Builder& b, const FrameState& st, const RenderOptions& o, const WorldPixels& wm) {
+  // Alpha falls linearly with age to 0.15.
+  const double now = st.overlay.t_s, fade = std::max(1e-9, o.trajectory_fade_s);
+  auto traj = [&](const std::vector<TrajectoryPoint>& pts, Color c, Tag tag) {
+    for (size_t i = 1; i < pts.size(); ++i) {
+      const double a = std::clamp(1.0 - (now - pts[i].t_s) / fade, 0.15, 1.0);
+      b.line(wm(pts[i - 1].p_m), wm(pts[i].p_m), 2.0f * b.s, with_alpha(c, a), kZTrajectory, tag, static_cast<int>(i));
+    }
+  };
+  traj(st.true_trajectory, palette::kTruePath, Tag::TrueTrajectory);
+  traj(st.estimated_trajectory, palette::kEstimatedPath, Tag::EstimatedTrajectory);
+  if (st.animat.estimated_position_m && (o.layers & kLayerAnimat))
+    b.circle(wm(*st.animat.estimated_position_m), 6 * b.s, 4 * b.s, palette::kEstimatedPath, kZAnimat, Tag::EstimatedPosition);
+}
+
+void build_map(Builder& b, const TopoMap& m, const WorldPixels& wm) {
+  const float s = b.s;
+  const int n = static_cast<int>(m.nodes.size());
+  for (size_t i = 0; i < m.links.size(); ++i) {
+    const MapLink& l = m.links[i];
+    if (l.a < 0 || l.b < 0 || l.a >= n || l.b >= n) continue;
+    b.line(wm(m.nodes[l.a].p_m), wm(m.nodes[l.b].p_m), 1.2f * s, palette::kMapLink, kZMapLinks, Tag::MapLink, static_cast<int>(i));
+  }
+  const float r = std::max(3.0f * s, wm.len(0.06));
+  for (int i = 0; i < n; ++i) {
+    const MapNode& node = m.nodes[i];
+    const P2 c = wm(node.p_m);
+    b.circle(c, r, 0, ramp(clamp01(node.probability)), kZMapNodes, Tag::MapNode, i);
+    // Association with each resource type: a ring per type in its colour, opacity = strength.
+    for (int t = 0; t < kResourceTypes; ++t) {
+      const double a = clamp01(node.association[t]);
+      if (a < 0.02) continue;
+      const float ri = r + (1.5f + 2.5f * t) * s, ro = ri + 2.0f * s;
+      b.circle(c, ro, ri, with_alpha(resource_color(static_cast<ResourceType>(t)), a), kZMapNodes, Tag::MapAssociation,
+               i * kResourceTypes + t);
+    }
+  }
+}
+
+void build_animat(Builder& b, const FrameState& st, const RenderOptions& o, const WorldPixels& wm) {
+  const AnimatPose& an = st.animat;
+  const float s = b.s;
+  const P2 c = wm(an.position_m);
+  const float body = std::max(5.0f * s, wm.len(an.radius_m));
+  if ((o.layers & kLayerSonar) && !an.sonar.empty()) {
+    for (size_t i = 0; i < an.sonar.size(); ++i) {
+      const SonarRay& ray = an.sonar[i];
+      const double r = std::clamp(ray.range_m, 0.0, an.sonar_range_max_m);
+      b.line(c, wm(Vec2{an.position_m.x + r * std::cos(ray.direction_rad), an.position_m.y + r * std::sin(ray.direction_rad)}),
+             1.2f * s, palette::kSonar, kZSonar, Tag::SonarRay, static_cast<int>(i));
+    }
+  }
+  const float cam_in = body + 3 * s, cam_out = body + 13 * s;
+  if ((o.layers & kLayerCamera) && !an.camera_gray.empty()) {
+    const int n = static_cast<int>(an.camera_gray.size());
+    const double step = 2 * kPi / n;
+    for (int k = 0; k < n; ++k) {
+      const double mid = an.camera_sector0_rad + k * step;
+      b.sector(c, cam_in, cam_out, screen_angle(mid + step / 2), screen_angle(mid - step / 2), gray(an.camera_gray[k]), kZCamera,
+               Tag::CameraCell, k);
+    }
+  }
+  if (!(o.layers & kLayerAnimat)) return;
+  b.circle(c, body, 0, palette::kAnimat, kZAnimat, Tag::AnimatBody);
+  b.line(c, polar(c, an.heading_rad, body), std::max(1.5f, 2.0f * s), {10, 20, 30, 255}, kZAnimat, Tag::AnimatHeading);
+  // The three headings from the body's edge, staggered in length so that equal directions
+  // stay distinguishable: plan longest, then the ventral choice, then the motor command.
+  const auto hs = headings(st);
+  for (size_t i = 0; i < hs.size(); ++i) {
+    if (!hs[i].rad) continue;
+    if (hs[i].tag == Tag::PlannedDirection && !(o.layers & kLayerMap)) continue;
+    const float len = cam_out + (46 - 12 * static_cast<float>(i)) * s;
+    b.arrow(c, *hs[i].rad, len, 2.5f * s, hs[i].color, kZPlan, hs[i].tag, 0);
+  }
+  if (an.reflex) {
+    b.circle(c, body + 19 * s, body + 15 * s, palette::kReflex, kZAnimat, Tag::Reflex);
+    const float y = c.y - body - 22 * s - b.row(14) >= b.panel.y0 ? c.y - body - 22 * s - b.row(14) : c.y + body + 22 * s;
+    b.text({c.x, y}, "reflex", 14, Align::Centre, palette::kReflex, Tag::Reflex);
+  }
+}
+
+}  // namespace
+
+std::array<Heading, 3> headings(const FrameState& st) {
+  // Without an animat (a BG trace) there is no motor command: overlay.heading_rad is then the
+  // ventral readout and is drawn once, as the ventral choice.
+  return {Heading{"plan", st.map.planned_direction_rad, palette::kPlan, Tag::PlannedDirection},
+          Heading{"ventral choice", st.ventral.heading_rad, palette::kVentralChoice, Tag::VentralHeading},
+          Heading{"motor command", st.animat.present ? st.overlay.heading_rad : std::nullopt, palette::kMotor, Tag::MotorHeading}};
+}
+
+void build_world(Builder& b, const FrameState& st, const RenderOptions& o, const WorldPixels& wm) {
+  if (o.layers & kLayerWorld) build_walls_and_resources(b, st, wm);
+  if (o.layers & kLayerTrajectories) build_trajectories(b, st, o, wm);
+  if (o.layers & kLayerMap) build_map(b, st.map, wm);
+  if (st.animat.present) build_animat(b, st, o, wm);
+}
+
+}  // namespace animat::render::detail
