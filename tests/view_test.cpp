@@ -165,7 +165,7 @@ TEST(View, ScriptedWindowScreenshotEqualsTheHeadlessFrame) {
 }
 
 // SIGTERM closes the window as the user would: the action log (written line by line) keeps
-// every action applied, and gets its quit line.
+// every action applied and gets its quit line; the exit status is 128 + SIGTERM.
 TEST(View, SigtermKeepsTheActionLog) {
   const auto dir = scratch_dir("view_sigterm");
   write_file(dir / "s.txt", "at 0 speed 1\nat 0.1 set W_plan 0.45\n");
@@ -173,7 +173,7 @@ TEST(View, SigtermKeepsTheActionLog) {
                                                                    "' --log-actions '" + (dir / "log.txt").string() + "'",
                                dir);
   if (w.exit_code == 3) GTEST_SKIP() << "no Xvfb: " << w.err;
-  EXPECT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_EQ(w.exit_code, 143) << w.err;
   const std::string log = read_file(dir / "log.txt");
   EXPECT_NE(log.find("at 0.100000 set W_plan 0.45"), std::string::npos) << log;
   EXPECT_NE(log.find(" quit"), std::string::npos) << log;

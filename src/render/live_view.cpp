@@ -9,8 +9,6 @@
 #include <imgui_impl_glfw.h>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +18,7 @@
 #include <numbers>
 
 #include "core/csv.hpp"
+#include "core/stop.hpp"
 #include "core/errors.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_renderer.hpp"
@@ -104,7 +103,7 @@ struct NucleusHistory {
   }
 };
 
-// ---- action log, SIGTERM ------------------------------------------------------------------------
+// ---- action log ------------------------------------------------------------------------
 class ActionLog {
  public:
   explicit ActionLog(const std::string& path) : path_(path) {
@@ -131,26 +130,6 @@ class ActionLog {
   bool quit_ = false;
   void put(const std::string& line) {
     if (std::fputs(line.c_str(), f_) < 0 || std::fflush(f_) != 0) throw InputError(path_, "--log-actions: write failed");
-  }
-};
-
-// SIGTERM and SIGINT close the window as the user would (the log gets its quit line, a
-// recording is finished); the previous handlers come back when the window closes.
-std::atomic<bool> g_close{false};
-extern "C" void on_close_signal(int) { g_close.store(true); }
-struct CloseSignals {
-  struct sigaction old_term {}, old_int {};
-  CloseSignals() {
-    g_close.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_close_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGTERM, &sa, &old_term);
-    sigaction(SIGINT, &sa, &old_int);
-  }
-  ~CloseSignals() {
-    sigaction(SIGTERM, &old_term, nullptr);
-    sigaction(SIGINT, &old_int, nullptr);
   }
 };
 
@@ -261,8 +240,10 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   double jump_ui = 60;
   char still_name[256] = "still.png", video_name[256] = "recording.mp4";
 
-  const CloseSignals close_signals;
-  while (!glfwWindowShouldClose(glfw.window) && !ses.ended() && !g_close.load() && !Capture::interrupted()) {
+  // SIGTERM and SIGINT close the window as the user would (core/stop.hpp): the log gets its
+  // quit line, a recording is finished, and main exits with 128 + the signal.
+  const stop::StopScope stop_scope;
+  while (!glfwWindowShouldClose(glfw.window) && !ses.ended() && !stop::requested()) {
     glfwPollEvents();
     ses.fire_due();
     // Ticks for this frame.
