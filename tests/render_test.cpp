@@ -375,6 +375,45 @@ TEST(FrameJson, HoldsEveryChannelOfEveryNucleus) {
   ASSERT_TRUE(j["ventral"].contains("heading_deg"));
 }
 
+// Everything the overlay and the panels show is in the JSON: state, motivations, act, pose
+// (true and estimated), reflex, the three headings, drive and persistence per channel; times
+// in their shortest exact form.
+TEST(FrameJson, CarriesEverythingTheOverlayShows) {
+  FrameState s = test_scene();
+  s.overlay.title = "exp1  seed 3  condition B";
+  s.animat.estimated_position_m = Vec2{2.1, 1.9};
+  s.overlay.heading_rad.reset();
+  s.overlay.stand_reason = "reloading";
+  const auto j = nlohmann::json::parse(frame_json(s, 1, 1201 * 0.05, 1201));
+  EXPECT_EQ(j["t_s"].dump(), "60.05");  // 1201 * 0.05 = 60.050000000000004 in binary
+  EXPECT_EQ(frame_time(1201 * 0.05), 60.05);
+  EXPECT_EQ(j["title"], "exp1  seed 3  condition B");
+  EXPECT_EQ(j["speed"], 10);
+  EXPECT_EQ(j["state"]["E"], 0.6);
+  EXPECT_EQ(j["state"]["E_P"], 0.3);
+  EXPECT_EQ(j["state"]["D"], 0.2);
+  EXPECT_EQ(j["state"]["motivations"]["m(E_P)"], 0.7);
+  EXPECT_EQ(j["act"], "ReloadEp");
+  EXPECT_EQ(j["pose"]["x_m"], 2);
+  EXPECT_EQ(j["pose"]["heading_deg"], 45);
+  EXPECT_EQ(j["pose"]["estimated_x_m"], 2.1);
+  EXPECT_EQ(j["reflex"], true);
+  EXPECT_NEAR(j["headings"]["plan_deg"].get<double>(), 90, 1e-9);
+  EXPECT_NEAR(j["headings"]["ventral_deg"].get<double>(), 90, 1e-9);
+  EXPECT_TRUE(j["headings"]["motor_deg"].is_null());
+  EXPECT_EQ(j["headings"]["stand_reason"], "reloading");
+  EXPECT_EQ(j["dorsal"]["drive"][1], 0.5);
+  EXPECT_NEAR(j["dorsal"]["persistence"][1].get<double>(), 0.2, 1e-12);
+  EXPECT_FALSE(j["ventral"].contains("drive"));  // unknown in this frame: left out
+  // Without an animat (a BG trace) there is no state, pose or headings.
+  FrameState bare;
+  bare.dorsal = s.dorsal;
+  const auto k = nlohmann::json::parse(frame_json(bare, 0, 0, 0));
+  EXPECT_FALSE(k.contains("pose"));
+  EXPECT_FALSE(k.contains("headings"));
+  EXPECT_TRUE(k["act"].is_null());
+}
+
 // ---- GL: shaders, goldens, overlay ----------------------------------------------------------
 
 class Gl : public ::testing::Test {
@@ -657,14 +696,9 @@ TEST(CaptureTest, VideoClockAndPngWindow) {
   }
   EXPECT_EQ(probe_video(o.video_path).frames, 8);
   const std::string csv = animat::test::read_file(fs::path(o.frames_dir) / "frames.csv");
-  std::string expected = "frame,t_s,step,png,json\n";
-  const long steps[3] = {10, 14, 18};
-  for (int f = 0; f < 3; ++f) {
-    expected += std::to_string(f) + ",";
-    animat::append_double(expected, steps[f] * 0.05);
-    expected += "," + std::to_string(steps[f]) + ",frame_00000" + std::to_string(f) + ".png,frame_00000" + std::to_string(f) + ".json\n";
-  }
-  EXPECT_EQ(csv, expected);
+  // Times in their shortest exact form: 0.7, not 14 * 0.05 = 0.7000000000000001.
+  EXPECT_EQ(csv, "frame,t_s,step,png,json\n0,0.5,10,frame_000000.png,frame_000000.json\n1,0.7,14,frame_000001.png,frame_000001.json\n"
+                 "2,0.9,18,frame_000002.png,frame_000002.json\n");
   const Image png = read_png((fs::path(o.frames_dir) / "frame_000001.png").string());
   EXPECT_EQ(png.width, 320);
   EXPECT_EQ(png.height, 180);

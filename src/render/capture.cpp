@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
@@ -179,7 +180,15 @@ void Capture::add(const FrameState& s, double t_s, long step) {
   rethrow_worker_error();
   job.rgba.resize(static_cast<size_t>(opt_.width_px) * opt_.height_px * 4);
   if (ctx_) ctx_->make_current();  // another context (a still renderer's) may be current
-  renderer_->draw(build_draw_list(s, opt_.render), s);
+  // PNG frames every K steps without a video are stills, not frames of a clock: their overlay
+  // says so instead of showing a speed factor nothing plays at.
+  std::optional<FrameState> still;
+  if (!video_ && opt_.frames_every_steps > 0) {
+    still = s;
+    still->overlay.speed_factor = 0;
+  }
+  const FrameState& f = still ? *still : s;
+  renderer_->draw(build_draw_list(f, opt_.render), f);
   renderer_->read_rgba(job.rgba.data());
   job.video_repeats = static_cast<int>(repeats);
   job.png = png;
@@ -187,7 +196,7 @@ void Capture::add(const FrameState& s, double t_s, long step) {
   job.step = step;
   if (png) {
     job.frame = png_count_++;
-    job.json = frame_json(s, job.frame, t_s, step);
+    job.json = frame_json(f, job.frame, t_s, step);
   }
   video_queued_ += repeats;
   {
@@ -223,7 +232,7 @@ void Capture::work() {
         j.write(job.json);
         j.commit();
         std::string row = std::to_string(job.frame) + ",";
-        append_double(row, job.t_s);
+        append_double(row, frame_time(job.t_s));  // 60.05, not 60.050000000000004
         // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on chained operator+ here.
         for (const std::string& field : {std::to_string(job.step), frame_name(job.frame, "png"), frame_name(job.frame, "json")}) {
           row += ',';
