@@ -94,18 +94,21 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   return {plan, rows, an};
 }
 
-// E and E_P of a typical run for the report: the first condition-A run of exp 1, replayed.
+// E and E_P of a typical run for the report: the first condition-A run of exp 1, replayed for at
+// most its first 2 h (several E / E_P cycles; the whole 4 h would add a long serial run).
 report::LineChart energy_chart(const Outcome& o) {
   const sim::RunSpec& spec = o.plan.runs.front();
   sim::Simulation s(o.plan.scenes[spec.scene], spec.params);
+  sim::StopRule rule = spec.rule;
+  rule.max_duration_s = std::min(rule.max_duration_s, 7200.0);
   report::Line e{"E", {0.84, 0.15, 0.16}, {}, {}}, ep{"E_P", {0.12, 0.47, 0.71}, {}, {}};
-  sim::run_to_end(s, spec.rule, nullptr, nullptr, [&](const sim::Simulation& sm) {
+  sim::run_to_end(s, rule, nullptr, nullptr, [&](const sim::Simulation& sm) {
     if (sm.state().tick % 200 == 0) {
       e.x.push_back(sm.state().t_s), e.y.push_back(sm.state().internal.energy);
       ep.x.push_back(sm.state().t_s), ep.y.push_back(sm.state().internal.potential_energy);
     }
   });
-  return {"Experiment 1, condition A, run 0: E and E_P", "time (s)", "level", {e, ep}, 0.0, 1.0};
+  return {"Experiment 1, condition A, run 0: E and E_P (its first 2 h at most)", "time (s)", "level", {e, ep}, 0.0, 1.0};
 }
 
 void add_experiment_command(CLI::App& app, Action& run) {

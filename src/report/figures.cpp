@@ -87,14 +87,19 @@ DotChart choice_chart(const ExperimentOutcome& o) {
 
 Pooled pooled_share(const std::vector<const ExperimentOutcome*>& seeds, const std::string& exp, int row, const std::string& label) {
   Pooled p{label, exp == "exp3_tmaze" ? "share left" : "share E_P1", {}, 0};
-  p.k = 0;
+  sim::ChoiceRow all{label};
   for (const auto* o : seeds) {
     const auto rows = sim::choice_rows(o->rows, o->plan);
     if (row >= static_cast<int>(rows.size()) || rows[row].runs == 0) continue;
     p.per_seed.push_back(static_cast<double>(rows[row].first) / rows[row].runs);
-    p.k += rows[row].first;
-    p.n += rows[row].runs;
+    all.runs += rows[row].runs;
+    all.first += rows[row].first;
+    all.second += rows[row].second;
+    all.other += rows[row].other;
   }
+  p.k = all.first;
+  p.n = all.runs;
+  p.vs_paper = sim::choice_vs_paper(all, exp);
   const sim::Interval ci = sim::wilson_interval(p.k, p.n);
   p.value = p.n ? static_cast<double>(p.k) / p.n : kNone;
   p.lo = ci.lo;
@@ -141,6 +146,8 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
       p.hi = mi.hi;
       p.n = static_cast<int>(all.size());
       p.paper = g == 0 ? pr.exp1_a.median_s : pr.exp1_b.median_s;
+      const double cap = seeds.front()->plan.scenes.empty() ? 14400 : seeds.front()->plan.scenes[0].protocol.max_duration_s;
+      if (!all.empty()) p.vs_paper = sim::verdict(sim::sign_test_vs_median(all, p.paper, cap), "sign test");
       out.push_back(p);
     }
   } else if (exp == "exp2_exhausted") {
@@ -158,7 +165,9 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
     p.lo = s.mean - half;
     p.hi = s.mean + half;
     p.n = s.n;
-    p.paper = sim::paper_results().forget_mean_s;
+    const sim::PaperResults& pr = sim::paper_results();
+    p.paper = pr.forget_mean_s;
+    if (s.n >= 2) p.vs_paper = sim::verdict(sim::welch_t_two_sided(s.mean, s.sd, s.n, pr.forget_mean_s, pr.forget_sd_s, pr.exp2_exhausted_reached), "Welch t");
     out.push_back(p);
   } else {
     const auto& labels = seeds.front()->plan.row_labels;

@@ -28,6 +28,7 @@ struct Pooled {
   double value = 0, lo = kNone, hi = kNone;
   int k = -1, n = 0;  // pooled counts for shares (k of n), else -1
   double paper = kNone;
+  std::string vs_paper = {};  // the pooled value tested against the paper's row (sim/analysis wording)
 };
 std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>& per_seed);
 

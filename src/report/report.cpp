@@ -52,7 +52,7 @@ void criteria_section(Report& r, const ReportInput& in) {
 }
 
 void pooled_section(Report& r, const ReportInput& in) {
-  sim::Table t{{"experiment", "row", "measure", "paper", "pooled over seeds [95 % CI]", "spread over seeds: min to max (each seed)"}, {}};
+  sim::Table t{{"experiment", "row", "measure", "paper", "pooled over seeds [95 % CI]", "pooled vs paper", "spread over seeds: min to max (each seed)"}, {}};
   for (const auto& name : sim::experiment_names()) {
     const auto seeds = across_seeds(in, name);
     if (seeds.empty()) continue;
@@ -60,17 +60,20 @@ void pooled_section(Report& r, const ReportInput& in) {
       const bool share = p.k >= 0;
       const std::string pooled = (share ? std::to_string(p.k) + "/" + std::to_string(p.n) + " = " : "") + value_text(p.value, share) + " [" +
                                  value_text(p.lo, share) + ", " + value_text(p.hi, share) + "]" + (share ? "" : " (n = " + std::to_string(p.n) + ")");
-      t.rows.push_back({name, p.row, p.what, value_text(p.paper, share), pooled, spread_text(p.per_seed, share)});
+      t.rows.push_back({name, p.row, p.what, value_text(p.paper, share), pooled, p.vs_paper.empty() ? "-" : p.vs_paper, spread_text(p.per_seed, share)});
     }
     const std::string stem = "figures/seeds_" + name;
     r.dot_figures.emplace_back(stem, seeds_chart(seeds));
   }
   r.doc.heading(3, "Pooled over seeds, and the spread");
   r.doc.text("Shares pool the counts of every seed (Wilson interval); exp 1 pools every run's survival time (median, exact "
-             "order-statistic interval); exp 2.2 pools every forgetting time (mean, normal 95 % interval of the mean).");
+             "order-statistic interval); exp 2.2 pools every forgetting time (mean, normal 95 % interval of the mean). The pooled "
+             "values are tested against the paper's as the rows above are. Seeds build different maps, so the pooled counts mix "
+             "maps: their interval is that of independent runs and is narrower than the spread over maps warrants; read it beside "
+             "the spread.");
   r.doc.table(t);
   for (const auto& [stem, chart] : r.dot_figures)
-    if (stem.rfind("figures/seeds_", 0) == 0) r.doc.figure(stem, chart.title + ": one point per scene seed, the pooled value and the paper's");
+    if (stem.rfind("figures/seeds_", 0) == 0) r.doc.figure(stem, chart.title + ": one point per scene seed, the pooled value [95 % CI] and the paper's");
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ namespace animat::sim {
 
 namespace fs = std::filesystem;
 
+const char* const kConsistentMeans =
+    "\"Consistent\" only says that the test found no difference at the 5 % level: with few runs it cannot find much, so read it "
+    "with the intervals.";
+
 std::string fmt(double v, int prec) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
@@ -68,9 +72,9 @@ namespace {
 
 nlohmann::ordered_json interval_json(const Interval& i) { return {i.lo, i.hi}; }
 
-// Exp 1 against the paper's median: the exact sign test. The paper's A median exceeds our cap,
-// so the reference is min(median, cap), and a run at the cap counts as at or above it.
-double sign_test_vs(const std::vector<double>& v, double median, double cap) {
+}  // namespace
+
+double sign_test_vs_median(const std::vector<double>& v, double median, double cap) {
   const double ref = std::min(median, cap);
   int above = 0, below = 0;
   for (double x : v) {
@@ -80,6 +84,8 @@ double sign_test_vs(const std::vector<double>& v, double median, double cap) {
   }
   return sign_test_two_sided(above, below);
 }
+
+namespace {
 
 Analysis analyse_exp1(const std::vector<RunRow>& rows, const ExperimentPlan& plan) {
   Analysis a;
@@ -96,7 +102,7 @@ Analysis analyse_exp1(const std::vector<RunRow>& rows, const ExperimentPlan& pla
     const PaperSurvival& p = c == 0 ? paper.exp1_a : paper.exp1_b;
     const Summary s = summarize(v);
     const MedianInterval mi = median_interval(v);
-    const double sp = sign_test_vs(v, p.median_s, cap);
+    const double sp = sign_test_vs_median(v, p.median_s, cap);
     a.results[c == 0 ? "A" : "B"] = {{"runs", s.n}, {"median_s", s.median}, {"median_ci_s", {mi.lo, mi.hi}}, {"median_ci_coverage", mi.coverage},
                                      {"min_s", s.min}, {"max_s", s.max}, {"reached_cap", capped(v)}, {"survival_s", v},
                                      {"sign_test_vs_paper_p", sp}};
@@ -114,7 +120,7 @@ Analysis analyse_exp1(const std::vector<RunRow>& rows, const ExperimentPlan& pla
   a.doc.table(t);
   a.doc.text("The paper (Table 1) prints only medians and ranges, so our runs are tested against its median alone: the exact sign test "
              "of our runs above versus below it (treating the paper's median as exact, which makes the test too eager to say "
-             "\"differs\"). The 95 % interval of our median is the exact order-statistic interval. The paper's Table 1 caption "
+             "\"differs\"). " + std::string(kConsistentMeans) + " The 95 % interval of our median is the exact order-statistic interval. The paper's Table 1 caption "
              "swaps A and B (MODEL.md §6); its condition-A median and maximum exceed its own 4-hour cap, so a run of ours at the "
              "cap counts as above its A median.");
   return a;
@@ -139,6 +145,13 @@ std::pair<std::string, nlohmann::ordered_json> compare_row(const ChoiceRow& c, c
   const double pv = fisher_exact_two_sided(c.first, c.second, p->first, p->second);
   return {verdict(pv, "Fisher"), pv};
 }
+}  // namespace
+
+std::string choice_vs_paper(const ChoiceRow& c, const std::string& experiment) {
+  return compare_row(c, paper_choice(experiment, c.label)).first;
+}
+
+namespace {
 
 struct ChoiceText {
   std::string title, first, second;
@@ -188,7 +201,7 @@ Analysis analyse_choices(const std::string& name, const std::vector<RunRow>& row
   if (name == "exp3_danger") add_fisher_between_rows(a, counts);
   a.doc.text("Intervals are Wilson 95 % intervals on the share of all runs of the row. The comparison with the paper is Fisher's exact "
              "test (two-sided) of our " + txt.first + "/" + txt.second + " counts against the paper's; runs that chose neither are "
-             "left out of it. Sources: " +
+             "left out of it. " + kConsistentMeans + " Sources: " +
              [&] {
                std::string s;
                for (const auto& c : counts)

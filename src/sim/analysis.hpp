@@ -32,6 +32,12 @@ struct ChoiceRow {
   int runs = 0, first = 0, second = 0, other = 0;
 };
 std::vector<ChoiceRow> choice_rows(const std::vector<RunRow>& rows, const ExperimentPlan& plan);
+// The verdict of a row's counts against the paper's row of the same label (Fisher's exact test
+// on the decided runs, or what can be said where the paper gives no count).
+std::string choice_vs_paper(const ChoiceRow& c, const std::string& experiment);
+// Exact sign test of survival times against the paper's median. The paper's exp 1 A median
+// exceeds our cap, so the reference is min(median, cap), and a run at the cap counts as above.
+double sign_test_vs_median(const std::vector<double>& v, double median, double cap);
 // Survival times of one row (exp 1: 0 = A, 1 = B), in run order.
 std::vector<double> survival_of(const std::vector<RunRow>& rows, int row);
 
