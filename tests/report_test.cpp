@@ -255,6 +255,11 @@ TEST(Report, IndexHtmlReferencesFilesThatExistAndDecode) {
   EXPECT_NE(md.find("![Experiment 1: survival time per run](figures/exp1.png)"), std::string::npos);
   EXPECT_NE(md.find("| exp3_tmaze | fewer rights at ratio 2 than at 1 | "), std::string::npos) << md;
   EXPECT_NE(md.find("Robustness over 2 scene seeds"), std::string::npos);
+  // The summary: T-maze ratio 1 has 0 lefts of 3 at seed 0 and 1 of 3 at seed 1 (row + k) % 3.
+  EXPECT_NE(md.find("| exp3_tmaze | exp3_tmaze_1 | share left | 0.20 | 0/3 = 0.00 [0.00, 0.56] | consistent with the paper (Fisher p = 1) | "
+                    "1/6 = 0.17 [0.03, 0.56] | consistent with the paper (Fisher p = 1) | 0.00 to 0.33 (0.00, 0.33) |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| exp1 | A vs B, exact Mann-Whitney p | p | < 0.01 | "), std::string::npos) << md;
 }
 
 TEST(Document, HtmlEscapesTextAndKeepsCodeSpans) {

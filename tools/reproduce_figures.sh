@@ -24,4 +24,4 @@ start=$(date +%s.%N)
 ./build/animat reproduce --out "$out/reproduce" 2>/dev/null | tail -1
 end=$(date +%s.%N)
 python3 -c "print('reproduce wall time: %.1f s' % ($end - $start))"
-echo "report: $out/reproduce/report.md"
+echo "report: $out/reproduce/report.md and $out/reproduce/index.html"

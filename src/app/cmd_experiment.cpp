@@ -136,6 +136,24 @@ std::string seed_dir(const std::string& out, int k, const std::string& name) {
   return (k == 0 ? fs::path(out) / name : fs::path(out) / ("seed_" + std::to_string(k)) / name).string();
 }
 
+// The outcome of one experiment already on disk (reproduce --report-only): its plan, the rows of
+// out_dir/runs.csv, and the analysis redone (results.json / results.md rewritten).
+Outcome load_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
+  sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, 0, a.runs_scale, out_dir, a.seed_index);
+  const std::string path = (fs::path(out_dir) / "runs.csv").string();
+  std::ifstream f(path);
+  if (!f) throw InputError(path, "cannot open (run `animat reproduce` with the same --out and --seeds first)");
+  std::stringstream text;
+  text << f.rdbuf();
+  std::vector<sim::RunRow> rows = sim::parse_rows_csv(text.str(), path);
+  if (rows.size() != plan.runs.size())
+    throw InputError(path, "holds " + std::to_string(rows.size()) + " runs, the plan " + std::to_string(plan.runs.size()) +
+                               " (another --runs-scale or --scenes?)");
+  sim::Analysis an = sim::analyse(name, rows, plan);
+  sim::write_experiment_outputs(out_dir, rows, an);
+  return {std::move(plan), std::move(rows), std::move(an)};
+}
+
 void add_reproduce_command(CLI::App& app, Action& run) {
   auto a = std::make_shared<ExpArgs>();
   CLI::App* sub = app.add_subcommand("reproduce", "Run all five experiments and write one report");
@@ -144,8 +162,10 @@ void add_reproduce_command(CLI::App& app, Action& run) {
   sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
   sub->add_option("--out", a->out, "output directory")->default_str("out/reproduce");
   sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
-  sub->callback([a, &run] {
-    run = [a]() {
+  auto report_only = std::make_shared<bool>(false);
+  sub->add_flag("--report-only", *report_only, "rewrite the report from the runs.csv already in --out (no runs)");
+  sub->callback([a, report_only, &run] {
+    run = [a, report_only]() {
       check_args(*a);
       const std::string out = a->out.empty() ? "out/reproduce" : a->out;
       std::ostringstream cmd;
@@ -156,7 +176,7 @@ void add_reproduce_command(CLI::App& app, Action& run) {
         ak.seed_index = k;
         in.seeds.push_back({k, {}});
         for (const auto& name : sim::experiment_names()) {
-          Outcome o = run_one(ak, name, seed_dir(out, k, name));
+          Outcome o = *report_only ? load_one(ak, name, seed_dir(out, k, name)) : run_one(ak, name, seed_dir(out, k, name));
           if (k == 0 && name == "exp1" && !stop::requested()) in.energy = energy_chart(o);
           in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});
           if (stop::requested()) break;

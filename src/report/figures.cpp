@@ -49,8 +49,8 @@ DotChart exp1_chart(const ExperimentOutcome& o) {
 
 DotChart exhausted_chart(const ExperimentOutcome& o) {
   DotChart c{"Experiment 2.2: time to forget the exhausted E_P2", "forgetting time (s)", {"forgetting time after the direct path"}, {}};
-  Layer runs{"our tests", Layer::Style::Points, kOurs, {}}, mean{"our mean +- sd", Layer::Style::Estimate, kOrange, {}},
-      paper{"paper: mean +- sd (text of 2.2)", Layer::Style::Reference, kPaper, {}};
+  Layer runs{"our tests", Layer::Style::Points, kOurs, {}}, mean{"our mean ± sd", Layer::Style::Estimate, kOrange, {}},
+      paper{"paper: mean ± sd (text of 2.2)", Layer::Style::Reference, kPaper, {}};
   const std::vector<double> v = forgetting(o.analysis);
   for (double x : v) runs.marks.push_back({0, x});
   if (!v.empty()) {
@@ -151,6 +151,24 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
       out.push_back(p);
     }
   } else if (exp == "exp2_exhausted") {
+    const sim::PaperResults& pr = sim::paper_results();
+    Pooled reach{"runs reaching E_P1", "share reaching E_P1", {}, 0};
+    reach.k = 0;
+    for (const auto* o : seeds) {
+      const auto& r = o->analysis.results;
+      if (!r.contains("reached_Ep1") || r["runs"].get<int>() == 0) continue;
+      reach.per_seed.push_back(r["reached_Ep1"].get<double>() / r["runs"].get<int>());
+      reach.k += r["reached_Ep1"].get<int>();
+      reach.n += r["runs"].get<int>();
+    }
+    const sim::Interval ci = sim::wilson_interval(reach.k, reach.n);
+    reach.value = reach.n ? static_cast<double>(reach.k) / reach.n : kNone;
+    reach.lo = ci.lo;
+    reach.hi = ci.hi;
+    reach.paper = static_cast<double>(pr.exp2_exhausted_reached) / pr.exp2_exhausted_runs;
+    reach.vs_paper = sim::verdict(sim::fisher_exact_two_sided(reach.k, reach.n - reach.k, pr.exp2_exhausted_reached,
+                                                              pr.exp2_exhausted_runs - pr.exp2_exhausted_reached), "Fisher");
+    out.push_back(reach);
     Pooled p{"forgetting time", "mean forgetting time (s)", {}, 0};
     std::vector<double> all;
     for (const auto* o : seeds) {
@@ -165,7 +183,6 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
     p.lo = s.mean - half;
     p.hi = s.mean + half;
     p.n = s.n;
-    const sim::PaperResults& pr = sim::paper_results();
     p.paper = pr.forget_mean_s;
     if (s.n >= 2) p.vs_paper = sim::verdict(sim::welch_t_two_sided(s.mean, s.sd, s.n, pr.forget_mean_s, pr.forget_sd_s, pr.exp2_exhausted_reached), "Welch t");
     out.push_back(p);
@@ -177,7 +194,13 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
 }
 
 DotChart seeds_chart(const std::vector<const ExperimentOutcome*>& seeds) {
-  const std::vector<Pooled> pooled = pool_over_seeds(seeds);
+  // One measure per chart (one y axis): exp 2.2 also pools the share reaching E_P1, which its
+  // table shows; the chart shows the forgetting time, the last measure.
+  std::vector<Pooled> pooled = pool_over_seeds(seeds);
+  if (!pooled.empty()) {
+    const std::string measure = pooled.back().what;
+    std::erase_if(pooled, [&](const Pooled& p) { return p.what != measure; });
+  }
   DotChart c;
   c.title = (seeds.empty() ? std::string() : experiment_title(seeds.front()->name)) + " over " + std::to_string(seeds.size()) + " scene seeds";
   c.ylabel = pooled.empty() ? "" : pooled.front().what;

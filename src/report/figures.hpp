@@ -1,7 +1,7 @@
 // The report's charts, built from outcomes (no drawing here: report/chart.hpp draws them), so
 // that tests can check exactly what each figure plots (its CSV) on small synthetic rows.
 //   experiment_chart   one seed: exp 1 survival per run with our median [95 % CI] and the
-//                      paper's median and range; exp 2.2 forgetting times with mean +- sd
+//                      paper's median and range; exp 2.2 forgetting times with mean ± sd
 //                      beside the paper's; choice experiments: the share choosing E_P1 (T-maze:
 //                      left) per row, ours and the paper's, each with its Wilson 95 % interval;
 //   seeds_chart        many seeds: per row, one point per seed and the pooled value with its

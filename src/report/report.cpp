@@ -23,7 +23,7 @@ std::vector<const ExperimentOutcome*> across_seeds(const ReportInput& in, const 
   return v;
 }
 
-std::string value_text(double v, bool share) { return std::isfinite(v) ? fmt(v, share ? 2 : 0) : "-"; }
+std::string value_text(double v, bool share) { return std::isfinite(v) ? fmt(v, share ? 2 : 1) : "-"; }
 
 std::string spread_text(const std::vector<double>& v, bool share) {
   if (v.empty()) return "-";
@@ -51,29 +51,53 @@ void criteria_section(Report& r, const ReportInput& in) {
   r.doc.table(t);
 }
 
-void pooled_section(Report& r, const ReportInput& in) {
-  sim::Table t{{"experiment", "row", "measure", "paper", "pooled over seeds [95 % CI]", "pooled vs paper", "spread over seeds: min to max (each seed)"}, {}};
+std::string pooled_text(const Pooled& p) {
+  const bool share = p.k >= 0;
+  if (!std::isfinite(p.value)) return "-";
+  return (share ? std::to_string(p.k) + "/" + std::to_string(p.n) + " = " : "") + value_text(p.value, share) + " [" + value_text(p.lo, share) +
+         ", " + value_text(p.hi, share) + "]" + (share ? "" : " (n = " + std::to_string(p.n) + ")");
+}
+
+// The p of the paper's own test on one seed's results (exp 1: Mann-Whitney, exp 3.1: Fisher).
+std::optional<double> paper_test_p(const ExperimentOutcome& o) {
+  const auto& r = o.analysis.results;
+  if (o.name == "exp1" && r.contains("mann_whitney")) return r["mann_whitney"]["p_two_sided_exact"].get<double>();
+  if (o.name == "exp3_danger" && r.contains("fisher")) return r["fisher"]["p_two_sided"].get<double>();
+  return std::nullopt;
+}
+
+// The summary table (the README's reproduction table): per row the paper, ours at seed index 0
+// with its test against the paper, and with several seeds the pooled value, its test and the
+// spread; plus a row per experiment for the paper's own test.
+sim::Table summary_table(const ReportInput& in) {
+  const bool many = in.seeds.size() > 1;
+  const std::string n = std::to_string(in.seeds.size());
+  sim::Table t{{"experiment", "row", "measure", "paper", "ours, scene seed index 0 [95 % CI]", "vs paper"}, {}};
+  if (many) t.header.insert(t.header.end(), {"pooled over " + n + " seeds [95 % CI]", "pooled vs paper", "spread over seeds: min to max (each seed)"});
   for (const auto& name : sim::experiment_names()) {
     const auto seeds = across_seeds(in, name);
     if (seeds.empty()) continue;
-    for (const Pooled& p : pool_over_seeds(seeds)) {
-      const bool share = p.k >= 0;
-      const std::string pooled = (share ? std::to_string(p.k) + "/" + std::to_string(p.n) + " = " : "") + value_text(p.value, share) + " [" +
-                                 value_text(p.lo, share) + ", " + value_text(p.hi, share) + "]" + (share ? "" : " (n = " + std::to_string(p.n) + ")");
-      t.rows.push_back({name, p.row, p.what, value_text(p.paper, share), pooled, p.vs_paper.empty() ? "-" : p.vs_paper, spread_text(p.per_seed, share)});
+    const std::vector<Pooled> first = pool_over_seeds({seeds.front()}), all = pool_over_seeds(seeds);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      const Pooled &f = first[i], &p = all[i];
+      std::vector<std::string> row{name, f.row, f.what, value_text(f.paper, f.k >= 0), pooled_text(f), f.vs_paper.empty() ? "-" : f.vs_paper};
+      if (many) row.insert(row.end(), {pooled_text(p), p.vs_paper.empty() ? "-" : p.vs_paper, spread_text(p.per_seed, p.k >= 0)});
+      t.rows.push_back(row);
     }
-    const std::string stem = "figures/seeds_" + name;
-    r.dot_figures.emplace_back(stem, seeds_chart(seeds));
+    std::vector<double> ps;
+    for (const auto* o : seeds)
+      if (auto pv = paper_test_p(*o)) ps.push_back(*pv);
+    if (ps.empty()) continue;
+    const std::string test = name == "exp1" ? "A vs B, exact Mann-Whitney p" : "E_P 0.1 vs 0.5, Fisher p";
+    std::vector<std::string> row{name, test, "p", "< 0.01", sim::fmt_p(ps.front()), "-"};
+    if (many) {
+      std::string each;
+      for (double x : ps) each += (each.empty() ? "" : ", ") + sim::fmt_p(x);
+      row.insert(row.end(), {"-", "-", each});
+    }
+    t.rows.push_back(row);
   }
-  r.doc.heading(3, "Pooled over seeds, and the spread");
-  r.doc.text("Shares pool the counts of every seed (Wilson interval); exp 1 pools every run's survival time (median, exact "
-             "order-statistic interval); exp 2.2 pools every forgetting time (mean, normal 95 % interval of the mean). The pooled "
-             "values are tested against the paper's as the rows above are. Seeds build different maps, so the pooled counts mix "
-             "maps: their interval is that of independent runs and is narrower than the spread over maps warrants; read it beside "
-             "the spread.");
-  r.doc.table(t);
-  for (const auto& [stem, chart] : r.dot_figures)
-    if (stem.rfind("figures/seeds_", 0) == 0) r.doc.figure(stem, chart.title + ": one point per scene seed, the pooled value [95 % CI] and the paper's");
+  return t;
 }
 
 }  // namespace
@@ -86,6 +110,17 @@ Report build_report(const ReportInput& in) {
              "order-statistic 95 % interval; each row of ours is tested against the paper's row (\"consistent with the paper\" "
              "when p >= 0.05, else \"differs, p = ...\").");
   if (in.seeds.empty()) return r;
+  r.doc.heading(2, "Summary");
+  r.doc.text("Each row: the paper's value, ours at the scenes' own seeds with the test against the paper" +
+             std::string(in.seeds.size() > 1 ? ", and over all " + std::to_string(in.seeds.size()) +
+                                                   " scene seeds pooled (counts of every seed; exp 1 every run's survival; exp 2.2 every "
+                                                   "forgetting time, mean with a normal interval) with its test and the spread of the "
+                                                   "per-seed values. Seeds build different maps, so a pooled interval (that of "
+                                                   "independent runs) is narrower than the spread over maps warrants: read the two together"
+                                             : "") +
+             ". Shares are of E_P1 (T-maze: of the left branch).");
+  r.doc.table(summary_table(in));
+  if (in.seeds.size() > 1) criteria_section(r, in);
   const SeedOutcome& first = in.seeds.front();
   r.doc.heading(2, "The paper's experiments at the scenes' own seeds (scene seed index " + std::to_string(first.seed_index) + ")");
   for (const auto& e : first.experiments) {
@@ -101,9 +136,14 @@ Report build_report(const ReportInput& in) {
   if (in.seeds.size() > 1) {
     r.doc.heading(2, "Robustness over " + std::to_string(in.seeds.size()) + " scene seeds");
     r.doc.text("Scene seed index k > 0 replaces every scene's `seed` by one derived from it (sim::scene_seed), so each index builds "
-               "its own maps and draws its own runs; index 0 is the scenes' own seeds (the tables above).");
-    criteria_section(r, in);
-    pooled_section(r, in);
+               "its own maps and draws its own runs; index 0 is the scenes' own seeds (the tables above). The pooled values and "
+               "the seed-by-seed results are in the summary at the top.");
+    for (const auto& name : sim::experiment_names()) {
+      const auto seeds = across_seeds(in, name);
+      if (seeds.empty()) continue;
+      r.dot_figures.emplace_back("figures/seeds_" + name, seeds_chart(seeds));
+      r.doc.figure("figures/seeds_" + name, r.dot_figures.back().second.title + ": one point per scene seed, the pooled value [95 % CI] and the paper's");
+    }
   }
   return r;
 }
