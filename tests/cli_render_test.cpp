@@ -160,6 +160,53 @@ TEST(CliRender, BadInputIsOneLineAndNoFile) {
   const std::string cap = (dir / "cap.json").string();
   write_file(cap, with_captions({{{"t_s", 1}, {"text", "ok"}, {"duration_s", 0}}}));
   expect_error("'" + cap + "'" + out, "cap.json: captions[0].duration_s: expected a number > 0");
+  write_file(cap, with_captions({{{"t_s", 1}, {"text", "ok"}, {"duration_s", 1}, {"on", "lunch"}}}));
+  expect_error("'" + cap + "'" + out, "cap.json: captions[0].on: expected an event name (reload_start");
+  expect_error("'" + kExp1 + "'" + out + " --condition C", "--condition");
+  expect_error("'" + kExp1 + "'" + out + " --map-in '" + missing + "'", "missing.json");
+  expect_error("'" + kExp1 + "'" + out + " --seed -1", "--seed");
+}
+
+// The run's own events place event captions; --slowmo and reading time slow the video down
+// (the overlay and the frame JSON say at which speed), and --from/--to bound the video.
+TEST(CliRender, EventCaptionsAndPacing) {
+  const fs::path dir = scratch_dir("render_pacing");
+  // node_created fires at the first tick (t = 0.05 s): the chain's first caption; the second
+  // waits for the next node after it.
+  write_file(dir / "s.json", with_captions({{{"on", "node_created"}, {"t_s", 0}, {"text", "A first node"}, {"duration_s", 0.5}},
+                                            {{"on", "node_created"}, {"t_s", 0.2}, {"text", "Another node"}, {"duration_s", 0.5}}}));
+  const auto r = run_animat("run '" + (dir / "s.json").string() + "' --duration 3s --out '" + (dir / "out").string() + "' --video '" +
+                                (dir / "v.mp4").string() + "' --size 320x180 --speed 10 --fps 10 --from 0 --to 2 --frames '" +
+                                (dir / "f").string() + "' --every 1 --slowmo 0.5 --slowmo-on node --slowmo-window 0.1",
+                            dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string events = read_file(dir / "out" / "events.csv");
+  ASSERT_NE(events.find("0.05,node_created"), std::string::npos) << events;
+  int first = 0, second = 0, slow = 0, rows = 0;
+  for (int i = 0;; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.json", i);
+    if (!fs::exists(dir / "f" / name)) break;
+    const auto j = nlohmann::json::parse(read_file(dir / "f" / name));
+    ++rows;
+    first += j["caption"] == "A first node";
+    second += j["caption"] == "Another node";
+    slow += j["speed"].get<double>() < 1;
+  }
+  EXPECT_EQ(rows, 40);  // every step of [0, 2] s after the first tick
+  EXPECT_GT(first, 0);
+  EXPECT_GT(second, 0);
+  EXPECT_GT(slow, 0) << "some frames in slow motion";
+  // Bad pacing options: one line naming the option, nothing written.
+  for (const std::string& bad : {std::string("--slowmo -1"), std::string("--slowmo-on lunch"), std::string("--caption-s-per-word 99")}) {
+    const auto e = run_animat("run '" + kExp1 + "' --duration 1s --out '" + (dir / "bad").string() + "' --video '" + (dir / "b.mp4").string() +
+                                  "' " + bad,
+                              dir);
+    EXPECT_EQ(e.exit_code, 2) << bad;
+    EXPECT_EQ(count_lines(e.err), 1) << e.err;
+    EXPECT_NE(e.err.find(bad.substr(0, bad.find(' '))), std::string::npos) << e.err;
+    EXPECT_FALSE(fs::exists(dir / "b.mp4"));
+  }
 }
 
 TEST(CliRender, CaptionsReachTheFrameJsonOfRunFrames) {

@@ -22,6 +22,8 @@
 #include "core/errors.hpp"
 #include "render/bg_frame.hpp"
 #include "render/capture.hpp"
+#include "render/caption_track.hpp"
+#include "render/pacing.hpp"
 #include "render/draw_list.hpp"
 #include "render/frame_json.hpp"
 #include "render/gl_context.hpp"
@@ -414,6 +416,47 @@ TEST(FrameJson, CarriesEverythingTheOverlayShows) {
   EXPECT_TRUE(k["act"].is_null());
 }
 
+// ---- captions and pacing (no GL) -----------------------------------------------------------
+
+TEST(CaptionTrack, EventCaptionsFireInOrderAtTheirEvents) {
+  using animat::sim::SimEvent;
+  using animat::world::Caption;
+  CaptionTrack track({Caption{0, "fixed", 10, ""}, Caption{0, "reload", 5, "reload_start:ReloadEp"},
+                      Caption{0, "then E", 5, "resource_reached:E"}});
+  EXPECT_EQ(track.text_at(1), "fixed");
+  track.observe({SimEvent{2, "resource_reached", "E"}});  // before the reload: not yet its turn
+  EXPECT_EQ(track.text_at(2.5), "fixed");
+  track.observe({SimEvent{3, "reload_start", "ReloadE"}});  // wrong detail
+  track.observe({SimEvent{4, "reload_start", "ReloadEp"}});
+  EXPECT_EQ(track.text_at(4.5), "reload");  // started later than "fixed": wins
+  track.observe({SimEvent{12, "resource_reached", "E"}});
+  EXPECT_EQ(track.text_at(12), "then E");
+  EXPECT_EQ(track.text_at(17), "");
+  const auto r = track.resolved();
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[1].t_s, 4);
+  EXPECT_EQ(r[2].t_s, 12);
+}
+
+TEST(Pacing, SlowsAroundEventsAndForReadingTime) {
+  PacingOptions o;
+  o.speed = 20;
+  o.slowmo_speed = 2;
+  o.window_s = 5;
+  o.s_per_word = 0.5;
+  // A 4-word caption on [100, 110): at least 2 video s, so at most 5 simulated s per video s.
+  const Pacing p(o, {50}, {animat::world::Caption{100, "one two three four", 10, ""}});
+  EXPECT_EQ(p(0), 20);
+  EXPECT_EQ(p(44), 20);
+  EXPECT_EQ(p(46), 2);  // within 5 s before the event
+  EXPECT_EQ(p(55), 2);
+  EXPECT_EQ(p(56), 20);
+  EXPECT_EQ(p(105), 5);
+  EXPECT_EQ(p(110), 20);
+  EXPECT_THROW(parse_pacing_kinds("select,lunch", "--slowmo-on"), animat::InputError);
+  EXPECT_EQ(parse_pacing_kinds("node,reflex", "--slowmo-on").size(), 2u);
+}
+
 // ---- GL: shaders, goldens, overlay ----------------------------------------------------------
 
 class Gl : public ::testing::Test {
@@ -678,7 +721,7 @@ TEST(CaptureTest, VideoClockAndPngWindow) {
   o.height_px = 180;
   o.fps = 10;
   o.speed = 2;     // a video frame every 0.2 simulated s
-  o.from_s = 0.5;  // PNG frames at the same clock from 0.5 s to 1.0 s
+  o.from_s = 0.5;  // video and PNG frames at the same clock from 0.5 s to 1.0 s
   o.to_s = 1.0;
   o.render.font_path = "";
   FrameState s = test_scene();
@@ -691,10 +734,10 @@ TEST(CaptureTest, VideoClockAndPngWindow) {
       if (cap.wants(t, step)) cap.add(s, t, step);
     }
     cap.finish();
-    EXPECT_EQ(cap.video_frames(), 8);  // t = 0, 0.2, ..., 1.4
+    EXPECT_EQ(cap.video_frames(), 3);  // t = 0.5, 0.7, 0.9: the window only
     EXPECT_EQ(cap.png_frames(), 3);    // t = 0.5, 0.7, 0.9 (clock from 0.5 every 0.2)
   }
-  EXPECT_EQ(probe_video(o.video_path).frames, 8);
+  EXPECT_EQ(probe_video(o.video_path).frames, 3);
   const std::string csv = animat::test::read_file(fs::path(o.frames_dir) / "frames.csv");
   // Times in their shortest exact form: 0.7, not 14 * 0.05 = 0.7000000000000001.
   EXPECT_EQ(csv, "frame,t_s,step,png,json\n0,0.5,10,frame_000000.png,frame_000000.json\n1,0.7,14,frame_000001.png,frame_000001.json\n"
@@ -705,6 +748,34 @@ TEST(CaptureTest, VideoClockAndPngWindow) {
   const auto j = nlohmann::json::parse(animat::test::read_file(fs::path(o.frames_dir) / "frame_000001.json"));
   EXPECT_EQ(j["step"], 14);
   EXPECT_EQ(j["dorsal"]["selected"], 1);
+}
+
+// A pacing slows the video clock where it says, and the overlay shows the speed in effect.
+TEST(CaptureTest, PacingSlowsTheVideoClock) {
+  const fs::path dir = scratch_dir("capture_pacing");
+  CaptureOptions o;
+  o.video_path = (dir / "c.mp4").string();
+  o.frames_dir = (dir / "f").string();
+  o.width_px = 64;
+  o.height_px = 64;
+  o.fps = 10;
+  o.speed = 2;  // 0.2 simulated s per frame, 0.05 s inside [0.6, 0.8)
+  o.pacing = [](double t) { return t >= 0.6 - 1e-9 && t < 0.8 - 1e-9 ? 0.5 : 2.0; };
+  o.frames_every_steps = 1;
+  o.render.font_path = "";
+  FrameState s = test_scene();
+  Capture cap(o);
+  for (long step = 0; step <= 28; ++step) {
+    const double t = step * 0.05;
+    if (cap.wants(t, step)) cap.add(s, t, step);
+  }
+  cap.finish();
+  EXPECT_EQ(cap.video_frames(), 11);  // 0, 0.2, 0.4, 0.6, 0.65, 0.7, 0.75, 0.8, 1.0, 1.2, 1.4
+  const auto j = [&](int f) {
+    return nlohmann::json::parse(animat::test::read_file(fs::path(o.frames_dir) / ("frame_0000" + std::to_string(f) + ".json")));
+  };
+  EXPECT_EQ(j(13)["speed"], 0.5);  // step 13, t = 0.65: slow motion
+  EXPECT_EQ(j(20)["speed"], 2);    // t = 1.0
 }
 
 TEST(CaptureTest, CoarseTicksRepeatVideoFramesAndEveryKSteps) {

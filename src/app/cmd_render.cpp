@@ -30,7 +30,7 @@ namespace {
 void add_render_command(CLI::App& app, Action& run) {
   struct Args {
     std::string scene, out, at = "0", size = "1280x720", gl = "osmesa", layers = "all", phase = "test", condition = "A", map_in;
-    std::optional<std::uint64_t> seed;
+    std::string seed;  // digits only (CLI11 would wrap "-1" into an unsigned)
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("render", "Render one still frame of a scene to a PNG");
@@ -61,7 +61,12 @@ void add_render_command(CLI::App& app, Action& run) {
     sim::SimParams sp;
     sp.phase = a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
     sp.condition = a->condition == "A" ? sim::Condition::A : sim::Condition::B;
-    sp.seed = a->seed ? *a->seed : scene.seed;
+    sp.seed = scene.seed;
+    if (!a->seed.empty()) {
+      if (a->seed.size() > 19 || a->seed.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError("--seed", "expected a non-negative integer, got '" + a->seed + "'");
+      sp.seed = std::stoull(a->seed);
+    }
     sp.map_in = a->map_in;
     sim::Simulation simulation(scene, sp);
     render::SimFrameBuilder frames;
@@ -70,7 +75,7 @@ void add_render_command(CLI::App& app, Action& run) {
       frames.observe(simulation);
     }
     // Speed 0: a still (the overlay says so instead of a speed factor).
-    const render::FrameState s = frames.frame(simulation, 0.0, world::caption_at(scene.captions, simulation.state().t_s));
+    const render::FrameState s = frames.frame(simulation, 0.0);
     render::write_still(s, o, gl, a->out);
     std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a->out.c_str(), scene.name.c_str(), simulation.state().t_s, o.width_px,
                 o.height_px);

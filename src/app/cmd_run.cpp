@@ -31,6 +31,7 @@ void add_run_command(CLI::App& app, Action& run) {
   sub->add_option("--map-out", a->map_out, "save the topological map here at the end");
   auto cap = std::make_shared<CaptureCli>();
   add_capture_options(sub, *cap, "--every", 10.0);
+  add_pacing_options(sub, *cap);
   auto script = std::make_shared<std::string>();
   sub->add_option("--script", *script, "replay a script of live-window actions (README, 'animat view'); screenshots render offscreen");
   sub->callback([a, cap, script, &run] { run = [a, cap, script]() {
@@ -44,6 +45,7 @@ void add_run_command(CLI::App& app, Action& run) {
     if (cap->enabled()) {
       co = cap->options();  // validated before anything is written
       co.progress_end_s = setup.rule.max_duration_s;
+      add_pacing(co, *cap, setup.scene, setup.params, setup.rule.max_duration_s);
     }
     sim::Recorder rec(a->out, sample_s, a->channels);
     sim::Simulation simulation(setup.scene, setup.params);
@@ -55,7 +57,7 @@ void add_run_command(CLI::App& app, Action& run) {
         frames.observe(sm);
         const double t = sm.state().t_s;
         const long step = sm.state().tick;
-        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed, world::caption_at(sm.scene().captions, t)), t, step);
+        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed), t, step);
       };
     }
     const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &stop::flag(), on_tick);

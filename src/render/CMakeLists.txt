@@ -27,7 +27,7 @@ set_source_files_properties(${ANIMAT_IMGUI_GL3} PROPERTIES
 
 add_library(animat_render STATIC
   draw_list.cpp draw_world.cpp draw_panels.cpp draw_overlay.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp shaders.cpp live.cpp live_view.cpp
-  image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp
+  image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp caption_track.cpp pacing.cpp
   ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
 target_include_directories(animat_render PRIVATE /usr/include/imgui/backends)
 target_link_libraries(animat_render PUBLIC animat_bg animat_world animat_sim nlohmann_json::nlohmann_json Threads::Threads

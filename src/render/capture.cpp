@@ -117,6 +117,7 @@ Capture::Capture(const CaptureOptions& o) : opt_(o) {
     ctx_ = GlContext::create(opt_.gl);
     renderer_ = std::make_unique<GlRenderer>(opt_.width_px, opt_.height_px, ctx_->get_proc(), opt_.render.font_path);
   }
+  next_video_s_ = std::max(opt_.clock_origin_s, opt_.from_s);
   stop::enter();
   worker_ = std::thread([this] { work(); });
 }
@@ -142,11 +143,25 @@ const std::string& Capture::codec_name() const {
   return video_ ? video_->codec_name() : none;
 }
 
+double Capture::video_speed(double t_s) const {
+  const double v = opt_.pacing ? opt_.pacing(t_s) : opt_.speed;
+  return std::isfinite(v) && v > 0 ? v : opt_.speed;
+}
+
 long Capture::video_due(double t_s) const {
   if (!video_) return 0;
-  // Frames i with i * speed / fps <= t, i.e. floor(t fps / speed) + 1 of them in total.
-  const long total = static_cast<long>(std::floor((t_s - opt_.clock_origin_s) * opt_.fps / opt_.speed + kTimeEps)) + 1;
-  return std::max(0L, total - video_queued_);
+  long n = 0;
+  for (double next = next_video_s_; next <= t_s + kTimeEps && next <= opt_.to_s + kTimeEps; next += video_speed(next) / opt_.fps) ++n;
+  return n;
+}
+
+double Capture::advance_video_clock(double t_s) {
+  double speed = video_speed(next_video_s_);
+  while (next_video_s_ <= t_s + kTimeEps && next_video_s_ <= opt_.to_s + kTimeEps) {
+    speed = video_speed(next_video_s_);
+    next_video_s_ += speed / opt_.fps;
+  }
+  return speed;
 }
 
 bool Capture::png_due(double t_s, long step) const {
@@ -180,14 +195,18 @@ void Capture::add(const FrameState& s, double t_s, long step) {
   rethrow_worker_error();
   job.rgba.resize(static_cast<size_t>(opt_.width_px) * opt_.height_px * 4);
   if (ctx_) ctx_->make_current();  // another context (a still renderer's) may be current
-  // PNG frames every K steps without a video are stills, not frames of a clock: their overlay
-  // says so instead of showing a speed factor nothing plays at.
-  std::optional<FrameState> still;
+  // The overlay shows the speed in effect: the pacing's for a video frame; PNG frames every K
+  // steps without a video are stills, not frames of a clock, and say so.
+  const double speed = repeats > 0 ? advance_video_clock(t_s) : opt_.speed;
+  std::optional<FrameState> patched;
   if (!video_ && opt_.frames_every_steps > 0) {
-    still = s;
-    still->overlay.speed_factor = 0;
+    patched = s;
+    patched->overlay.speed_factor = 0;
+  } else if (opt_.pacing && repeats > 0) {
+    patched = s;
+    patched->overlay.speed_factor = speed;
   }
-  const FrameState& f = still ? *still : s;
+  const FrameState& f = patched ? *patched : s;
   renderer_->draw(build_draw_list(f, opt_.render), f);
   renderer_->read_rgba(job.rgba.data());
   job.video_repeats = static_cast<int>(repeats);

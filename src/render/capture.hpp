@@ -6,10 +6,13 @@
 //                  if (cap.interrupted()) break;   // Ctrl-C / SIGTERM
 //   cap.finish();                            // drains, finalises the MP4, commits frames.csv
 //
-// Timing: video frame i shows simulated time i * speed / fps (speed = simulated seconds per
-// video second); it is taken from the first tick at or after that time, and repeated if one
-// tick spans several frames. PNG frames are taken at the same clock by default, or every K
-// ticks (`frames_every_steps`), inside [from_s, to_s].
+// Timing: the video covers [from_s, to_s]; its first frame shows from_s (or clock_origin_s),
+// and each next one the previous time + speed / fps, where speed (simulated seconds per video
+// second) is `speed` or, with a pacing, pacing(t) (slow motion around events, reading time for
+// captions). A frame is taken from the first tick at or after its time, and repeated if one
+// tick spans several frames. PNG frames are taken at the constant `speed` clock by default, or
+// every K ticks (`frames_every_steps`), inside [from_s, to_s]. The overlay shows the speed in
+// effect.
 //
 // Threads: rendering and read-back run on the calling thread (it owns the GL context); a worker
 // thread converts, encodes and writes (video frames, PNG, JSON), so encoding overlaps with
@@ -21,6 +24,7 @@
 #include <cstdint>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -52,9 +56,10 @@ struct CaptureOptions {
   GlBackend gl = GlBackend::OSMesa;
   RenderOptions render;     // layers, font (size is taken from width_px/height_px)
   double progress_end_s = 0;  // > 0 and stderr a terminal: a progress bar up to this time
-  // Recording started mid-run (the live window, scripts): video frame i shows simulated time
-  // clock_origin_s + i * speed / fps.
+  // Recording started mid-run (the live window, scripts): the video starts at clock_origin_s.
   double clock_origin_s = 0;
+  // Non-empty: the video's speed at simulated time t (render/pacing.hpp), instead of `speed`.
+  std::function<double(double)> pacing;
   // Non-null: render on the context current on the calling thread (the live window's, loaded
   // through this function) instead of creating an offscreen one; `gl` is then unused.
   GetProcFn current_context = nullptr;
@@ -123,6 +128,7 @@ class Capture {
   std::unique_ptr<VideoEncoder> video_;
   std::unique_ptr<AtomicFile> frames_csv_;
   long video_queued_ = 0, png_count_ = 0, png_clock_ = 0;
+  double next_video_s_ = 0;  // simulated time of the next video frame
   bool finished_ = false;
   double last_progress_wall_ = -1;
 
@@ -135,7 +141,9 @@ class Capture {
   std::thread worker_;
 
   bool png_due(double t_s, long step) const;
-  long video_due(double t_s) const;
+  long video_due(double t_s) const;  // frames due by t (next_video_s_ unchanged)
+  double video_speed(double t_s) const;
+  double advance_video_clock(double t_s);  // past t; returns the speed of the last frame
   void work();
   void rethrow_worker_error();
   void progress(double t_s, bool final);

@@ -57,7 +57,7 @@ void build_overlay(Builder& b, const OverlayValues& v, Box box) {
   float y = b.begin_panel(box, v.title.empty() ? std::string("state") : v.title);
   const float r = b.row(12);
   // The real speed: simulated seconds per video (or window) second; 0 for a still.
-  const std::string speed = v.speed_factor > 0 ? fmt("speed x%g (simulated s per video s)", v.speed_factor) : std::string("still frame");
+  const std::string speed = v.speed_factor > 0 ? fmt("speed x%.3g (simulated s per video s)", v.speed_factor) : std::string("still frame");
   b.text({box.x0 + 8 * s, y}, fmt("t = %.1f s    ", v.t_s) + speed, 12);
   y += r;
   const Box left{box.x0 + 8 * s, y, box.x0 + box.w() * 0.55f, box.y1};

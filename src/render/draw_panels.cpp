@@ -206,7 +206,7 @@ void build_timeline(Builder& b, const Timeline& t, Box box) {
       if (!(m > -0.1)) continue;  // output at least 1.1 T: nothing drawn
       // Disinhibited (m > 0): the selection colour, brighter with the margin; just above the
       // threshold (-0.1 < m <= 0): a dim gray, "nearly selected".
-      const Color c = m > 0 ? with_alpha(palette::kDisinhibited, 0.45 + 0.55 * clamp01(m)) : with_alpha(palette::kEpOut, 0.3);
+      const Color c = m > 0 ? with_alpha(palette::kDisinhibited, 0.45 + 0.55 * clamp01(m)) : with_alpha(palette::kEpOut, 0.2);
       b.rect(row_box(ch, x0, x0 + cw), c, kZData, Tag::TimelineCell, ch);
     }
   }

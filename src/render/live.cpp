@@ -21,13 +21,11 @@ void LiveFrames::on_tick() {
   if (!capture_) return;
   const double t = sim_.state().t_s;
   const long step = sim_.state().tick;
-  if (capture_->wants(t, step)) capture_->add(builder_.frame(sim_, record_.speed, caption()), t, step);
+  if (capture_->wants(t, step)) capture_->add(builder_.frame(sim_, record_.speed), t, step);
 }
 
-// The scene's caption in effect, as `animat run --video` draws it.
-std::string LiveFrames::caption() const { return world::caption_at(sim_.scene().captions, sim_.state().t_s); }
 
-FrameState LiveFrames::frame(double speed_factor) const { return builder_.frame(sim_, speed_factor, caption()); }
+FrameState LiveFrames::frame(double speed_factor) const { return builder_.frame(sim_, speed_factor); }
 
 void LiveFrames::set_layer(const std::string& name, bool on, const std::string& where) {
   const std::uint32_t bit = parse_layers(name, where);
@@ -45,7 +43,7 @@ void LiveFrames::record_start(const std::string& path) {
   capture_ = std::make_unique<Capture>(co);
   recording_path_ = path;
   const double t = sim_.state().t_s;
-  capture_->add(builder_.frame(sim_, record_.speed, caption()), t, sim_.state().tick);  // the first frame: now
+  capture_->add(builder_.frame(sim_, record_.speed), t, sim_.state().tick);  // the first frame: now
 }
 
 void LiveFrames::record_stop() {

@@ -44,7 +44,6 @@ class LiveFrames {
   SimFrameBuilder builder_;
   std::unique_ptr<Capture> capture_;
   std::string recording_path_;
-  std::string caption() const;
 };
 
 // What a click at pixel `p` of a frame hits (-1: nothing): the resource whose square holds

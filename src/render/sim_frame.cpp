@@ -34,6 +34,8 @@ void SimFrameBuilder::observe_timeline(const sim::Simulation& sim) {
 
 void SimFrameBuilder::observe(const sim::Simulation& sim) {
   const sim::SimState& s = sim.state();
+  if (!captions_ready_) captions_ = CaptionTrack(sim.scene().captions), captions_ready_ = true;
+  captions_.observe(s.events);
   observe_timeline(sim);
   const auto& start = sim.scene().start;
   if (s.t_s + 1e-9 < next_sample_s_) return;
@@ -49,7 +51,7 @@ void SimFrameBuilder::observe(const sim::Simulation& sim) {
   while (e_.size() > keep) e_.pop_front(), ep_.pop_front(), d_.pop_front();
 }
 
-FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_factor, const std::string& caption) const {
+FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_factor) const {
   const sim::SimState& s = sim.state();
   FrameState f = world_frame(sim.world());
   fill_perception(f, s.perception, sim.scene().sensors.sonar_range_m);
@@ -108,7 +110,7 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   o.Ep_history.assign(ep_.begin(), ep_.end());
   o.D_history.assign(d_.begin(), d_.end());
   o.history_span_s = e_.size() > 1 ? static_cast<double>(e_.size() - 1) * sample_s_ : 0.0;
-  f.caption = caption;
+  f.caption = captions_ready_ ? captions_.text_at(s.t_s) : world::caption_at(sim.scene().captions, s.t_s);
   f.caption_band = !sim.scene().captions.empty();
   return f;
 }

@@ -6,6 +6,7 @@
 #pragma once
 #include <deque>
 
+#include "render/caption_track.hpp"
 #include "render/frame_state.hpp"
 #include "sim/simulation.hpp"
 
@@ -19,8 +20,10 @@ class SimFrameBuilder {
   explicit SimFrameBuilder(double trail_s = 600, double history_s = 600, double sample_s = 1.0, double timeline_s = 60,
                            double timeline_sample_s = 0.25);
   void observe(const sim::Simulation& s);
-  // The caption band is reserved whenever the scene has captions (even between two).
-  FrameState frame(const sim::Simulation& s, double speed_factor, const std::string& caption = "") const;
+  // The caption is the scene's in effect (CaptionTrack: event captions at this run's events);
+  // its band is reserved whenever the scene has captions (even between two).
+  FrameState frame(const sim::Simulation& s, double speed_factor) const;
+  const CaptionTrack& captions() const { return captions_; }
 
  private:
   double trail_s_, history_s_, sample_s_, next_sample_s_ = 0;
@@ -30,6 +33,8 @@ class SimFrameBuilder {
   std::deque<std::vector<float>> columns_;
   std::vector<float> column_;  // the column being filled
   int dorsal_channels_ = 0, ventral_channels_ = 0;
+  CaptionTrack captions_;
+  bool captions_ready_ = false;
   void observe_timeline(const sim::Simulation& s);
 };
 

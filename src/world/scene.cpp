@@ -34,7 +34,7 @@ const Region* Scene::region(const std::string& n) const {
 std::string caption_at(const std::vector<Caption>& captions, double t_s) {
   const Caption* best = nullptr;
   for (const Caption& c : captions)
-    if (c.t_s <= t_s && t_s < c.t_s + c.duration_s && (!best || c.t_s >= best->t_s)) best = &c;
+    if (c.on.empty() && c.t_s <= t_s && t_s < c.t_s + c.duration_s && (!best || c.t_s >= best->t_s)) best = &c;
   return best ? best->text : std::string();
 }
 
@@ -343,6 +343,16 @@ void read_captions(const Ctx& c, const json& j, Scene& s) {
     if (!d.is_number() || !std::isfinite(d.get<double>()) || !(d.get<double>() > 0) || d.get<double>() > 1e9)
       c.fail(o.at("duration_s"), "expected a number > 0 (simulated seconds), got " + shown(d));
     cap.duration_s = d.get<double>();
+    if (const json* on = o.opt("on")) {
+      std::string known;
+      for (const char* e : kCaptionEvents) known += std::string(known.empty() ? "" : ", ") + e;
+      const std::string want = "expected an event name (" + known + "), optionally ':DETAIL', got ";
+      if (!on->is_string()) c.fail(o.at("on"), want + shown(*on));
+      cap.on = on->get<std::string>();
+      const std::string what = cap.on.substr(0, cap.on.find(':'));
+      if (std::none_of(std::begin(kCaptionEvents), std::end(kCaptionEvents), [&](const char* e) { return what == e; }))
+        c.fail(o.at("on"), want + shown(*on));
+    }
     o.done();
     s.captions.push_back(std::move(cap));
   }

@@ -119,15 +119,24 @@ struct Protocol {
 
 // A teaching caption drawn into captured frames (issue 6), on simulated time (the run's t_s,
 // as the overlay shows it, counted from the start of the phase): shown on [t_s, t_s + duration_s).
+// With `on` (an event, "reload_start" or "reload_start:ReloadEp", sim::SimEvent's what and
+// detail) it is shown instead from the first such event at or after t_s and after the previous
+// event caption of the list started (render::CaptionTrack), so that a caption narrates what
+// this run does whatever its timing.
 struct Caption {
   double t_s = 0;
   std::string text;
   double duration_s = 0;
+  std::string on;  // "": fixed time
 };
+// Event names a caption's `on` accepts (sim::SimEvent::what).
+inline constexpr const char* kCaptionEvents[] = {"reload_start", "reload_stop", "resource_reached", "resource_appeared",
+                                                 "resource_removed", "resource_exhausted", "node_created"};
 inline constexpr std::size_t kCaptionMaxChars = 160;  // about two lines of the caption box
 
 // The caption in effect at simulated time t: among the captions with t_s <= t < t_s + duration_s,
 // the one that started last (on equal starts, the one later in the list); "" when none is.
+// Event captions (`on`) are skipped: their times are the run's (render::CaptionTrack).
 std::string caption_at(const std::vector<Caption>& captions, double t_s);
 
 struct Scene {
