@@ -5,8 +5,9 @@
 # still PNG of the scene.
 #
 # The clip is chosen by a rule from the run's own events (the model may change, so no time is
-# hard-coded): a first run of up to an hour writes events.csv; the clip goes from 20 s before
-# the first reload_start of ReloadEp to 20 s after the reload_stop of the next ReloadE. The
+# hard-coded): a first run of up to an hour writes events.csv; tools/reload_clip.sh picks
+# from 20 s before the first reload_start of ReloadEp to 20 s after the reload_stop of the
+# next ReloadE. The
 # second run films that window at x20 with slow motion (x2) within 5 s of every selection and
 # reload, and the scene's event captions at reading pace.
 set -euo pipefail
@@ -15,12 +16,8 @@ bash tools/setup.sh
 bash tools/build.sh release
 mkdir -p out
 ./build/animat run scenes/exp1.json --condition A --duration 60min --out out/exp1_events
-read -r from to < <(awk -F, '
-  $2 == "reload_start" && $3 == "ReloadEp" && !ep { ep = $1 }
-  ep && $2 == "reload_start" && $3 == "ReloadE" && $1 > ep && !e { e = $1 }
-  e && $2 == "reload_stop" && $3 == "ReloadE" && $1 > e && !stop { stop = $1 }
-  END { if (!stop) exit 1; f = ep - 20; if (f < 0) f = 0; printf "%.2f %.2f\n", f, stop + 20 }' out/exp1_events/events.csv) ||
-  { echo "main job: no ReloadEp followed by a ReloadE in the first hour (out/exp1_events/events.csv)" >&2; exit 1; }
+clip=$(bash tools/reload_clip.sh out/exp1_events/events.csv)
+read -r from to <<<"$clip"
 echo "main job: filming t = ${from} s .. ${to} s (first ReloadE_P - 20 s .. end of the next ReloadE + 20 s)"
 ./build/animat run scenes/exp1.json --condition A --duration "${to}s" --out out/exp1_run \
   --video out/exp1.mp4 --from "$from" --to "$to" --speed 20 --slowmo 2 --slowmo-on select,reload

@@ -87,7 +87,7 @@ struct Builder {
 void build_world(Builder& b, const FrameState& st, const RenderOptions& o, const WorldPixels& wm);
 void build_dorsal(Builder& b, const DorsalView& v, Box box);
 void build_ventral(Builder& b, const FrameState& st, Box box);
-void build_overlay(Builder& b, const OverlayValues& v, Box box);
+void build_overlay(Builder& b, const OverlayValues& v, bool animat, Box box);
 void build_legend(Builder& b, const FrameState& st, std::uint32_t layers, Box box);
 void build_timeline(Builder& b, const Timeline& t, Box box);
 void build_caption(Builder& b, const std::string& text, Box box);

@@ -115,7 +115,7 @@ DrawList build_draw_list(const FrameState& st, const RenderOptions& o) {
     detail::build_world(b, st, o, wm);
   }
   if (!l.legend.empty()) detail::build_legend(b, st, o.layers, inset(l.legend, gap));
-  if (!l.overlay.empty()) detail::build_overlay(b, st.overlay, inset(l.overlay, gap));
+  if (!l.overlay.empty()) detail::build_overlay(b, st.overlay, st.animat.present, inset(l.overlay, gap));
   if (!l.dorsal.empty()) detail::build_dorsal(b, st.dorsal, inset(l.dorsal, gap));
   if (!l.ventral.empty()) detail::build_ventral(b, st, inset(l.ventral, gap));
   if (!l.timeline.empty()) detail::build_timeline(b, st.timeline, inset(l.timeline, gap));

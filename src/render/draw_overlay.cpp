@@ -52,7 +52,7 @@ void history_plot(Builder& b, const OverlayValues& v, Box area) {
 
 }  // namespace
 
-void build_overlay(Builder& b, const OverlayValues& v, Box box) {
+void build_overlay(Builder& b, const OverlayValues& v, bool animat, Box box) {
   const float s = b.s;
   float y = b.begin_panel(box, v.title.empty() ? std::string("state") : v.title);
   const float r = b.row(12);
@@ -75,15 +75,17 @@ void build_overlay(Builder& b, const OverlayValues& v, Box box) {
   }
   // Right: the history plot, then the executed act and the motor command (why it stands).
   const float rx0 = left.x1 + 14 * s + b.px(11), rx1 = box.x1 - 8 * s;
-  const int rows = v.heading_rad ? 2 : 3;
+  const int rows = v.heading_rad || !animat ? 2 : 3;
   const float text_y = box.y1 - rows * r - 3 * s;
   const bool hist = !v.E_history.empty() || !v.Ep_history.empty() || !v.D_history.empty();
   if (hist) history_plot(b, v, {rx0, left.y0 + b.px(11) / 2, rx1, text_y - b.row(11) - 2 * s});
   b.text({rx0, text_y}, "act: " + (v.selected_act.empty() ? std::string("none") : v.selected_act), 12, Align::Left,
          v.selected_act.empty() ? palette::kText : palette::kDisinhibited);
-  b.text({rx0, text_y + r}, v.heading_rad ? fmt("motor: %.0f deg", deg360(*v.heading_rad)) : std::string("motor: stands"), 12,
-         Align::Left, palette::kMotor, Tag::MotorHeading, 2);
-  if (!v.heading_rad) b.text({rx0, text_y + 2 * r}, v.stand_reason, 11, Align::Left, palette::kDimText, Tag::MotorHeading, 2);
+  // Without an animat (a BG trace) the heading is the ventral readout, not a motor command.
+  const char* name = animat ? "motor" : "heading";
+  b.text({rx0, text_y + r}, v.heading_rad ? fmt("%s: %.0f deg", name, deg360(*v.heading_rad)) : fmt("%s: %s", name, animat ? "stands" : "none"),
+         12, Align::Left, animat ? palette::kMotor : palette::kVentralChoice, animat ? Tag::MotorHeading : Tag::VentralHeading, 2);
+  if (!v.heading_rad && animat) b.text({rx0, text_y + 2 * r}, v.stand_reason, 11, Align::Left, palette::kDimText, Tag::MotorHeading, 2);
 }
 
 void build_legend(Builder& b, const FrameState& st, std::uint32_t layers, Box box) {
@@ -130,7 +132,7 @@ void build_legend(Builder& b, const FrameState& st, std::uint32_t layers, Box bo
     entry(Ring, palette::kReflex, "reflex (avoid)");
   }
   heading("headings");
-  if (layers & kLayerMap) entry(Arrow, palette::kPlan, "plan (map)");
+  if (world && (layers & kLayerMap)) entry(Arrow, palette::kPlan, "plan (map)");
   entry(Arrow, palette::kVentralChoice, "ventral choice");
   if (world) entry(Arrow, palette::kMotor, "motor command");
   heading("BG salience, output");

@@ -79,7 +79,7 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
     const float y = y_of(t);
     b.line({area.x0, y}, {area.x1, y}, 1, t == 0 ? kAxis : kGrid, kZPanel, Tag::Axis);
     if (t == 0 || t == 0.5 * top || t == top)
-      b.text({area.x0 - 4 * s, y - b.px(11) / 2}, fmt("%g", t), 11, Align::Right, palette::kDimText, Tag::Axis);
+      b.text({area.x0 - 4 * s, y - b.px(11) / 2}, fmt("%.2g", t), 11, Align::Right, palette::kDimText, Tag::Axis);
   }
   const auto& ep = v.ep();
   for (int k = 0; k < n; ++k) {
@@ -173,7 +173,7 @@ void build_ventral(Builder& b, const FrameState& st, Box box) {
   const P2 at[3] = {{cx1, ty}, {cx0, ty + r12}, {cx1, ty + r12}};
   const char* short_name[3] = {"plan", "choice", "motor"};
   for (size_t i = 0; i < hs.size(); ++i) {
-    if (i == 2 && !st.animat.present) continue;
+    if (i != 1 && !st.animat.present) continue;  // a BG trace: no plan, no motor command
     const std::string val = hs[i].rad ? fmt("%.0f deg", deg360(*hs[i].rad)) : std::string(i == 2 ? "stands" : "none");
     b.text(at[i], std::string(short_name[i]) + " " + val, 12, Align::Left, hs[i].color, hs[i].tag, 1);
   }
