@@ -108,74 +108,144 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
   }
 }
 
-// The step is plain loops over restrict pointers. GCC compiles it twice (baseline x86-64 and
-// AVX2, picked at run time by target_clones): the loops auto-vectorise, and since every loop
-// is element-wise (no reassociation; ISO C++ mode does not contract into FMA) both versions give
-// bit-identical results. The two sums are sequential scalar loops in both. Measured with
-// callgrind: 1.49e9 -> 1.00e9 instructions for 200k coupled steps.
+// The step is one fused pass over the channels, a block of channels at a time (each block's
+// eight inputs, then its eight Euler updates), written with GCC vector types: blocks of 4 (the
+// 36 ventral channels are 9 blocks), of 2 (the 2 dorsal channels are one), then single
+// channels for any rest. Channel i's inputs read only channel i's previous outputs and the sums
+// computed before the pass, so fusing changes no value; every lane does exactly the scalar
+// arithmetic in the same order (element-wise; ISO C++ mode does not contract into FMA), so the
+// results are those of a scalar loop, bit for bit. GCC compiles the step twice (baseline x86-64,
+// where a 4-lane vector is two SSE2 registers, and AVX2, picked at run time by target_clones);
+// both give the same bits. The sums are sequential scalar loops in both. (A fused plain loop
+// does not auto-vectorise: GCC cannot prove 24 arrays apart.) Measured with callgrind
+// (BM_CoupledStep, README "Speed"): 4,597 -> 3,405 instructions per coupled step, of which the
+// circular lateral sum is 1,190.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define ANIMAT_CLONES __attribute__((target_clones("default", "avx2")))
 #else
 #define ANIMAT_CLONES
 #endif
 
+namespace {
+
+typedef double v4d __attribute__((vector_size(32)));
+// Inlined into each clone of step(), so that the AVX2 clone runs them with AVX2.
+#define ANIMAT_INLINE inline __attribute__((always_inline))
+
+// Unaligned loads and stores of a block (a vector type aliases its element type only, so a
+// store into an array does not make the compiler reload the pointers and constants).
+template <class V> struct Unaligned { typedef V type; };
+template <> struct Unaligned<v4d> { typedef double type __attribute__((vector_size(32), aligned(8))); };
+template <> struct Unaligned<v2d> { typedef double type __attribute__((vector_size(16), aligned(8))); };
+// (The load is an out-parameter: a 4-lane return value would change the baseline ABI.)
+template <class V>
+ANIMAT_INLINE void load(V& v, const double* p) {
+  v = *reinterpret_cast<const typename Unaligned<V>::type*>(p);
+}
+template <class V>
+ANIMAT_INLINE void store(double* p, const V& v) {
+  *reinterpret_cast<typename Unaligned<V>::type*>(p) = v;
+}
+
+// What one pass reads, copied out of the model and the state once per step.
+struct Pass {
+  double* a[kNucleusCount];
+  double* y[kNucleusCount];
+  double* in[kNucleusCount];
+  const double* S;
+  double eps[kNucleusCount], slope[kNucleusCount];
+  double g1, g2, gp_common, ep_common, trn_sum, k;
+  double w_gp_stn, w_d2_gp, w_d1_ep, w_gp_ep, w_p_vl, w_ep_vl, w_trn_vl, w_vl_trn, w_p_trn, w_vl_p;
+};
+
+// Euler update of nucleus nu on a block: a += (I - a) k, y = f(a), f a clamp since m > 0.
+template <class V>
+ANIMAT_INLINE void euler(const Pass& c, int nu, int i, const V& input) {
+  const V zero = V{} * 0.0, one = zero + 1.0;
+  store(c.in[nu] + i, input);
+  V a0;
+  load(a0, c.a[nu] + i);
+  const V ai = a0 + (input - a0) * c.k;
+  store(c.a[nu] + i, ai);
+  const V yi = c.slope[nu] * (ai - c.eps[nu]);
+  store(c.y[nu] + i, yi < zero ? zero : (yi > one ? one : yi));
+}
+
+// One block of channels starting at i (V: double, v2d or v4d).
+template <class V>
+ANIMAT_INLINE void step_block(const Pass& c, int i) {
+  V sv, yd1, yd2, ygp, yep, yvl, ytrn, yp, l1, l2;
+  load(sv, c.S + i), load(l1, c.in[D1] + i), load(l2, c.in[D2] + i);  // I_D1, I_D2: the lateral sums
+  load(yd1, c.y[D1] + i), load(yd2, c.y[D2] + i), load(ygp, c.y[GP] + i), load(yep, c.y[EP] + i);
+  load(yvl, c.y[VL] + i), load(ytrn, c.y[TRN] + i), load(yp, c.y[P] + i);
+  // Inputs, all from the previous outputs.
+  const V in_d1 = c.g1 * sv - l1;
+  const V in_d2 = c.g2 * sv - l2;
+  const V in_stn = sv - c.w_gp_stn * ygp;
+  const V in_gp = -c.w_d2_gp * yd2 + c.gp_common;
+  const V in_ep = -c.w_d1_ep * yd1 - c.w_gp_ep * ygp + c.ep_common;
+  const V in_vl = c.w_p_vl * yp - c.w_ep_vl * yep - c.w_trn_vl * (c.trn_sum - ytrn);
+  const V in_trn = c.w_vl_trn * yvl + c.w_p_trn * yp;
+  const V in_p = c.w_vl_p * yvl;
+  euler(c, D1, i, in_d1);
+  euler(c, D2, i, in_d2);
+  euler(c, STN, i, in_stn);
+  euler(c, GP, i, in_gp);
+  euler(c, EP, i, in_ep);
+  euler(c, VL, i, in_vl);
+  euler(c, TRN, i, in_trn);
+  euler(c, P, i, in_p);
+}
+
+// Everything after the lateral sums.
+ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double* S, double extra_ep_input) {
+  const GprParams& p = m.params;
+  const int n = m.channels;
+  Pass c;
+  for (int nu = 0; nu < kNucleusCount; ++nu) {
+    c.a[nu] = s.a[nu].data(), c.y[nu] = s.y[nu].data(), c.in[nu] = s.input[nu].data();
+    c.eps[nu] = p.transfer[nu].eps, c.slope[nu] = p.transfer[nu].m;
+  }
+  c.S = S;
+  double stn_sum = 0.0, trn_sum = 0.0;
+  for (int i = 0; i < n; ++i) stn_sum += c.y[STN][i];
+  for (int i = 0; i < n; ++i) trn_sum += c.y[TRN][i];
+  c.g1 = 1.0 + p.dopamine, c.g2 = 1.0 - p.dopamine;
+  c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
+  c.trn_sum = trn_sum, c.k = m.k;
+  c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
+  c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
+  c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) step_block<v4d>(c, i);
+  if (i + 2 <= n) step_block<v2d>(c, i), i += 2;
+  for (; i < n; ++i) step_block<double>(c, i);
+}
+
+// The uniform lateral sum of 2 channels: Eigen's y.sum() - y[i] scaled, written out.
+inline void uniform_pair(const LoopModel& m, const double* y, double* out) {
+  const double total = y[0] + y[1];
+  out[0] = m.params.w_lateral * (total - y[0]);
+  out[1] = m.params.w_lateral * (total - y[1]);
+}
+
+}  // namespace
+
 ANIMAT_CLONES
 void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extra_ep_input) {
-  const GprParams& p = m.params;
   auto& I = s.input;
   assert(S.size() == m.channels);
   const int n = m.channels;
   if (m.shape == LateralShape::Circular && n % 2 == 0) {
     circular_pair(m, s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
+  } else if (m.shape == LateralShape::Uniform && n == 2) {
+    uniform_pair(m, s.y[D1].data(), I[D1].data());
+    uniform_pair(m, s.y[D2].data(), I[D2].data());
   } else {
     lateral_sum(m, s.y[D1], I[D1]);
     lateral_sum(m, s.y[D2], I[D2]);
   }
-  const double* __restrict sv = S.data();
-  const double* __restrict yd1 = s.y[D1].data();
-  const double* __restrict yd2 = s.y[D2].data();
-  const double* __restrict ystn = s.y[STN].data();
-  const double* __restrict ygp = s.y[GP].data();
-  const double* __restrict yep = s.y[EP].data();
-  const double* __restrict yvl = s.y[VL].data();
-  const double* __restrict ytrn = s.y[TRN].data();
-  const double* __restrict yp = s.y[P].data();
-  double stn_sum = 0.0, trn_sum = 0.0;
-  for (int i = 0; i < n; ++i) stn_sum += ystn[i];
-  for (int i = 0; i < n; ++i) trn_sum += ytrn[i];
-  const double ep_common = p.w_stn_ep * stn_sum + extra_ep_input, gp_common = p.w_stn_gp * stn_sum;
-  const double g1 = 1.0 + p.dopamine, g2 = 1.0 - p.dopamine;
-  double* __restrict i1 = I[D1].data();
-  double* __restrict i2 = I[D2].data();
-  double* __restrict istn = I[STN].data();
-  double* __restrict igp = I[GP].data();
-  double* __restrict iep = I[EP].data();
-  double* __restrict ivl = I[VL].data();
-  double* __restrict itrn = I[TRN].data();
-  double* __restrict ip = I[P].data();
-  // Inputs (I_D1 and I_D2 hold the lateral sums on entry), all from the previous outputs.
-  for (int i = 0; i < n; ++i) i1[i] = g1 * sv[i] - i1[i];
-  for (int i = 0; i < n; ++i) i2[i] = g2 * sv[i] - i2[i];
-  for (int i = 0; i < n; ++i) istn[i] = sv[i] - p.w_gp_stn * ygp[i];
-  for (int i = 0; i < n; ++i) igp[i] = -p.w_d2_gp * yd2[i] + gp_common;
-  for (int i = 0; i < n; ++i) iep[i] = -p.w_d1_ep * yd1[i] - p.w_gp_ep * ygp[i] + ep_common;
-  for (int i = 0; i < n; ++i) ivl[i] = p.w_p_vl * yp[i] - p.w_ep_vl * yep[i] - p.w_trn_vl * (trn_sum - ytrn[i]);
-  for (int i = 0; i < n; ++i) itrn[i] = p.w_vl_trn * yvl[i] + p.w_p_trn * yp[i];
-  for (int i = 0; i < n; ++i) ip[i] = p.w_vl_p * yvl[i];
-  // Then every nucleus: a += (I - a) dt / tau, y = f(a); f is a clamp since m > 0.
-  const double k = m.k;
-  for (int nu = 0; nu < kNucleusCount; ++nu) {
-    double* __restrict an = s.a[nu].data();
-    double* __restrict yn = s.y[nu].data();
-    const double* __restrict in = I[nu].data();
-    const double eps = p.transfer[nu].eps, slope = p.transfer[nu].m;
-    for (int i = 0; i < n; ++i) {
-      const double ai = an[i] + (in[i] - an[i]) * k;
-      an[i] = ai;
-      const double yi = slope * (ai - eps);
-      yn[i] = yi < 0.0 ? 0.0 : (yi > 1.0 ? 1.0 : yi);
-    }
-  }
+  step_channels(m, s, S.data(), extra_ep_input);
 }
 
 void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
