@@ -1,5 +1,6 @@
 #include "animat/senses.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,10 +52,20 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
   const double dr = kSectorRad / n_, a0 = ray_angle(n_, 0);
   std::fill(t_.begin(), t_.end(), kInf);
   std::fill(seg_.begin(), seg_.end(), -1);
+  // Nearest segments first: a ray whose nearest hit so far is closer than a segment's nearest
+  // point cannot hit that segment nearer, so most rays skip the far segments behind the near
+  // ones. The result does not depend on the order: a ray keeps the least distance, and among
+  // equal distances the lowest segment index, as the index-order loop with a strict < does.
+  order_.clear();
   for (std::size_t s = 0; s < segs.size(); ++s) {
+    if (world::cross(segs[s].a - p, segs[s].b - p) == 0.0) continue;  // edge-on: no ray hits it
+    order_.push_back({world::point_segment_distance(p, segs[s].a, segs[s].b), static_cast<int>(s)});
+  }
+  std::sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [dist, si] : order_) {
+    const auto s = static_cast<std::size_t>(si);
     const Vec2 da = segs[s].a - p, db = segs[s].b - p;
     const double c = world::cross(da, db);
-    if (c == 0.0) continue;  // seen edge-on: no ray hits it (see ray_segment)
     const double pa = std::atan2(da.y, da.x), pb = std::atan2(db.y, db.x);
     // The arc the segment spans, counter-clockwise from `start`, is less than pi wide.
     const double start = c > 0 ? pa : pb;
@@ -63,12 +74,16 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     // Candidate rays, widened by one on each side; the exact test below decides.
     const int first = static_cast<int>(std::ceil(s0 / dr)) - 1;
     const int last = static_cast<int>(std::floor((s0 + sweep) / dr)) + 1;
+    // No computed hit on this segment is below `bound` (1 um under its nearest point: far
+    // more than the rounding of either distance in an arena of metres).
+    const double bound = dist - 1e-6;
     for (int i = first; i <= last; ++i) {
-      const int r = ((i % R) + R) % R;
-      const double t = world::ray_segment(p, dirs_[static_cast<std::size_t>(r)], segs[s].a, segs[s].b);
-      if (t >= 0.0 && t < t_[static_cast<std::size_t>(r)]) {
-        t_[static_cast<std::size_t>(r)] = t;
-        seg_[static_cast<std::size_t>(r)] = static_cast<int>(s);
+      const auto r = static_cast<std::size_t>(((i % R) + R) % R);
+      if (t_[r] < bound) continue;
+      const double t = world::ray_segment(p, dirs_[r], segs[s].a, segs[s].b);
+      if (t >= 0.0 && (t < t_[r] || (t == t_[r] && si < seg_[r]))) {
+        t_[r] = t;
+        seg_[r] = si;
       }
     }
   }
@@ -91,7 +106,13 @@ void compute_prox(const std::array<double, kCameraSectors>& gray, Perception& ou
   for (int type = 0; type < kResourceTypes; ++type) {
     const double g = world::resource_gray(static_cast<ResourceType>(type));
     std::array<bool, kCameraSectors> px{};
-    for (int k = 0; k < kCameraSectors; ++k) px[k] = gray[k] == g;
+    bool seen = false;
+    for (int k = 0; k < kCameraSectors; ++k) px[k] = gray[k] == g, seen = seen || px[k];
+    if (!seen) {  // the usual case: no sector shows this type, every window is empty
+      out.prox[type].fill(0.0);
+      out.mprox[type] = 0.0;
+      continue;
+    }
     double m = 0.0;
     for (int k = 0; k < kCameraSectors; ++k) {
       int best = 0, run = 0;
@@ -116,31 +137,35 @@ double cast_walls(const std::vector<world::Wall>& walls, Vec2 o, double angle_ra
   return best;
 }
 
+namespace {
+
+// Distance from o to the nearest point of wall w inside the cone about unit axis u of half
+// angle with sine sa and cosine ca; infinity when the wall is outside the cone.
+double cone_distance(const world::Wall& w, Vec2 o, Vec2 u, double sa, double ca) {
+  // Endpoints in the sonar's frame (x along the axis).
+  const Vec2 qa = w.a - o, qb = w.b - o;
+  const Vec2 a{world::dot(qa, u), world::cross(u, qa)}, b{world::dot(qb, u), world::cross(u, qb)};
+  // Clip [a, b] to the cone: sa x - ca y >= 0 and sa x + ca y >= 0.
+  double t0 = 0.0, t1 = 1.0;
+  for (const double sign : {-1.0, 1.0}) {
+    const double fa = sa * a.x + sign * ca * a.y, fb = sa * b.x + sign * ca * b.y;
+    if (fa < 0 && fb < 0) return kInf;
+    if (fa < 0) t0 = std::max(t0, fa / (fa - fb));
+    if (fb < 0) t1 = std::min(t1, fa / (fa - fb));
+  }
+  if (t0 > t1) return kInf;
+  const Vec2 p0 = a + t0 * (b - a), p1 = a + t1 * (b - a);
+  return world::point_segment_distance({0, 0}, p0, p1);
+}
+
+}  // namespace
+
 double cast_cone(const std::vector<world::Wall>& walls, Vec2 o, double axis_rad, double half_angle_rad, double range_m) {
   if (half_angle_rad <= 0.0) return cast_walls(walls, o, axis_rad, range_m);
   const Vec2 u = world::unit(axis_rad);
   const double sa = std::sin(half_angle_rad), ca = std::cos(half_angle_rad);
   double best = range_m;
-  for (const auto& w : walls) {
-    // Endpoints in the sonar's frame (x along the axis).
-    const Vec2 qa = w.a - o, qb = w.b - o;
-    const Vec2 a{world::dot(qa, u), world::cross(u, qa)}, b{world::dot(qb, u), world::cross(u, qb)};
-    // Clip [a, b] to the cone: sa x - ca y >= 0 and sa x + ca y >= 0.
-    double t0 = 0.0, t1 = 1.0;
-    bool empty = false;
-    for (const double sign : {-1.0, 1.0}) {
-      const double fa = sa * a.x + sign * ca * a.y, fb = sa * b.x + sign * ca * b.y;
-      if (fa < 0 && fb < 0) {
-        empty = true;
-        break;
-      }
-      if (fa < 0) t0 = std::max(t0, fa / (fa - fb));
-      if (fb < 0) t1 = std::min(t1, fa / (fa - fb));
-    }
-    if (empty || t0 > t1) continue;
-    const Vec2 p0 = a + t0 * (b - a), p1 = a + t1 * (b - a);
-    best = std::min(best, world::point_segment_distance({0, 0}, p0, p1));
-  }
+  for (const auto& w : walls) best = std::min(best, cone_distance(w, o, u, sa, ca));
   return best;
 }
 
@@ -153,7 +178,33 @@ Senses::Senses(const world::Scene& scene, std::uint64_t seed)
       camera_(scene.sensors.camera_rays_per_sector),
       sonar_rng_(seed, "sonar"),
       odometry_rng_(seed, "odometry"),
-      compass_rng_(seed, "compass") {}
+      compass_rng_(seed, "compass"),
+      sonar_half_angle_rad_(scene.sensors.sonar_cone_half_angle_rad),
+      sonar_sin_(std::sin(sonar_half_angle_rad_)),
+      sonar_cos_(std::cos(sonar_half_angle_rad_)) {}
+
+// The walls within range, nearest first, with the distance to their nearest point.
+void Senses::sort_walls(const std::vector<world::Wall>& walls, Vec2 p, double range_m) {
+  walls_near_.clear();
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    const double d = world::point_segment_distance(p, walls[i].a, walls[i].b);
+    if (d - 1e-6 <= range_m) walls_near_.push_back({d, static_cast<int>(i)});
+  }
+  std::sort(walls_near_.begin(), walls_near_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+}
+
+// cast_cone over the sorted walls, stopping at the first wall whose nearest point is beyond
+// the nearest echo so far (1 um of slack for rounding): the same minimum, bit for bit.
+double Senses::sonar_truth(const std::vector<world::Wall>& walls, Vec2 p, double axis_rad, double range_m) const {
+  if (!(sonar_half_angle_rad_ > 0.0)) return cast_cone(walls, p, axis_rad, sonar_half_angle_rad_, range_m);
+  const Vec2 u = world::unit(axis_rad);
+  double best = range_m;
+  for (const auto& [d, i] : walls_near_) {
+    if (d - 1e-6 > best) break;
+    best = std::min(best, cone_distance(walls[static_cast<std::size_t>(i)], p, u, sonar_sin_, sonar_cos_));
+  }
+  return best;
+}
 
 void Senses::read(const world::World& w, Perception& out) {
   const world::Pose pose = w.pose();
@@ -167,6 +218,7 @@ void Senses::read(const world::World& w, Perception& out) {
     out.usable[type] = w.usable_resource(static_cast<ResourceType>(type)) >= 0;
 
   const double range = sensor_params_.sonar_range_m;
+  sort_walls(w.walls(), p, range);
   for (int i = 0; i < kSonars; ++i) {
     double dir = pose.heading_rad + i * (world::kTwoPi / kSonars);
     double dist_err = 0.0;
@@ -174,7 +226,7 @@ void Senses::read(const world::World& w, Perception& out) {
       dir += sonar_rng_.symmetric(noise_params_.sonar_direction_rad);
       dist_err = sonar_rng_.symmetric(noise_params_.sonar_distance_m);
     }
-    const double truth = cast_cone(w.walls(), p, dir, sensor_params_.sonar_cone_half_angle_rad, range);
+    const double truth = sonar_truth(w.walls(), p, dir, range);
     const double m = truth >= range ? range : std::clamp(truth + dist_err, 0.0, range);
     out.sonar_m[i] = m;
     sonar_rays_[i] = {p, world::wrap_pi(dir), truth, m};

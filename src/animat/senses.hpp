@@ -14,7 +14,8 @@
 // up to d = 22.9 m, so no resource in any of our arenas (diagonals under 12 m) falls between
 // two rays; 5 rays per sector would be the minimum for 12 m (2.39 deg).
 // The rays are cast exactly: each segment is projected to the range of ray indices it spans
-// (two atan2), and only those rays are intersected with it, keeping the nearest hit per ray.
+// (two atan2), and only those rays are intersected with it, keeping the nearest hit per ray;
+// segments are cast nearest first, and a ray already nearer than a segment skips it.
 // The result is identical, bit for bit, to intersecting every ray with every segment
 // (camera_brute_force below, used by the tests), at a fraction of the cost.
 //
@@ -41,6 +42,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "animat/perception.hpp"
@@ -70,6 +72,7 @@ class Camera {
   std::vector<world::Vec2> dirs_;
   std::vector<double> t_;
   std::vector<int> seg_;
+  std::vector<std::pair<double, int>> order_;  // (distance, segment) of the segments to cast
 };
 
 // The same image by intersecting every ray with every segment (reference for the tests).
@@ -120,6 +123,12 @@ class Senses {
   double last_distance_m_ = 0.0;
   CameraImage image_;
   std::array<SonarRay, kSonars> sonar_rays_{};
+  // Sonar cones: the half angle's sine and cosine, and the walls within range of this read,
+  // nearest first (distance, index), so that each sonar stops at the first wall beyond its echo.
+  double sonar_half_angle_rad_, sonar_sin_, sonar_cos_;
+  std::vector<std::pair<double, int>> walls_near_;
+  void sort_walls(const std::vector<world::Wall>& walls, world::Vec2 p, double range_m);
+  double sonar_truth(const std::vector<world::Wall>& walls, world::Vec2 p, double axis_rad, double range_m) const;
 };
 
 }  // namespace animat
