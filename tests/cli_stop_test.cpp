@@ -2,18 +2,21 @@
 // sent to `animat run`, `run --video`, `bg`, `bg --video` at several delays after the command
 // has started writing. A handled signal finalises every file up to the stop and exits with
 // 128 + the signal; SIGKILL leaves `.partial` files holding whole rows (flushed about every
-// second) and a fragmented MP4 that decodes up to its last fragment. Each case runs a second
-// or two.
+// second) and a fragmented MP4 that decodes up to its last fragment. Experiments stopped or
+// killed between runs or during the map build resume to the results of an uninterrupted run.
+// Each case runs a second or two.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "core/csv.hpp"
 #include "render/video.hpp"
+#include "sim/experiment.hpp"
 #include "test_util.hpp"
 
 using namespace animat::test;
@@ -42,9 +45,9 @@ pid_t spawn(const std::string& args) {
 // for a process killed by a signal).
 int stop_after(pid_t pid, const fs::path& marker, int delay_ms, int sig, std::uintmax_t min_bytes = 0) {
   std::error_code ec;
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 3000; ++k) {
     if (fs::exists(marker) && fs::file_size(marker, ec) >= min_bytes && !ec) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   kill(pid, sig);
@@ -174,4 +177,103 @@ TEST(Stop, BgKilledLeavesWholeRows) {
   const std::string text = read_file(csv.string() + ".partial");
   const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
   EXPECT_GE(whole_rows(text, fields), 2);
+}
+
+namespace {
+
+// A scenes folder with short copies of exp1 (150 s cap) and exp2_new (300 s map, 60 s tests):
+// a run takes a fraction of a second, so a stop lands between runs.
+fs::path short_scenes(const fs::path& d) {
+  const fs::path sc = d / "scenes";
+  fs::create_directories(sc);
+  auto e1 = nlohmann::json::parse(read_file(kScenes + "/exp1.json"));
+  e1["protocol"]["max_duration_s"] = 150;
+  write_file(sc / "exp1.json", e1.dump(1));
+  auto e2 = nlohmann::json::parse(read_file(kScenes + "/exp2_new.json"));
+  e2["protocol"]["max_duration_s"] = 60;
+  e2["protocol"]["mapping_duration_s"] = 300;
+  write_file(sc / "exp2_new.json", e2.dump(1));
+  return sc;
+}
+
+std::string experiment_args(const std::string& name, const fs::path& scenes, const fs::path& out, int jobs) {
+  return "experiment " + name + " --runs 2 --scenes '" + scenes.string() + "' --jobs " + std::to_string(jobs) + " --out '" +
+         out.string() + "'";
+}
+
+// runs.csv without its wall_s column (the only field that differs between two runs of a plan).
+std::string runs_without_wall(const fs::path& dir) {
+  std::string out;
+  std::istringstream in(read_file(dir / "runs.csv"));
+  for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + '\n';
+  return out;
+}
+
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  EXPECT_EQ(read_file(a / "results.json"), read_file(b / "results.json"));
+  EXPECT_EQ(read_file(a / "results.md"), read_file(b / "results.md"));
+  EXPECT_EQ(runs_without_wall(a), runs_without_wall(b));
+}
+
+int count_runs(const fs::path& dir) { return count_lines(read_file(dir / "runs.csv")) - 1; }
+
+}  // namespace
+
+TEST(Stop, ExperimentKilledOrStoppedResumesToTheUninterruptedResults) {
+  const auto d = scratch_dir("stop_exp");
+  const fs::path sc = short_scenes(d), full = d / "full";
+  ASSERT_EQ(run_animat(experiment_args("exp1", sc, full, 2), d).exit_code, 0);
+  ASSERT_EQ(count_runs(full), 4);
+  for (const int sig : {SIGKILL, SIGINT}) {
+    SCOPED_TRACE(sig);
+    const fs::path part = d / ("part" + std::to_string(sig));
+    // One worker, stopped once the first run is on disk.
+    const pid_t pid = spawn(experiment_args("exp1", sc, part, 1));
+    const std::uintmax_t header_and_a_row = animat::sim::rows_csv({}).size() + 40;
+    EXPECT_EQ(stop_after(pid, part / "runs.csv", 0, sig, header_and_a_row), 128 + sig);
+    const int kept = count_runs(part);
+    EXPECT_GE(kept, 1);
+    EXPECT_LT(kept, 4);
+    if (sig == SIGINT) {
+      // Interrupted runs are not results: the results say how many are missing, merge refuses.
+      const auto j = nlohmann::json::parse(read_file(part / "results.json"));
+      EXPECT_EQ(j["missing_runs"], 4 - kept);
+      EXPECT_EQ(read_file(part / "results.md").rfind("**Incomplete: ", 0), 0u);
+      const auto m = run_animat("merge '" + part.string() + "' --out '" + (d / "merged").string() + "'", d);
+      EXPECT_EQ(m.exit_code, 2);
+      EXPECT_NE(m.err.find("incomplete"), std::string::npos) << m.err;
+    }
+    // Rerunning the same command (with another job count) finishes only what is missing.
+    const auto r = run_animat(experiment_args("exp1", sc, part, 2), d);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("resuming"), std::string::npos) << r.err;
+    expect_same_results(full, part);
+  }
+}
+
+TEST(Stop, ExperimentStoppedDuringTheMapBuildResumes) {
+  const auto d = scratch_dir("stop_exp_map");
+  const fs::path sc = short_scenes(d), full = d / "full", part = d / "part";
+  ASSERT_EQ(run_animat(experiment_args("exp2_new", sc, full, 2), d).exit_code, 0);
+  const pid_t pid = spawn(experiment_args("exp2_new", sc, part, 1));
+  EXPECT_EQ(stop_after(pid, part / "shard.json", 100, SIGTERM), 128 + SIGTERM);
+  EXPECT_FALSE(fs::exists(part / "maps" / "exp2_new.map.json"));
+  EXPECT_FALSE(fs::exists(part / "results.json"));
+  ASSERT_EQ(run_animat(experiment_args("exp2_new", sc, part, 2), d).exit_code, 0);
+  expect_same_results(full, part);
+}
+
+TEST(Stop, ExperimentRefusesAFolderOfAnotherPlan) {
+  const auto d = scratch_dir("stop_exp_other");
+  const fs::path sc = short_scenes(d), out = d / "o";
+  auto j = nlohmann::json::parse(read_file(sc / "exp1.json"));
+  j["protocol"]["max_duration_s"] = 5;
+  write_file(sc / "exp1.json", j.dump(1));
+  ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);
+  j["protocol"]["max_duration_s"] = 6;  // another scene file: another plan
+  write_file(sc / "exp1.json", j.dump(1));
+  const auto r = run_animat(experiment_args("exp1", sc, out, 2), d);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("another plan"), std::string::npos) << r.err;
 }

@@ -17,6 +17,7 @@
 #include "report/report.hpp"
 #include "sim/analysis.hpp"
 #include "sim/experiment.hpp"
+#include "sim/run_log.hpp"
 
 namespace animat::app {
 namespace {
@@ -69,28 +70,77 @@ struct Outcome {
   sim::Analysis analysis;
 };
 
-// Runs one experiment into out_dir.
+// The analysis of the finished runs, saying how many of the plan's are missing (results.json
+// "missing_runs"; a line above the tables of results.md when some are).
+sim::Analysis analyse_with_missing(const std::string& name, const std::vector<sim::RunRow>& rows,
+                                   const sim::ExperimentPlan& plan, int missing) {
+  sim::Analysis an = sim::analyse(name, rows, plan);
+  an.results["missing_runs"] = missing;
+  if (missing > 0)
+    an.markdown = "**Incomplete: " + std::to_string(missing) + " of the runs are missing (stopped by a signal); rerun the " +
+                  "same command to finish them.**\n\n" + an.markdown;
+  return an;
+}
+
+// The plan manifest of out_dir (sim/run_log.hpp): written for a new folder, checked for one
+// that holds an earlier attempt, so that a rerun resumes the same plan and never mixes two.
+void claim_folder(const std::string& out_dir, const nlohmann::ordered_json& meta) {
+  const fs::path mp = fs::path(out_dir) / "shard.json";
+  std::error_code ec;
+  if (fs::exists(mp, ec)) {
+    nlohmann::json old;
+    try {
+      std::ifstream f(mp);
+      old = nlohmann::json::parse(f);
+    } catch (const std::exception&) {
+      throw InputError(mp.string(), "not a valid plan manifest; choose another --out or remove the folder");
+    }
+    for (const char* k : {"plan", "shard", "shards"})
+      if (!old.contains(k) || old[k] != meta[k])
+        throw InputError(mp.string(), std::string("holds runs of another plan (its '") + k +
+                                          "' differs: other options or scene files); choose another --out or remove the folder");
+  } else if (fs::exists(fs::path(out_dir) / "runs.csv", ec)) {
+    throw InputError((fs::path(out_dir) / "runs.csv").string(), "exists without shard.json; choose another --out or remove the folder");
+  }
+  AtomicFile m(mp.string());  // rewritten: `scenes` may be spelt differently this time
+  m.write(meta.dump(2) + "\n");
+  m.commit();
+}
+
+// Runs one experiment into out_dir, resuming an earlier attempt at the same plan there.
+// Stopped by a signal, it keeps every finished run and writes results that say how many are
+// missing (rows holds only finished runs).
 Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
   const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index);
   const int jobs = a.jobs > 0 ? a.jobs : default_jobs();
   auto [shard, shards] = a.shard.empty() ? std::pair{0, 1} : parse_shard(a.shard);
-  // Probe the output directory before hours of work.
+  const nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
+                                       {"scenes", a.scenes}, {"seed_index", a.seed_index}, {"shard", shard + 1},
+                                       {"shards", shards}, {"total_runs", plan.runs.size()},
+                                       {"plan", sim::plan_fingerprint(plan)}};
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
-  { AtomicFile probe((fs::path(out_dir) / ".probe").string()); }
+  claim_folder(out_dir, meta);
   const std::string what = (a.seeds > 1 ? "seed " + std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) + " " : "") + name;
-  if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"));
-  const auto rows = sim::run_experiment(plan, jobs, shard, shards, &stop::flag(), progress_bar(what + " runs"));
-  nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
-                                 {"scenes", a.scenes}, {"shard", shard + 1}, {"shards", shards},
-                                 {"total_runs", plan.runs.size()}};
-  const sim::Analysis an = sim::analyse(name, rows, plan);
+  if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"), &stop::flag());
+  if (stop::requested()) {
+    std::fprintf(stderr, "animat experiment: stopped by a signal while building the maps; rerun the same command to resume\n");
+    return {plan, {}, {}};
+  }
+  std::vector<sim::RunRow> rows;
+  {
+    sim::RunLog log((fs::path(out_dir) / "runs.csv").string(), plan);
+    if (!log.rows().empty())
+      std::fprintf(stderr, "animat experiment: resuming %s: %zu runs already finished\n", out_dir.c_str(), log.rows().size());
+    rows = sim::run_experiment(plan, jobs, shard, shards, &stop::flag(), progress_bar(what + " runs"), log.rows(),
+                               [&log](const sim::RunRow& r) { log.append(r); });
+  }
+  const int missing = sim::shard_size(plan, shard, shards) - static_cast<int>(rows.size());
+  sim::Analysis an = analyse_with_missing(name, rows, plan, missing);
+  if (missing > 0)
+    std::fprintf(stderr, "animat experiment: stopped by a signal: %d runs missing; rerun the same command to resume\n", missing);
   sim::write_experiment_outputs(out_dir, rows, an);
-  AtomicFile m((fs::path(out_dir) / "shard.json").string());
-  m.write(meta.dump(2) + "\n");
-  m.commit();
-  if (stop::requested()) std::fprintf(stderr, "interrupted: runs after Ctrl-C ended early (end_cause interrupted)\n");
   return {plan, rows, an};
 }
 
@@ -122,6 +172,7 @@ void add_experiment_command(CLI::App& app, Action& run) {
   sub->add_option("--shard", a->shard, "K/N: run only the K-th of N shares of the runs (combine with animat merge)");
   sub->callback([a, &run] {
     run = [a]() {
+      const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
       check_args(*a);
       const std::string out = a->out.empty() ? "out/" + a->name : a->out;
       const std::string md = run_one(*a, a->name, out).analysis.markdown;
@@ -149,7 +200,7 @@ Outcome load_one(const ExpArgs& a, const std::string& name, const std::string& o
   if (rows.size() != plan.runs.size())
     throw InputError(path, "holds " + std::to_string(rows.size()) + " runs, the plan " + std::to_string(plan.runs.size()) +
                                " (another --runs-scale or --scenes?)");
-  sim::Analysis an = sim::analyse(name, rows, plan);
+  sim::Analysis an = analyse_with_missing(name, rows, plan, 0);
   sim::write_experiment_outputs(out_dir, rows, an);
   return {std::move(plan), std::move(rows), std::move(an)};
 }
@@ -166,6 +217,7 @@ void add_reproduce_command(CLI::App& app, Action& run) {
   sub->add_flag("--report-only", *report_only, "rewrite the report from the runs.csv already in --out (no runs)");
   sub->callback([a, report_only, &run] {
     run = [a, report_only]() {
+      const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
       check_args(*a);
       const std::string out = a->out.empty() ? "out/reproduce" : a->out;
       std::ostringstream cmd;
@@ -177,9 +229,9 @@ void add_reproduce_command(CLI::App& app, Action& run) {
         in.seeds.push_back({k, {}});
         for (const auto& name : sim::experiment_names()) {
           Outcome o = *report_only ? load_one(ak, name, seed_dir(out, k, name)) : run_one(ak, name, seed_dir(out, k, name));
-          if (k == 0 && name == "exp1" && !stop::requested()) in.energy = energy_chart(o);
+          if (stop::requested()) break;  // an interrupted experiment's runs are not results
+          if (k == 0 && name == "exp1") in.energy = energy_chart(o);
           in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});
-          if (stop::requested()) break;
         }
       }
       report::write_report(out, in);
@@ -200,6 +252,12 @@ void add_merge_command(CLI::App& app, Action& run) {
       nlohmann::json first;
       std::vector<sim::RunRow> rows;
       std::set<int> seen;
+      struct ShardDir {
+        std::string dir;
+        nlohmann::json meta;
+        int rows = 0;
+      };
+      std::vector<ShardDir> per_dir;
       for (const auto& d : *dirs) {
         const std::string mp = (fs::path(d) / "shard.json").string(), rp = (fs::path(d) / "runs.csv").string();
         std::ifstream mf(mp), rf(rp);
@@ -218,18 +276,31 @@ void add_merge_command(CLI::App& app, Action& run) {
           if (meta[k] != first[k]) throw InputError(mp + ": " + k, "differs from the first shard's (" + first[k].dump() + ")");
         std::stringstream ss;
         ss << rf.rdbuf();
+        per_dir.push_back({d, meta, 0});
         for (auto& r : sim::parse_rows_csv(ss.str(), rp)) {
           if (!seen.insert(r.index).second) throw InputError(rp, "run " + std::to_string(r.index) + " appears in two shards");
           rows.push_back(r);
+          ++per_dir.back().rows;
         }
       }
       const std::string name = first["experiment"];
-      const sim::ExperimentPlan plan = sim::plan_experiment(name, first["scenes"], first["runs"], first["runs_scale"], *out);
+      const sim::ExperimentPlan plan = sim::plan_experiment(name, first["scenes"], first["runs"], first["runs_scale"], *out,
+                                                            first.value("seed_index", 0));
+      // An interrupted shard holds fewer runs than its share: refuse it by name.
+      for (const auto& [d, meta, n] : per_dir) {
+        const int k = meta.value("shard", 1), want = sim::shard_size(plan, k - 1, first["shards"]);
+        if (n != want)
+          throw InputError(animat::quoted(d), "shard " + std::to_string(k) + "/" + first["shards"].dump() + " is incomplete: " +
+                                          std::to_string(n) + " of " + std::to_string(want) +
+                                          " runs (stopped?); rerun its `animat experiment` command to finish it");
+        if (meta.contains("plan") && meta["plan"] != sim::plan_fingerprint(plan))
+          throw InputError(animat::quoted(d), "was run with other scene files or options than these (plan fingerprint differs)");
+      }
       if (rows.size() != plan.runs.size())
         throw InputError("merge", "the shards hold " + std::to_string(rows.size()) + " of the " +
                                       std::to_string(plan.runs.size()) + " runs of " + name + "; a shard is missing");
       std::sort(rows.begin(), rows.end(), [](auto& x, auto& y) { return x.index < y.index; });
-      const sim::Analysis an = sim::analyse(name, rows, plan);
+      const sim::Analysis an = analyse_with_missing(name, rows, plan, 0);
       sim::write_experiment_outputs(*out, rows, an);
       std::printf("%s\nanimat merge: results in %s/\n", an.markdown.c_str(), out->c_str());
       return 0;

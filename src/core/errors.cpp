@@ -13,4 +13,35 @@ std::string location(const std::string& file, long line, long col) {
   return s;
 }
 
+std::string escaped(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const unsigned char c : s) {
+    if (c == '\\' || c == '\'') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c < 0x20 || c >= 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+std::string quoted(std::string_view s) {
+  std::string out(1, '\'');  // appended: GCC 12's -Wrestrict misfires on "'" + std::string
+  out.append(escaped(s)).append(1, '\'');
+  return out;
+}
+
 }  // namespace animat

@@ -4,6 +4,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace animat {
 
@@ -19,5 +20,11 @@ class InputError : public std::runtime_error {
 
 // "file:line:col" helper.
 std::string location(const std::string& file, long line = 0, long col = 0);
+
+// Text from the outside (a key, a file name, an option value) made safe to print on one line:
+// backslash, quote and every control or non-ASCII byte escaped (\n, \t, \xNN), so an error
+// never spans two lines or drives the terminal. quoted() adds single quotes around it.
+std::string escaped(std::string_view s);
+std::string quoted(std::string_view s);
 
 }  // namespace animat

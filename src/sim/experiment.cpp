@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -173,11 +174,12 @@ void parallel_for(int count, int jobs, const std::function<void(int)>& f, const 
 
 }  // namespace
 
-void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress) {
+void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress, const std::atomic<bool>* interrupt) {
   parallel_for(
       static_cast<int>(plan.mappings.size()), jobs,
       [&](int i) {
         const MappingSpec& m = plan.mappings[i];
+        if (fs::exists(m.map_path)) return;  // saved whole by an earlier attempt at this plan
         fs::create_directories(fs::path(m.map_path).parent_path());
         SimParams p;
         p.seed = m.seed;
@@ -194,24 +196,36 @@ void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress
         Simulation sim(mapping_scene, p);
         StopRule rule;
         rule.max_duration_s = m.duration_s;
-        run_to_end(sim, rule, nullptr, nullptr);
-        sim.save_map(m.map_path);
+        if (run_to_end(sim, rule, nullptr, interrupt).cause != EndCause::Interrupted) sim.save_map(m.map_path);
       },
       progress);
 }
 
+int shard_size(const ExperimentPlan& plan, int shard_index, int shard_count) {
+  int n = 0;
+  for (const auto& r : plan.runs) n += r.index % shard_count == shard_index;
+  return n;
+}
+
 std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int shard_index, int shard_count,
-                                   const std::atomic<bool>* interrupt, const Progress& progress) {
+                                   const std::atomic<bool>* interrupt, const Progress& progress,
+                                   const std::vector<RunRow>& done, const std::function<void(const RunRow&)>& on_finished) {
+  std::vector<bool> finished(plan.runs.size(), false);
+  for (const auto& r : done) finished.at(r.index) = true;
   std::vector<int> mine;
   for (const auto& r : plan.runs)
-    if (r.index % shard_count == shard_index) mine.push_back(r.index);
+    if (r.index % shard_count == shard_index && !finished[r.index]) mine.push_back(r.index);
   std::vector<RunRow> rows(mine.size());
+  std::vector<char> kept(mine.size(), 0);
+  std::mutex log_mu;
   parallel_for(
       static_cast<int>(mine.size()), jobs,
       [&](int k) {
+        if (interrupt && interrupt->load(std::memory_order_relaxed)) return;
         const RunSpec& r = plan.runs[mine[k]];
         Simulation sim(plan.scenes[r.scene], r.params);
         const RunSummary s = run_to_end(sim, r.rule, nullptr, interrupt);
+        if (s.cause == EndCause::Interrupted) return;  // not a result
         RunRow& out = rows[k];
         out.index = r.index;
         out.row = r.row;
@@ -226,9 +240,18 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
         out.survival_s = s.survival_s;
         out.distance_m = s.distance_m;
         out.wall_s = s.wall_s;
+        kept[k] = 1;
+        if (on_finished) {
+          std::lock_guard<std::mutex> lock(log_mu);
+          on_finished(out);
+        }
       },
       progress);
-  return rows;
+  std::vector<RunRow> all = done;
+  for (size_t k = 0; k < rows.size(); ++k)
+    if (kept[k]) all.push_back(rows[k]);
+  std::sort(all.begin(), all.end(), [](const RunRow& x, const RunRow& y) { return x.index < y.index; });
+  return all;
 }
 
 std::string rows_csv(const std::vector<RunRow>& rows) {

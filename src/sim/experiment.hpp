@@ -74,11 +74,20 @@ struct RunRow {
 
 using Progress = std::function<void(int done, int total)>;
 
-// Builds the maps the plan needs (skipping any already on disk from an identical plan).
-void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress);
-// Runs the runs with index % shard_count == shard_index (all runs: 0 / 1).
+// Builds the maps the plan needs, skipping those already on disk (the caller checks that the
+// folder holds this plan: sim/run_log.hpp). A mapping run cut by `interrupt` saves no map.
+void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress,
+                  const std::atomic<bool>* interrupt = nullptr);
+// Runs the runs with index % shard_count == shard_index (all runs: 0 / 1) that are not in
+// `done` (the finished rows of an earlier attempt). `on_finished` is called with each new row
+// as soon as its run ends (from any worker; serialised). A run cut by `interrupt` is not a
+// result: it is dropped, so fewer rows come back. Returns done + the new rows, by run index.
 std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int shard_index, int shard_count,
-                                   const std::atomic<bool>* interrupt, const Progress& progress);
+                                   const std::atomic<bool>* interrupt, const Progress& progress,
+                                   const std::vector<RunRow>& done = {},
+                                   const std::function<void(const RunRow&)>& on_finished = {});
+// The runs of one shard (index % shard_count == shard_index).
+int shard_size(const ExperimentPlan& plan, int shard_index, int shard_count);
 
 // Per-run rows as CSV and back (for `animat merge`).
 std::string rows_csv(const std::vector<RunRow>& rows);
