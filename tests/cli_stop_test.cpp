@@ -2,7 +2,7 @@
 // sent to `animat run`, `run --video`, `bg`, `bg --video` at several delays after the command
 // has started writing. A handled signal finalises every file up to the stop and exits with
 // 128 + the signal; SIGKILL leaves `.partial` files holding whole rows (flushed about every
-// second) and a fragmented MP4 that decodes up to its last fragment. Experiments stopped or
+// second; the last line may be cut) and a fragmented MP4 that decodes up to its last fragment. Experiments stopped or
 // killed between runs or during the map build resume to the results of an uninterrupted run.
 // Each case runs a second or two.
 #include <gtest/gtest.h>
@@ -58,10 +58,14 @@ int stop_after(pid_t pid, const fs::path& marker, int delay_ms, int sig, std::ui
 }
 
 // Every line ends with '\n' and has `fields` comma-separated fields; returns the line count.
-int whole_rows(const std::string& text, size_t fields) {
+// `killed`: the last line may be cut (SIGKILL can land inside a write: Linux stops copying a
+// write at a page boundary when a fatal signal is pending); it is not counted.
+int whole_rows(const std::string& text, size_t fields, bool killed = false) {
   EXPECT_FALSE(text.empty());
   if (text.empty()) return 0;
-  EXPECT_EQ(text.back(), '\n');
+  if (!killed) {
+    EXPECT_EQ(text.back(), '\n');
+  }
   int n = 0;
   size_t start = 0;
   while (start < text.size()) {
@@ -111,7 +115,7 @@ TEST(Stop, RunKilledLeavesTheTraceFlushedToAboutTheLastSecond) {
     EXPECT_EQ(stop_after(pid, out / "trace.csv.partial", delay_ms, SIGKILL), 128 + SIGKILL);
     EXPECT_FALSE(fs::exists(out / "summary.json"));
     EXPECT_FALSE(fs::exists(out / "trace.csv"));
-    EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields), 2);  // header + rows
+    EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields, true), 2);  // header + rows
   }
 }
 
@@ -140,7 +144,7 @@ TEST(Stop, RunVideoKilledPlaysUpToItsLastFragment) {
   EXPECT_EQ(stop_after(pid, partial, 1100, SIGKILL, 2048), 128 + SIGKILL);  // the trace has been flushed once
   EXPECT_FALSE(fs::exists(video));
   EXPECT_GE(animat::render::probe_video(partial.string()).frames, 20);
-  EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields), 1);
+  EXPECT_GE(whole_rows(read_file(out / "trace.csv.partial"), kTraceFields, true), 1);
 }
 
 TEST(Stop, BgOnSignalWritesTheCsvUpToTheStop) {
@@ -162,7 +166,8 @@ TEST(Stop, BgVideoOnSignalWritesTheCsvAndTheVideo) {
   const fs::path csv = d / "t.csv", video = d / "v.mp4";
   const pid_t pid = spawn("bg --loop dorsal --saliences '" + kSchedule + "' --duration 100000 --size 160x96 --out '" +
                           csv.string() + "' --video '" + video.string() + "'");
-  EXPECT_EQ(stop_after(pid, video.string() + ".partial", 300, SIGTERM), 128 + SIGTERM);
+  // Stopped once the first fragment is written (frames are being rendered, so steps are done).
+  EXPECT_EQ(stop_after(pid, video.string() + ".partial", 0, SIGTERM, 2048), 128 + SIGTERM);
   const std::string text = read_file(csv);
   const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
   EXPECT_GE(whole_rows(text, fields), 2);
@@ -176,7 +181,7 @@ TEST(Stop, BgKilledLeavesWholeRows) {
   EXPECT_EQ(stop_after(pid, csv.string() + ".partial", 0, SIGKILL, 1u << 20), 128 + SIGKILL);
   const std::string text = read_file(csv.string() + ".partial");
   const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
-  EXPECT_GE(whole_rows(text, fields), 2);
+  EXPECT_GE(whole_rows(text, fields, true), 2);
 }
 
 namespace {

@@ -4,7 +4,7 @@
 // 0.1 simulated second per video second (slow motion): the loops settle within ~0.1 s.
 // SIGINT/SIGTERM stop the trace after the current step: the CSV holds every row up to it, the
 // video and frames are finalised, exit 130 / 143. A killed process leaves the CSV's .partial
-// holding the whole rows of every 1 MB chunk bg/trace.cpp handed over.
+// holding the rows of every 1 MB chunk bg/trace.cpp handed over (the last may be cut).
 #include <cstdio>
 #include <memory>
 #include <string>

@@ -22,7 +22,8 @@ void append_double(std::string& out, double v);
 // Writes to "<path>.partial" and renames to `path` on commit(); if destroyed without
 // commit() (error, exception) the partial file is removed. Writes are unbuffered (one write
 // call each): buffer small pieces yourself. A killed process leaves the .partial file ending
-// at the end of a write (sim/runner.cpp writes whole rows about every second).
+// at the end of a write, or inside the last one (Linux stops a write at a page boundary on
+// SIGKILL). sim/runner.cpp writes whole rows about every second.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);  // throws InputError if it cannot be created

@@ -2,7 +2,8 @@
 //
 // Files of a recorded run (all written through AtomicFile: complete, or absent after an error;
 // trace.csv.partial and events.csv.partial are flushed about every second of wall time, so a
-// killed process (SIGKILL) leaves them holding whole rows up to about its last second):
+// killed process (SIGKILL) leaves them holding whole rows up to about its last second, the
+// last line cut if the kill landed inside a write):
 //   trace.csv    one row per sample period (at t = k * sample, k >= 1): t,x_m,y_m,heading_deg,est_x_m,est_y_m,E,Ep,D,
 //                m_E,m_Ep,m_BKA,m_DA,dorsal_act,heading_cmd_deg,map_nodes,reflex
 //                [, dorsal.ep.K ..., ventral.ep.K ..., dorsal.s.K ..., ventral.s.K ... with channels:
