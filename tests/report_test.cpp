@@ -106,6 +106,11 @@ TEST(Figures, Exp1SurvivalPlotsRunsMedianIntervalAndPaper) {
             "B: taxon only,paper: median and range (Table 1),reference,4908,2518,8831\n");
 }
 
+TEST(Figures, LineChartCsvIsItsPoints) {
+  const LineChart l{"t", "time (s)", "level", {{"E", {1, 0, 0}, {0, 0.5}, {1, 0.25}}, {"E_P, \"x\"", {0, 0, 1}, {0}, {0.5}}}, 0, 1};
+  EXPECT_EQ(chart_csv(l), "series,x,y\nE,0,1\nE,0.5,0.25\n\"E_P, \"\"x\"\"\",0,0.5\n");
+}
+
 TEST(Figures, ChoiceSharesWithWilsonIntervalsBesideThePaper) {
   // exp 3.2 with 15 runs per ratio: 3, 4, 8 lefts (the paper's own counts).
   const int lefts[] = {3, 4, 8};

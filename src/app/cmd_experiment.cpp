@@ -1,5 +1,6 @@
 // `animat experiment NAME`, `animat reproduce`, `animat merge DIR...`: the paper's protocols
-// over seeded runs (see sim/experiment.hpp).
+// over seeded runs (see sim/experiment.hpp); their analysis is sim/analysis.hpp, and reproduce's
+// report (all five experiments, optionally at several scene seeds) is report/report.hpp.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
