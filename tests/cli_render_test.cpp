@@ -165,6 +165,7 @@ TEST(CliRender, BadInputIsOneLineAndNoFile) {
   expect_error("'" + kExp1 + "'" + out + " --condition C", "--condition");
   expect_error("'" + kExp1 + "'" + out + " --map-in '" + missing + "'", "missing.json");
   expect_error("'" + kExp1 + "'" + out + " --seed -1", "--seed");
+  expect_error("'" + kExp1 + "'" + out + " --protocol-map", "--protocol-map: scene exp1 has no mapping phase");
 }
 
 // The run's own events place event captions; --slowmo and reading time slow the video down

@@ -126,7 +126,7 @@ void build_legend(Builder& b, const FrameState& st, std::uint32_t layers, Box bo
     if (layers & kLayerMap) {
       entry(Dot, ramp(1.0), "likely node");
       entry(Dot, ramp(0.2), "unlikely node");
-      entry(Ring, palette::kEp, "ring: near E_P");
+      entry(Ring, palette::kEp, "ring: resource");
     }
     if (layers & kLayerSonar) entry(Line, palette::kSonar, "sonar");
     entry(Ring, palette::kReflex, "reflex (avoid)");

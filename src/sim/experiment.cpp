@@ -45,7 +45,7 @@ std::string add_mapping(ExperimentPlan& p, int scene, const std::string& out_dir
   if (s.protocol.mapping_duration_s <= 0) return "";
   MappingSpec m;
   m.scene = scene;
-  m.seed = derive_seed(s.seed, "mapping");
+  m.seed = mapping_seed(s);
   m.duration_s = s.protocol.mapping_duration_s;
   m.map_path = (fs::path(out_dir) / "maps" / (s.name + ".map.json")).string();
   p.mappings.push_back(m);
@@ -174,6 +174,30 @@ void parallel_for(int count, int jobs, const std::function<void(int)>& f, const 
 
 }  // namespace
 
+bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_s, const std::string& map_path,
+                 const std::atomic<bool>* interrupt) {
+  SimParams p;
+  p.seed = seed;
+  p.phase = world::Phase::Mapping;
+  p.condition = Condition::A;
+  p.E = 1.0;
+  p.Ep = 1.0;
+  // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
+  // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
+  // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.
+  // The paper only says the map was "previously built".
+  world::Scene mapping_scene = scene;
+  mapping_scene.saliences.preset = "exp1_2";
+  Simulation sim(mapping_scene, p);
+  StopRule rule;
+  rule.max_duration_s = duration_s;
+  if (run_to_end(sim, rule, nullptr, interrupt).cause == EndCause::Interrupted) return false;
+  sim.save_map(map_path);
+  return true;
+}
+
+std::uint64_t mapping_seed(const world::Scene& scene) { return derive_seed(scene.seed, "mapping"); }
+
 void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress, const std::atomic<bool>* interrupt) {
   parallel_for(
       static_cast<int>(plan.mappings.size()), jobs,
@@ -181,22 +205,7 @@ void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress
         const MappingSpec& m = plan.mappings[i];
         if (fs::exists(m.map_path)) return;  // saved whole by an earlier attempt at this plan
         fs::create_directories(fs::path(m.map_path).parent_path());
-        SimParams p;
-        p.seed = m.seed;
-        p.phase = world::Phase::Mapping;
-        p.condition = Condition::A;
-        p.E = 1.0;
-        p.Ep = 1.0;
-        // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
-        // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
-        // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.
-        // The paper only says the map was "previously built".
-        world::Scene mapping_scene = plan.scenes[m.scene];
-        mapping_scene.saliences.preset = "exp1_2";
-        Simulation sim(mapping_scene, p);
-        StopRule rule;
-        rule.max_duration_s = m.duration_s;
-        if (run_to_end(sim, rule, nullptr, interrupt).cause != EndCause::Interrupted) sim.save_map(m.map_path);
+        run_mapping(plan.scenes[m.scene], m.seed, m.duration_s, m.map_path, interrupt);
       },
       progress);
 }

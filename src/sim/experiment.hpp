@@ -74,6 +74,13 @@ struct RunRow {
 
 using Progress = std::function<void(int done, int total)>;
 
+// One protocol mapping run (Phase::Mapping, condition A, E = E_P = 1, the exp1_2 ventral
+// weights) of `scene` for duration_s, its map saved to map_path unless `interrupt` cut it
+// (returns whether it saved); the seed of a scene's mapping run is mapping_seed(scene).
+// `animat render --protocol-map` uses the same run.
+bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_s, const std::string& map_path,
+                 const std::atomic<bool>* interrupt = nullptr);
+std::uint64_t mapping_seed(const world::Scene& scene);
 // Builds the maps the plan needs, skipping those already on disk (the caller checks that the
 // folder holds this plan: sim/run_log.hpp). A mapping run cut by `interrupt` saves no map.
 void run_mappings(const ExperimentPlan& plan, int jobs, const Progress& progress,
