@@ -82,10 +82,20 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
   const double wd = opt.persistence ? opt.preset.dorsal_persistence : 0.0;
   const double wv = opt.persistence ? opt.preset.ventral_persistence : 0.0;
   Eigen::ArrayXd sd, sv;
+  if (has_d) sd.resize(sched.dorsal_channels);
+  if (has_v) sv.resize(sched.ventral_channels);
+  // The schedule's row plus w * y_P, element by element (the arithmetic of the Eigen
+  // expression it replaces); without persistence only when the row changes.
+  auto add = [](const Eigen::ArrayXd& row, double w, const Eigen::ArrayXd& p, Eigen::ArrayXd& out) {
+    for (Eigen::Index k = 0; k < out.size(); ++k) out[k] = row[k] + w * p[k];
+  };
+  size_t last_row = static_cast<size_t>(-1);
   auto saliences = [&](long i) {
     const size_t row = sched.row_at(i * opt.dt_s);
-    if (has_d) sd = sched.dorsal[row] + wd * ds.y[P];
-    if (has_v) sv = sched.ventral[row] + wv * vs.y[P];
+    if (row == last_row && !opt.persistence) return;
+    last_row = row;
+    if (has_d) add(sched.dorsal[row], wd, ds.y[P], sd);
+    if (has_v) add(sched.ventral[row], wv, vs.y[P], sv);
   };
   auto observe = [&](long step) {
     if (!opt.observer) return true;
