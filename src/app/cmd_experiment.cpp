@@ -291,11 +291,11 @@ void add_merge_command(CLI::App& app, Action& run) {
       for (const auto& [d, meta, n] : per_dir) {
         const int k = meta.value("shard", 1), want = sim::shard_size(plan, k - 1, first["shards"]);
         if (n != want)
-          throw InputError(animat::quoted(d), "shard " + std::to_string(k) + "/" + first["shards"].dump() + " is incomplete: " +
+          throw InputError(in_quotes(d), "shard " + std::to_string(k) + "/" + first["shards"].dump() + " is incomplete: " +
                                           std::to_string(n) + " of " + std::to_string(want) +
                                           " runs (stopped?); rerun its `animat experiment` command to finish it");
         if (meta.contains("plan") && meta["plan"] != sim::plan_fingerprint(plan))
-          throw InputError(animat::quoted(d), "was run with other scene files or options than these (plan fingerprint differs)");
+          throw InputError(in_quotes(d), "was run with other scene files or options than these (plan fingerprint differs)");
       }
       if (rows.size() != plan.runs.size())
         throw InputError("merge", "the shards hold " + std::to_string(rows.size()) + " of the " +

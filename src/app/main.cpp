@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "animat: error: %s (see animat --help)\n", e.what());
+    std::fprintf(stderr, "animat: error: %s (see animat --help)\n", animat::one_line(e.what()).c_str());
     return animat::kExitBadInput;
   }
   try {
@@ -47,10 +47,10 @@ int main(int argc, char** argv) {
     // Stopped by SIGINT/SIGTERM (core/stop.hpp) with its files finalised: 128 + the signal.
     return rc == 0 && animat::stop::requested() ? animat::stop::exit_code() : rc;
   } catch (const animat::InputError& e) {
-    std::fprintf(stderr, "animat: error: %s\n", e.what());
+    std::fprintf(stderr, "animat: error: %s\n", animat::one_line(e.what()).c_str());
     return animat::kExitBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "animat: internal error: %s\n", e.what());
+    std::fprintf(stderr, "animat: internal error: %s\n", animat::one_line(e.what()).c_str());
     return 1;
   }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <cerrno>
+#include <filesystem>
 
 #include "core/errors.hpp"
 
@@ -41,6 +42,16 @@ void append_double(std::string& out, double v) {
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
   (void)ec;
   out.append(buf, ptr);
+}
+
+void check_output_file(const std::string& path, const std::string& where) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p(path);
+  if (path.empty()) throw InputError(where, "expected a file name, got an empty one");
+  if (fs::is_directory(p, ec)) throw InputError(where, in_quotes(path) + " is a folder, expected a file name");
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  if (!fs::is_directory(dir, ec)) throw InputError(where, "the folder " + in_quotes(dir.string()) + " of " + in_quotes(path) + " does not exist");
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {

@@ -19,6 +19,10 @@ std::optional<double> parse_finite(std::string_view field);
 // Appends the shortest decimal text that reads back to exactly `v` (std::to_chars).
 void append_double(std::string& out, double v);
 
+// Checks, before any work, that a file can be created at `path`: its folder exists and `path`
+// is not a folder. InputError(where, ...) otherwise (where: the option or the script line).
+void check_output_file(const std::string& path, const std::string& where);
+
 // Writes to "<path>.partial" and renames to `path` on commit(); if destroyed without
 // commit() (error, exception) the partial file is removed. Writes are unbuffered (one write
 // call each): buffer small pieces yourself. A killed process leaves the .partial file ending

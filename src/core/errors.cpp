@@ -13,11 +13,14 @@ std::string location(const std::string& file, long line, long col) {
   return s;
 }
 
-std::string escaped(std::string_view s) {
+namespace {
+std::string escape(std::string_view s, bool all) {
   std::string out;
   out.reserve(s.size());
   for (const unsigned char c : s) {
-    if (c == '\\' || c == '\'') {
+    if (!all && c >= 0x20 && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else if (c == '\\' || c == '\'') {
       out += '\\';
       out += static_cast<char>(c);
     } else if (c == '\n') {
@@ -37,8 +40,12 @@ std::string escaped(std::string_view s) {
   }
   return out;
 }
+}  // namespace
 
-std::string quoted(std::string_view s) {
+std::string escaped(std::string_view s) { return escape(s, true); }
+std::string one_line(std::string_view s) { return escape(s, false); }
+
+std::string in_quotes(std::string_view s) {
   std::string out(1, '\'');  // appended: GCC 12's -Wrestrict misfires on "'" + std::string
   out.append(escaped(s)).append(1, '\'');
   return out;

@@ -23,8 +23,11 @@ std::string location(const std::string& file, long line = 0, long col = 0);
 
 // Text from the outside (a key, a file name, an option value) made safe to print on one line:
 // backslash, quote and every control or non-ASCII byte escaped (\n, \t, \xNN), so an error
-// never spans two lines or drives the terminal. quoted() adds single quotes around it.
+// never spans two lines or drives the terminal. in_quotes() adds single quotes around it.
 std::string escaped(std::string_view s);
-std::string quoted(std::string_view s);
+std::string in_quotes(std::string_view s);
+// Only the control bytes escaped (quotes and UTF-8 kept): how main.cpp prints every message,
+// so that no error, whatever text it quotes, spans two lines or drives the terminal.
+std::string one_line(std::string_view s);
 
 }  // namespace animat

@@ -10,6 +10,7 @@
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/json_error.hpp"
 
 namespace animat::nav {
 
@@ -251,8 +252,8 @@ TopoMap TopoMap::from_json_text(const std::string& text, const std::string& wher
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(where, std::string("not a valid JSON map file (") + e.what() + ")");
+  } catch (const json::exception& e) {
+    throw_json_error(text, where, e, "not a valid JSON map file");  // file:line:col, also for a number beyond a double (1e400)
   }
   Reader r{where};
   if (!j.is_object()) throw InputError(where, "expected a JSON object");

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "control/saliences.hpp"
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 
@@ -238,8 +240,8 @@ std::string format_action(const ScriptAction& a, double at_s) {
 }
 
 void check_script(const Script& s, const world::Scene& scene, double tick_s, int bg_substeps, bool headless) {
-  std::set<std::string> labels;
-  for (const auto& r : scene.resources) labels.insert(r.label);
+  std::map<std::string, double> labels;  // label -> square size
+  for (const auto& r : scene.resources) labels[r.label] = r.size_m;
   // The headless clock: simulated time t (a whole number of ticks), BG steps into the tick.
   long tick = 0;
   int sub = 0;
@@ -248,9 +250,13 @@ void check_script(const Script& s, const world::Scene& scene, double tick_s, int
   for (const ScriptAction& a : s.actions) {
     const std::string where = location(s.path, a.line);
     if ((a.kind == ActionKind::Move || a.kind == ActionKind::Remove || a.kind == ActionKind::Restore) && !labels.count(a.text))
-      throw InputError(where, "no resource labelled '" + a.text + "' in the scene or added before this line");
-    if (a.kind == ActionKind::Add && !labels.insert(a.text).second)
-      throw InputError(where, "a resource labelled '" + a.text + "' exists already");
+      throw InputError(where, "no resource labelled " + in_quotes(a.text) + " in the scene or added before this line");
+    if (a.kind == ActionKind::Add && !labels.emplace(a.text, world::ResourceSpec{}.size_m).second)
+      throw InputError(where, "a resource labelled " + in_quotes(a.text) + " exists already");
+    // Where the loader would refuse a resource, a script may not put one either.
+    if (a.kind == ActionKind::Move || a.kind == ActionKind::Add) world::check_resource_place(scene, {a.x_m, a.y_m}, labels[a.text], where);
+    // Every output is checked before the first tick, not found missing mid-run.
+    if (a.kind == ActionKind::Screenshot || a.kind == ActionKind::RecordStart) check_output_file(a.text, where);
     if (!headless) continue;
     const long due = ticks_at(a.at_s);
     if (paused && due > tick)

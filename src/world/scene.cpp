@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/json_error.hpp"
 
 namespace animat::world {
 
@@ -152,7 +154,8 @@ long integer(const Ctx& c, const json& j, const std::string& path, long lo, long
   if (!j.is_number_integer()) c.fail(path, want + ", got " + shown(j));
   if (j.is_number_unsigned()) {
     const auto u = j.get<std::uint64_t>();
-    if (u > static_cast<std::uint64_t>(hi)) c.fail(path, want + ", got " + shown(j));
+    // nlohmann stores every non-negative integer as unsigned: the lower bound applies here too.
+    if (u > static_cast<std::uint64_t>(hi) || (lo > 0 && u < static_cast<std::uint64_t>(lo))) c.fail(path, want + ", got " + shown(j));
     return static_cast<long>(u);
   }
   const auto v = j.get<std::int64_t>();
@@ -238,6 +241,8 @@ ResourceType parse_type(const Ctx& c, const json& j, const std::string& path) {
 
 void read_resources(const Ctx& c, const json& arr, Scene& s) {
   array(c, arr, "resources");
+  if (arr.size() > kMaxResources)
+    c.fail("resources", std::to_string(arr.size()) + " resources; at most " + std::to_string(kMaxResources) + " are accepted");
   int count[kResourceTypes] = {0, 0, 0};
   for (std::size_t i = 0; i < arr.size(); ++i) {
     const std::string p = index("resources", i);
@@ -266,8 +271,7 @@ void read_resources(const Ctx& c, const json& arr, Scene& s) {
       return number(c, v, at, r.appear_s, 1e9, true);
     });
     o.done();
-    const double h = r.size_m / 2;
-    if (r.centre.x - h < 0 || r.centre.x + h > s.width_m || r.centre.y - h < 0 || r.centre.y + h > s.height_m)
+    if (!resource_inside_arena(s, r.centre, r.size_m))
       c.fail(o.at("centre_m"), "the " + fmt(r.size_m) + " m square at (" + fmt(r.centre.x) + ", " + fmt(r.centre.y) +
                                    ") is not inside the arena [0, " + fmt(s.width_m) + "] x [0, " + fmt(s.height_m) + "] m");
     for (const auto& q : s.resources)
@@ -398,23 +402,9 @@ void check_boundary_closed(const Ctx& c, const Scene& s) {
   }
 }
 
-void check_resources_clear(const Ctx& c, const Scene& s, const std::vector<WallSource>& src) {
-  for (std::size_t i = 0; i < s.resources.size(); ++i) {
-    const auto& r = s.resources[i];
-    const double h = r.size_m / 2;
-    const Vec2 q[4] = {{r.centre.x - h, r.centre.y - h}, {r.centre.x + h, r.centre.y - h},
-                       {r.centre.x + h, r.centre.y + h}, {r.centre.x - h, r.centre.y + h}};
-    for (std::size_t w = 0; w < s.walls.size(); ++w) {
-      const auto& wl = s.walls[w];
-      bool hit = false;
-      for (int e = 0; e < 4 && !hit; ++e) hit = segments_intersect(q[e], q[(e + 1) % 4], wl.a, wl.b);
-      auto inside = [&](Vec2 p) { return p.x > q[0].x && p.x < q[2].x && p.y > q[0].y && p.y < q[2].y; };
-      hit = hit || inside(wl.a) || inside(wl.b);
-      if (hit)
-        c.fail(index("resources", i), "the " + fmt(r.size_m) + " m square at (" + fmt(r.centre.x) + ", " + fmt(r.centre.y) +
-                                          ") touches walls[" + std::to_string(src[w].entry) + "]; a resource must be clear of every wall");
-    }
-  }
+void check_resources_clear(const Ctx& c, const Scene& s) {
+  for (std::size_t i = 0; i < s.resources.size(); ++i)
+    check_resource_place(s, s.resources[i].centre, s.resources[i].size_m, c.file + ": " + index("resources", i));
 }
 
 void check_start(const Ctx& c, const Scene& s) {
@@ -480,17 +470,8 @@ json parse_json(const Ctx& c, const std::string& text) {
   };
   try {
     return json::parse(text, cb);
-  } catch (const json::parse_error& e) {
-    long line = 1, col = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
-    }
-    std::string what = e.what();
-    auto pos = what.find("column ");
-    if (pos != std::string::npos) pos = what.find(": ", pos);
-    what = pos == std::string::npos ? what : what.substr(pos + 2);
-    throw InputError(location(c.file, line, col), "invalid JSON: " + what);
+  } catch (const json::exception& e) {
+    throw_json_error(text, c.file, e);  // syntax errors and numbers beyond a double (1e400)
   }
 }
 
@@ -526,6 +507,8 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   }
   std::vector<WallSource> src;
   read_walls(c, o.req("walls"), s, src);
+  if (s.walls.size() > kMaxWallSegments)
+    c.fail("walls", std::to_string(s.walls.size()) + " wall segments; at most " + std::to_string(kMaxWallSegments) + " are accepted");
   read_resources(c, o.req("resources"), s);
   s.start = read_pose(c, o.req("start"), "start");
   if (const json* in = o.opt("internal")) {
@@ -605,9 +588,28 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (const json* cp = o.opt("captions")) read_captions(c, *cp, s);
   o.done();
   check_boundary_closed(c, s);
-  check_resources_clear(c, s, src);
+  check_resources_clear(c, s);
   check_start(c, s);
   return s;
+}
+
+bool resource_inside_arena(const Scene& s, Vec2 centre, double size_m) {
+  const double h = size_m / 2;
+  return centre.x - h >= 0 && centre.x + h <= s.width_m && centre.y - h >= 0 && centre.y + h <= s.height_m;
+}
+
+void check_resource_place(const Scene& s, Vec2 centre, double size_m, const std::string& where) {
+  const std::string square = "the " + fmt(size_m) + " m square at (" + fmt(centre.x) + ", " + fmt(centre.y) + ")";
+  if (!resource_inside_arena(s, centre, size_m))
+    throw InputError(where, square + " is not inside the arena [0, " + fmt(s.width_m) + "] x [0, " + fmt(s.height_m) + "] m");
+  const double h = size_m / 2;
+  const Vec2 q[4] = {{centre.x - h, centre.y - h}, {centre.x + h, centre.y - h}, {centre.x + h, centre.y + h}, {centre.x - h, centre.y + h}};
+  auto inside = [&](Vec2 p) { return p.x > q[0].x && p.x < q[2].x && p.y > q[0].y && p.y < q[2].y; };
+  for (const auto& wl : s.walls) {
+    bool hit = inside(wl.a) || inside(wl.b);
+    for (int e = 0; e < 4 && !hit; ++e) hit = segments_intersect(q[e], q[(e + 1) % 4], wl.a, wl.b);
+    if (hit) throw InputError(where, square + " touches walls[" + std::to_string(wl.source) + "]; a resource must be clear of every wall");
+  }
 }
 
 void check_pose(const Scene& s, const Pose& pose, const std::string& where) {
@@ -625,6 +627,9 @@ void check_pose(const Scene& s, const Pose& pose, const std::string& where) {
 Scene load_scene(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path, "cannot open the scene file");
+  std::error_code ec;
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxSceneBytes)
+    throw InputError(path, "scene file of " + std::to_string(bytes) + " bytes; at most " + std::to_string(kMaxSceneBytes) + " are accepted");
   std::ostringstream ss;
   ss << f.rdbuf();
   return parse_scene(ss.str(), path);

@@ -166,6 +166,17 @@ struct Scene {
 // Throws InputError(where, ...) unless the animat's disc at `pose` is inside the arena and
 // clear of every wall (the check the loader applies to `start`).
 void check_pose(const Scene& scene, const Pose& pose, const std::string& where);
+// Whether a resource square of side size_m centred at `centre` lies inside the arena, and the
+// loader's full check (inside, clear of every wall) as an InputError(where, ...); scripts'
+// `move` and `add` apply it too. Overlapping resources are accepted on purpose (README).
+bool resource_inside_arena(const Scene& scene, Vec2 centre, double size_m);
+void check_resource_place(const Scene& scene, Vec2 centre, double size_m, const std::string& where);
+
+// Limits that keep `check` and the start of a run under about a second (the wall checks cost
+// ~0.1 ms per segment): a larger scene is refused with a clear error rather than loaded slowly.
+inline constexpr std::size_t kMaxSceneBytes = 4u << 20;
+inline constexpr std::size_t kMaxWallSegments = 5000;
+inline constexpr std::size_t kMaxResources = 500;
 
 // Reads and validates a scene file. Throws InputError (file unreadable, bad JSON with
 // line:col, or any violation above).

@@ -1,0 +1,113 @@
+// End-to-end tests of the last bad inputs of issue 13: each is one line on stderr naming the
+// file (with line:col or key path) or the option, exit 2, and no output folder left behind.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "test_util.hpp"
+
+using namespace animat::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExp1 = std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json";
+
+void expect_clean_error(const RunResult& r, const std::string& must_contain) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(must_contain), std::string::npos) << "stderr: " << r.err << " expected: " << must_contain;
+  for (char c : r.err.substr(0, r.err.size() - 1)) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << r.err;
+}
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+nlohmann::json exp1() { return nlohmann::json::parse(read_file(kExp1)); }
+
+}  // namespace
+
+TEST(Inputs, NumberBeyondADoubleInASceneOrAMap) {
+  const auto d = scratch_dir("in_1e400");
+  std::string text = read_file(kExp1);
+  const auto at = text.find("\"width_m\": 7");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 12, "\"width_m\": 1e400");
+  write_file(d / "big.json", text);
+  expect_clean_error(run_animat("check " + q(d / "big.json"), d), "big.json:");
+  expect_clean_error(run_animat("check " + q(d / "big.json"), d), "out of range for a double: 1e400");
+  write_file(d / "map.json", "{\"format\": \"animat-navmap\", \"version\": 1, \"nodes\": [[1e400, 0]]}\n");
+  const auto r = run_animat("run " + q(kExp1) + " --duration 1s --map-in " + q(d / "map.json") + " --out " + q(d / "o" / "p"), d);
+  expect_clean_error(r, "map.json:1:");
+  EXPECT_FALSE(fs::exists(d / "o"));  // the run folder it made is gone again
+}
+
+TEST(Inputs, KeysAndValuesArePrintedOnOneEscapedLine) {
+  const auto d = scratch_dir("in_escape");
+  auto j = exp1();
+  j["arena"]["bad\nkey\x1b[31m"] = 1;
+  write_file(d / "s.json", j.dump());
+  expect_clean_error(run_animat("check " + q(d / "s.json"), d), "bad\\nkey\\x1b[31m");
+  expect_clean_error(run_animat("run " + q(kExp1) + " --condition \"$(printf 'A\\nB')\" --out " + q(d / "o"), d), "A\\nB");
+  expect_clean_error(run_animat("check " + q(d / "no\nsuch.json"), d), "no\\nsuch.json");
+}
+
+TEST(Inputs, NoOutputFolderLeftAfterABadOutputPath) {
+  const auto d = scratch_dir("in_outputs");
+  const fs::path out = d / "o";
+  const std::string run = "run " + q(kExp1) + " --duration 2s --out " + q(out);
+  expect_clean_error(run_animat(run + " --video " + q(d / "missing" / "v.mp4"), d), "missing");
+  EXPECT_FALSE(fs::exists(out));
+  write_file(d / "file", "x");
+  expect_clean_error(run_animat(run + " --frames " + q(d / "file"), d), "file");
+  EXPECT_FALSE(fs::exists(out));
+  // --map-out is checked before the run, not after it.
+  const auto t0 = std::chrono::steady_clock::now();
+  expect_clean_error(run_animat("run " + q(kExp1) + " --duration 4h --out " + q(out) + " --map-out " + q(d / "missing" / "m.json"), d),
+                     "--map-out");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  EXPECT_FALSE(fs::exists(out));
+  // A script's screenshot and record paths are checked before the first tick.
+  for (const std::string line : {"at 1 screenshot " + (d / "missing" / "s.png").string(),
+                                 "at 1 record start " + (d / "missing" / "r.mp4").string()}) {
+    write_file(d / "script.txt", line + "\n");
+    expect_clean_error(run_animat(run + " --script " + q(d / "script.txt"), d), "script.txt:1");
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+TEST(Inputs, ScriptPositionsAreCheckedAsTheLoaderChecksThem) {
+  const auto d = scratch_dir("in_script_pos");
+  const std::string run = "run " + q(kExp1) + " --duration 2s --out " + q(d / "o") + " --script " + q(d / "s.txt");
+  write_file(d / "s.txt", "at 0 speed 5\nat 1 move E 100 100\n");
+  expect_clean_error(run_animat(run, d), "s.txt:2: the 0.5 m square at (100, 100) is not inside the arena");
+  write_file(d / "s.txt", "at 1 add Ep X 1 3\n");  // on the lower cross wall (y = 3)
+  expect_clean_error(run_animat(run, d), "s.txt:1: the 0.5 m square at (1, 3) touches walls[");
+  EXPECT_FALSE(fs::exists(d / "o"));
+}
+
+TEST(Inputs, RunsSeedsAndSizeLimits) {
+  const auto d = scratch_dir("in_limits");
+  auto j = exp1();
+  j["protocol"]["runs"] = 0;
+  write_file(d / "runs0.json", j.dump());
+  expect_clean_error(run_animat("check " + q(d / "runs0.json"), d), "protocol.runs");
+  // One seed rule for the command line and the scenes: 0 .. 2^63 - 1.
+  expect_clean_error(run_animat("run " + q(kExp1) + " --seed -1 --out " + q(d / "o"), d), "--seed");
+  expect_clean_error(run_animat("run " + q(kExp1) + " --seed 9223372036854775808 --out " + q(d / "o"), d), "--seed");
+  EXPECT_EQ(run_animat("run " + q(kExp1) + " --seed 9223372036854775807 --duration 1s --out " + q(d / "o"), d).exit_code, 0);
+  j = exp1();
+  j["seed"] = -1;
+  write_file(d / "seed.json", j.dump());
+  expect_clean_error(run_animat("check " + q(d / "seed.json"), d), "seed");
+  // Too many walls: refused at once with the limit, not checked for a minute.
+  j = exp1();
+  for (int k = 0; k < 6000; ++k)
+    j["walls"].push_back({{"label", "w"}, {"points", {{0.5, 0.5 + k * 1e-4}, {0.6, 0.5 + k * 1e-4}}}, {"gray", 80}});
+  write_file(d / "walls.json", j.dump());
+  const auto t0 = std::chrono::steady_clock::now();
+  expect_clean_error(run_animat("check " + q(d / "walls.json"), d), "at most 5000");
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
+  write_file(d / "huge.json", std::string(5u << 20, ' '));
+  expect_clean_error(run_animat("check " + q(d / "huge.json"), d), "at most");
+}
