@@ -55,6 +55,14 @@ double TopoMap::node_sonar_at(int i, double dir_rad) const {
   return (1.0 - w) * n.sonar_m[static_cast<std::size_t>(k0)] + w * n.sonar_m[static_cast<std::size_t>(k1)];
 }
 
+double TopoMap::node_sonar_min_at(int i, double dir_rad) const {
+  const Node& n = nodes_[static_cast<std::size_t>(i)];
+  double f = std::fmod(dir_rad - n.sonar_heading_rad, kTwoPi);
+  if (f < 0) f += kTwoPi;
+  const int k0 = static_cast<int>(f / kSonarStepRad) % kSonars, k1 = (k0 + 1) % kSonars;
+  return std::min(n.sonar_m[static_cast<std::size_t>(k0)], n.sonar_m[static_cast<std::size_t>(k1)]);
+}
+
 Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCameraSectors>& gray,
                      const std::array<double, kSonars>& sonar_m, double heading_rad) const {
   const Node& n = nodes_[static_cast<std::size_t>(i)];

@@ -81,6 +81,8 @@ class TopoMap {
               const std::array<double, kSonars>& sonar_m, double heading_rad) const;
   // Node i's sonar reading interpolated at allocentric direction dir_rad.
   double node_sonar_at(int i, double dir_rad) const;
+  // The lesser of node i's two stored sonars either side of dir_rad (a conservative free range).
+  double node_sonar_min_at(int i, double dir_rad) const;
 
   // Gauss-Seidel relaxation of positions against the links; rebuilds the grid if anything moved
   // (and then returns true).

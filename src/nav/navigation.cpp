@@ -148,6 +148,7 @@ const NavOutput& Navigation::update(const Perception& in) {
   } else {
     localise(in);
     maybe_create(in);
+    check_lost(in, dt);
   }
   bool changed = map_.relax(params_);
   changed = (map_.size() != nodes_before || map_.links().size() != links_before) || changed;
@@ -251,7 +252,8 @@ void Navigation::localise(const Perception& in) {
     ++closures_;
   } else {
     const double lx = b.x_m - a.x_m, ly = b.y_m - a.y_m, len = std::hypot(lx, ly);
-    if (len <= params_.link_switch_max_m) map_.add_link(anchor_, best, lx, ly);
+    if (len <= params_.link_switch_max_m && (!params_.links_checked || reachable_between(anchor_, best)))
+      map_.add_link(anchor_, best, lx, ly);
     // The change of best node says the animat is crossing the perceptual boundary between the
     // two nodes: pull the estimate along their axis toward their midpoint. (Pulling toward the
     // new node instead would push the estimate forward at every change: a bias.)
@@ -268,6 +270,20 @@ void Navigation::localise(const Perception& in) {
   rebuild_p0();
 }
 
+// A sustained mismatch between the perception and the most probable node means the estimate
+// left the animat behind: re-localise globally at the next update. The correction alone cannot
+// do it, since nodes outside the prediction's support hold only the floor's mass: an exp1
+// animat pressed against the thin upper cross wall for 1,700 s, estimated 0.35 m beyond it in
+// the top room and planning from there (it did not move, so the prediction never widened).
+void Navigation::check_lost(const Perception& in, double dt_s) {
+  if (params_.lost_after_s <= 0.0 || out_.created || dt_s <= 0.0) return;
+  const double q = map_.match(params_, anchor_, in.camera_gray, in.sonar_m, in.compass_heading_rad).q;
+  mismatch_s_ = q > params_.lost_q_min ? mismatch_s_ + dt_s : 0.0;
+  if (mismatch_s_ < params_.lost_after_s) return;
+  mismatch_s_ = 0.0;
+  lost_ = true;
+}
+
 // ---- Map growth -------------------------------------------------------------------------------
 
 bool Navigation::reachable_between(int i, int j) const {
@@ -275,8 +291,11 @@ bool Navigation::reachable_between(int i, int j) const {
   const Node& b = map_.nodes()[static_cast<std::size_t>(j)];
   const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), dir = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
   if (dist > params_.link_radius_m) return false;
-  if (map_.node_sonar_at(i, dir) < dist + params_.link_free_margin_m) return false;
-  return map_.node_sonar_at(j, dir + kPi) >= dist + params_.link_free_margin_m;
+  auto free_m = [&](int k, double d) {
+    return params_.link_sonar_min ? map_.node_sonar_min_at(k, d) : map_.node_sonar_at(k, d);
+  };
+  if (free_m(i, dir) < dist + params_.link_free_margin_m) return false;
+  return free_m(j, dir + kPi) >= dist + params_.link_free_margin_m;
 }
 
 void Navigation::maybe_create(const Perception& in) {
@@ -298,7 +317,7 @@ void Navigation::maybe_create(const Perception& in) {
   const int from = anchor_;
   const double ox = off_x_, oy = off_y_;
   const int id = map_.add_node(n);
-  map_.add_link(from, id, ox, oy);
+  if (!params_.links_checked || reachable_between(from, id)) map_.add_link(from, id, ox, oy);
   // Dense links: to every node within link_radius_m that both nodes' sonars see as reachable.
   map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double) {
     if (j == id || !reachable_between(j, id)) return;
@@ -332,14 +351,20 @@ bool Navigation::update_memory(const Perception& in, double dt_s) {
   if (pmax <= 0.0) return false;
   bool changed = false;
   auto& nodes = map_.nodes_mut();
+  const Node& anchor = nodes[static_cast<std::size_t>(anchor_)];
+  const double ex = anchor.x_m + off_x_, ey = anchor.y_m + off_y_;
   auto learn = [&](int j) {
     const double a = post_[static_cast<std::size_t>(j)] / pmax;
     if (a < params_.hebb_active_min) return;
     Node& n = nodes[static_cast<std::size_t>(j)];
+    // A goal is a place where the resource is usable: with hebb_learn_radius_m, only the nodes
+    // near the estimate learn (forgetting stays with every active node).
+    const bool here = params_.hebb_learn_radius_m <= 0.0 || std::hypot(n.x_m - ex, n.y_m - ey) <= params_.hebb_learn_radius_m;
     for (int r = 0; r < kResourceTypes; ++r) {
       const auto ri = static_cast<std::size_t>(r);
       const double before = n.assoc[ri];
       if (in.usable[ri]) {
+        if (!here) continue;
         n.assoc[ri] = 1.0 - (1.0 - n.assoc[ri]) * std::exp(-params_.hebb_learn_rate_per_s * a * dt_s);
       } else if (in.mprox[ri] < params_.hebb_absent_mprox_max && n.assoc[ri] > 0.0) {
         n.assoc[ri] *= std::exp(-params_.hebb_forget_rate_per_s * a * dt_s);
@@ -432,6 +457,10 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   return planner_from(node, x_m, y_m, SonarView{n.sonar_m, n.sonar_heading_rad});
 }
 
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar) const {
+  return planner_from(node, x_m, y_m, sonar, PlanContext{});
+}
+
 void Navigation::ensure_plan_cache() const {
   if (cache_version_ == version_) return;
   refresh_link_lengths();
@@ -470,6 +499,7 @@ void Navigation::ensure_plan_cache() const {
 void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const {
   std::vector<double>& phi = f.phi;
   std::vector<int>& next = f.next;
+  f.goals.clear();
   // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
   // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay); next_j is the neighbour of j on
   // its best path toward a goal.
@@ -481,6 +511,7 @@ void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int wh
   for (std::size_t g = 0; g < n; ++g) {
     const double w = map_.nodes()[g].assoc[r];
     if (w < params_.plan_min_weight || place[g] != which) continue;
+    f.goals.push_back(static_cast<int>(g));
     phi[g] = -params_.plan_decay_m * std::log(w);
     q.push({phi[g], static_cast<int>(g)});
   }
@@ -499,7 +530,8 @@ void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int wh
   }
 }
 
-double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const {
+double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
+                               int* aim) const {
   // Aim at the farthest path node (path[0] is the start, at most plan_lookahead_m along the
   // path) whose straight line from the animat stays in mapped space (every point within
   // plan_corridor_m of some node: nodes are free places) and which the sonars see free that far
@@ -517,15 +549,33 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     if (along > params_.plan_lookahead_m) break;
     last = k;
   }
+  // The previous aim (with `aim`): the path node aimed at last update. It is kept while it is
+  // on the path within the lookahead, farther than plan_aim_reached_m, in mapped space and free
+  // for the interpolated sonar without margin (a relaxed test), until a node farther along
+  // passes the full test: the aim advances and does not flicker. Without it the sonar test
+  // accepted whichever path node lay near a sonar beam, so the aim turned with the body: the
+  // animat spun on the spot beside the exp1 pillar for 700 s, the bump 80 deg off its heading.
+  std::size_t kept = path.size();
+  if (aim && *aim >= 0)
+    for (std::size_t k = 0; k <= last && k < path.size(); ++k)
+      if (path[k] == *aim) kept = k;
+  auto in_mapped_space = [&](double lx, double ly, double len) {
+    for (double r = 0.25; r < len; r += 0.25)
+      if (!map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m)) return false;
+    return true;
+  };
   for (std::size_t k = last + 1; k-- > 0;) {
     const auto [tx, ty] = pos(path[k]);
     const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
+    if (len < std::max(0.05, kept < path.size() ? params_.plan_aim_reached_m : 0.0) && k > 0) continue;
     if (len < 0.05) continue;
     const double free_m = params_.plan_sonar_min ? sonar.min_at(std::atan2(ly, lx)) : sonar.at(std::atan2(ly, lx));
-    bool ok = free_m >= len + params_.link_free_margin_m || k == 0;
-    for (double r = 0.25; r < len && ok; r += 0.25)
-      ok = map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m);
-    if (ok || k == 0) return std::atan2(ly, lx);
+    bool ok = (free_m >= len + params_.link_free_margin_m || k == 0) && in_mapped_space(lx, ly, len);
+    if (!ok && k == kept) ok = sonar.at(std::atan2(ly, lx)) >= len && in_mapped_space(lx, ly, len);  // relaxed
+    if (ok || k == 0) {
+      if (aim) *aim = path[k];
+      return std::atan2(ly, lx);
+    }
   }
   // Every path node is on top of the animat: head along the path's last segment.
   if (path.size() >= 2) {
@@ -536,25 +586,36 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   return std::nan("");
 }
 
-std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar) const {
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar,
+                                                           const PlanContext& ctx) const {
   std::array<Vec36, kResourceTypes> p{};
   if (node < 0 || node >= map_.size()) return p;
   ensure_plan_cache();
-  for (std::size_t r = 0; r < kResourceTypes; ++r)
-  for (const GoalField& field : fields_c_[r]) {
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+  if (ctx.starts) (*ctx.starts)[r].resize(fields_c_[r].size(), -1);
+  if (ctx.aims) (*ctx.aims)[r].resize(fields_c_[r].size(), -1);
+  for (std::size_t c = 0; c < fields_c_[r].size(); ++c) {
+    const GoalField& field = fields_c_[r][c];
     const std::vector<double>& phi_ = field.phi;
     const std::vector<int>& next_ = field.next;
     // Start: the node near the animat (seen by the sonars) with the shortest way to a goal.
-    int start = -1;
-    double here = kInf;
+    int start = -1, kept = -1;
+    double here = kInf, kept_cost = kInf;
+    const int prev_start = ctx.starts ? (*ctx.starts)[r][c] : -1;
     map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
       const double f = phi_[static_cast<std::size_t>(j)];
       if (f == kInf) return;
       const double d = std::sqrt(d2);
       const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
       if (d > 0.05 && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+      if (j == prev_start) kept = j, kept_cost = d + f;
       if (d + f < here) here = d + f, start = j;
     });
+    // Two starts of nearly equal cost on two routes (around a pillar, either side of a node)
+    // made the planned direction flip between them at every update under the sonar noise
+    // (exp1: 160 and 290 deg on alternate ticks, the animat turning on the spot for 500 s).
+    if (kept >= 0 && kept_cost <= here + params_.plan_start_keep_m) start = kept, here = kept_cost;
+    if (ctx.starts) (*ctx.starts)[r][c] = start;
     if (start < 0) {
       if (phi_[static_cast<std::size_t>(node)] == kInf) continue;  // no goal of this type reachable
       start = node;
@@ -564,11 +625,27 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     path_.clear();
     for (int cur = start; cur >= 0 && path_.size() < static_cast<std::size_t>(map_.size()); cur = next_[static_cast<std::size_t>(cur)])
       path_.push_back(cur);
-    const double dir = pull_string(path_, x_m, y_m, sonar);
+    int* aim = ctx.aims ? &(*ctx.aims)[r][c] : nullptr;
+    const double dir = pull_string(path_, x_m, y_m, sonar, aim);
     if (std::isnan(dir)) continue;
-    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m));
+    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox));
+  }
   }
   return p;
+}
+
+double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
+                                  const std::array<double, kResourceTypes>* seen_mprox) const {
+  // The last metre belongs to the taxon (Prox terms of the saliences): near its goal nodes a
+  // planned bump points at a node the animat stands on, and under the turning law such a target
+  // was circled for half an hour (exp1). So, while the resource is seen, the bump fades.
+  if (!seen_mprox || params_.plan_arrive_m <= 0.0 || (*seen_mprox)[r] < params_.plan_arrive_mprox_min) return 1.0;
+  double d = kInf;
+  for (int g : field.goals) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
+    d = std::min(d, std::hypot(n.x_m - x_m, n.y_m - y_m));
+  }
+  return std::clamp(d / params_.plan_arrive_m, 0.0, 1.0);
 }
 
 // ---- Navigation vectors -----------------------------------------------------------------------
@@ -602,7 +679,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   out_.closures = closures_;
 
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
-  out_.p = planner_from(anchor_, x, y, sonar);  // refreshes the cache if the map changed
+  out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
   // Paths from the anchor, for BKA and the frontiers: computed only when one of them needs it.
   auto paths_from_anchor = [&] {
     if (anchor_field_node_ != anchor_) {
@@ -645,7 +722,14 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     raw_max = std::max(raw_max, best);
   }
   out_.expl.fill(0.0);
-  if (raw_max >= params_.expl_local_min && params_.expl_focus) {
+  // Hysteresis of the focus: a kept direction stays while its novelty is at least
+  // expl_local_keep_min (below expl_local_min): the sonar-capped reach changes as the body turns,
+  // and with one threshold the drive flipped between the local direction and a frontier behind
+  // the animat every few seconds (exp1: 110 and -56 deg, the animat turning on the spot).
+  const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
+  const bool keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_ &&
+                    raw[static_cast<std::size_t>(prev_k)] >= std::min(params_.expl_local_min, params_.expl_local_keep_min);
+  if (params_.expl_focus && (keep || raw_max >= params_.expl_local_min)) {
     // One direction, not a novelty landscape: the ventral GPR cannot select a broad, flat
     // profile (README, "Saturation of the ventral loop": a flat salience of 0.25 leaves every
     // EP/SNr output above the readout threshold). Among the directions at least half as novel
@@ -658,9 +742,6 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     // the animat turned in place (the sonar-capped reach of each direction changes as the body
     // rotates), and at 10 deg/s it then turned back and forth for ever (measured in exp1).
     int best_k = -1;
-    const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
-    const bool keep =
-        params_.expl_focus_keep && expl_dir_valid_ && raw[static_cast<std::size_t>(prev_k)] >= params_.expl_local_min;
     if (keep) best_k = prev_k;
     double best_score = -1e300;
     for (int k = 0; k < kCameraSectors && !keep; ++k) {
@@ -686,6 +767,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     return;
   }
   // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
+  expl_dir_valid_ = false;  // a new local focus is chosen afresh
   map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
   paths_from_anchor();
   int best = -1;

@@ -131,7 +131,18 @@ class Navigation {
   // Obstacle ranges seen from there (for the string pulling) are the node's stored sonars, or
   // the given ones (update() passes the current readings).
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m) const;
+  // What the update adds to the pure planner: the current mProx per type (with plan_arrive_m >
+  // 0, a place's bump fades within plan_arrive_m of its goal nodes while its resource is seen:
+  // the taxon's last metre) and the path start chosen per place at the previous update
+  // (in/out: kept while within plan_start_keep_m of the best start's cost).
+  struct PlanContext {
+    const std::array<double, kResourceTypes>* seen_mprox = nullptr;
+    std::array<std::vector<int>, kResourceTypes>* starts = nullptr;
+    std::array<std::vector<int>, kResourceTypes>* aims = nullptr;  // string-pulling aim per place
+  };
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar) const;
+  std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar,
+                                                 const PlanContext& ctx) const;
 
   // Replaces the map by a saved one: every node is known, D = 0, the position is unknown until
   // the next update localises globally from the perception (or reset_pose() sets a prior).
@@ -149,6 +160,8 @@ class Navigation {
   void update_no_map(const Perception& in, double dt_s);
   void localise(const Perception& in);
   void maybe_create(const Perception& in);
+  void check_lost(const Perception& in, double dt_s);
+  double mismatch_s_ = 0.0;  // how long the anchor has not matched the perception (check_lost)
   void update_d(const Perception& in, double dt_s);
   bool update_memory(const Perception& in, double dt_s);  // true if an association changed
   void refresh_frontiers();
@@ -186,9 +199,14 @@ class Navigation {
   struct GoalField {
     std::vector<double> phi;  // path length to the place, from -decay ln w at its nodes
     std::vector<int> next;    // neighbour on the best path toward the place
+    std::vector<int> goals;   // the place's goal nodes
   };
   void goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const;
-  double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar) const;
+  double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
+                        const std::array<double, kResourceTypes>* seen_mprox) const;
+  std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
+  double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
+                     int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;
   mutable std::vector<int> prev_, path_;
   // Planning cache: goal fields per resource type, valid while version_ (bumped whenever nodes,

@@ -41,6 +41,12 @@ struct NavParams {
   double closure_ratio = 2.0;         // ...and this many times the old anchor's posterior
   bool closure_link_checked = false;   // ...linked only if the dense-link test passes (no path
                                       // through a wall from a wrong estimate)
+  bool links_checked = false;         // every link (change of best node, a new node's link to
+                                      // the anchor) only under the dense-link test: an exp1 map
+                                      // linked a corridor node to a room node across a wall
+                                      // while the estimate was 0.55 m off
+  bool link_sonar_min = false;        // the dense-link test sees free the lesser of the two
+                                      // stored sonars either side of the link's direction
   double relax_rate = 0.5;            // relaxation step toward the links' mean (0 = no relaxation)
   int relax_sweeps_per_update = 1;    // Jacobi sweeps over the whole map per update (until converged)
 
@@ -52,6 +58,8 @@ struct NavParams {
   // map cannot explain: a passing resource, a removed one, aliasing) keeps a poor match at a
   // predicted node ahead of a good match far from the prediction (only the floor's mass).
   double outlier_likelihood = 0.01;
+  double lost_after_s = 0.0;              // > 0: after this long with the most probable node's
+  double lost_q_min = 8.0;                // match q above this, re-localise globally (lost)
   double prune_relative = 1e-3;           // hypotheses below this fraction of the best are dropped
   int max_hypotheses = 32;                // at most this many anchors propagate
 
@@ -75,6 +83,7 @@ struct NavParams {
   bool expl_focus_keep = true;        // keep the focused direction while it stays novel
   double expl_focus_turn_cost = 0.3;  // novelty a half-turn away from the previous choice costs
   double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
+  double expl_local_keep_min = 0.2;   // a kept focus direction stays while this novel (hysteresis)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
   double expl_random_height = 0.5;    // height of the random-walk bump (no frontier, or no map)
   double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk
@@ -88,6 +97,10 @@ struct NavParams {
                                           // associated node is active and the resource is absent
   double hebb_absent_mprox_max = 0.3;     // "absent" = not usable and mProx below this
   double hebb_active_min = 0.1;           // node activity a = p / max p; below this, no learning
+  double hebb_learn_radius_m = 0.0;       // > 0: learn only at active nodes this close to the
+                                          // estimate (a goal is a place where
+                                          // the resource is usable, not any node with 0.1 of
+                                          // the peak: those were 0.9-1.9 m from E_P in exp1)
 
   // ---- Planning (navigation.hpp, "Planning") -----------------------------------------------
   double plan_min_weight = 0.05;      // nodes with a weaker association are not goals
@@ -100,6 +113,14 @@ struct NavParams {
   bool plan_sonar_min = false;        // string pulling sees free the lesser of the two nearest
                                       // sonars (interpolating them saw past wall ends: exp1)
   double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
+  double plan_arrive_m = 0.0;         // > 0: the last metre belongs to the taxon: a place's bump
+                                      // fades linearly to 0 as the estimate comes within this of
+                                      // the place's nearest goal node, while the resource is
+                                      // seen (mProx >= plan_arrive_mprox_min)
+  double plan_arrive_mprox_min = 0.3;
+  double plan_aim_reached_m = 0.3;    // a kept string-pulling aim this close is reached: aim further
+  double plan_start_keep_m = 0.0;     // > 0: the path keeps the previous update's start node
+                                      // while its cost is within this of the best start's
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA
 };
 

@@ -248,6 +248,8 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
         out.seed = s.seed;
         out.survival_s = s.survival_s;
         out.distance_m = s.distance_m;
+        out.stuck_s = s.stuck_s;
+        out.reflex_s = s.reflex_s;
         out.wall_s = s.wall_s;
         kept[k] = 1;
         if (on_finished) {
@@ -263,8 +265,16 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
   return all;
 }
 
+namespace {
+// runs.csv: one header, its field count derived from it.
+constexpr const char* kRowsHeader =
+    "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,stuck_s,"
+    "reflex_s,wall_s";
+std::size_t rows_fields() { return static_cast<std::size_t>(std::count(kRowsHeader, kRowsHeader + std::char_traits<char>::length(kRowsHeader), ',')) + 1; }
+}  // namespace
+
 std::string rows_csv(const std::vector<RunRow>& rows) {
-  std::string out = "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,wall_s\n";
+  std::string out = std::string(kRowsHeader) + '\n';
   for (const auto& r : rows) {
     std::string label = r.row_label;  // the analysis takes labels from the plan; keep the CSV flat
     std::replace(label.begin(), label.end(), ',', ';');
@@ -272,9 +282,11 @@ std::string rows_csv(const std::vector<RunRow>& rows) {
            ',' + r.scene + ',' + std::to_string(r.seed) + ',' + r.condition + ',' + r.end_cause + ',';
     append_double(out, r.survival_s);
     out += ',' + r.choice + ',' + r.first_reload + ',';
-    append_double(out, r.distance_m);
-    out += ',';
-    append_double(out, r.wall_s);
+    for (double v : {r.distance_m, r.stuck_s, r.reflex_s, r.wall_s}) {
+      append_double(out, v);
+      out += ',';
+    }
+    out.pop_back();
     out += '\n';
   }
   return out;
@@ -285,7 +297,7 @@ std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& f
   std::istringstream in(text);
   std::string line;
   long n = 0;
-  const std::string header = "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,wall_s";
+  const std::string header = kRowsHeader;
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -295,7 +307,8 @@ std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& f
     }
     if (line.empty()) continue;
     auto f = split_csv_line(line);
-    if (f.size() != 13) throw InputError(location(file, n), "expected 13 fields, got " + std::to_string(f.size()));
+    if (f.size() != rows_fields())
+      throw InputError(location(file, n), "expected " + std::to_string(rows_fields()) + " fields, got " + std::to_string(f.size()));
     auto num = [&](int c) {
       auto v = parse_finite(f[c]);
       if (!v) throw InputError(location(file, n, c + 1), "expected a number, got '" + std::string(f[c]) + "'");
@@ -318,7 +331,9 @@ std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& f
     r.choice = f[9];
     r.first_reload = f[10];
     r.distance_m = num(11);
-    r.wall_s = num(12);
+    r.stuck_s = num(12);
+    r.reflex_s = num(13);
+    r.wall_s = num(14);
     rows.push_back(r);
   }
   if (n == 0) throw InputError(file, "empty file: expected the runs.csv header");

@@ -70,6 +70,7 @@ struct RunRow {
   std::string row_label, scene, condition, end_cause, choice, first_reload;
   std::uint64_t seed = 0;
   double survival_s = 0, distance_m = 0, wall_s = 0;
+  double stuck_s = 0, reflex_s = 0;  // RunSummary (sim/traps.hpp)
 };
 
 using Progress = std::function<void(int done, int total)>;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/errors.hpp"
+#include "sim/traps.hpp"
 
 namespace animat::sim {
 
@@ -128,6 +129,8 @@ std::string summary_json(const RunSummary& s) {
   j["first_reload_resource"] = s.first_reload_resource.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.first_reload_resource);
   if (!s.reload_ep_resource.empty()) j["reload_ep_resource"] = s.reload_ep_resource;
   j["distance_m"] = s.distance_m;
+  j["stuck_s"] = s.stuck_s;
+  j["reflex_s"] = s.reflex_s;
   j["map_nodes"] = s.map_nodes;
   j["ticks"] = s.ticks;
   j["wall_s"] = s.wall_s;
@@ -144,6 +147,7 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
   out.condition.assign(1, sim.params().condition == Condition::A ? 'A' : 'B');
   const auto t0 = std::chrono::steady_clock::now();
   const double tick = sim.params().tick_s;
+  TrapMeter traps;
   while (true) {
     if (interrupt && interrupt->load(std::memory_order_relaxed)) {
       out.cause = EndCause::Interrupted;
@@ -160,6 +164,7 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
       out.error = e.what();
       break;
     }
+    traps.observe(sim.state(), tick);
     if (rec) rec->record(sim);
     if (on_tick) on_tick(sim);
     const SimState& s = sim.state();
@@ -189,6 +194,8 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
   out.distance_m = s.distance_m;
   out.ticks = s.tick;
   out.map_nodes = s.nav.node_count;
+  out.stuck_s = traps.stuck_s();
+  out.reflex_s = traps.reflex_s();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.sim_to_wall = out.wall_s > 0 ? out.survival_s / out.wall_s : 0.0;
   return out;

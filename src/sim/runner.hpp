@@ -10,7 +10,8 @@
 //                 EP/SNr outputs, then the saliences of the last BG step, persistence included]
 //   events.csv   t,event,detail
 //   summary.json scene, seed, condition, survival time, end cause, first resource reloaded
-//                from, distance, wall time, simulated-to-wall ratio
+//                from, distance, stuck_s and reflex_s (sim/traps.hpp), wall time,
+//                simulated-to-wall ratio
 // est_x_m/est_y_m are the navigation's estimate moved into the world frame (the map's frame is
 // the start position with the compass axes); heading_cmd_deg is empty when the animat does
 // not translate; dorsal_act is ReloadE, ReloadEp or none.
@@ -45,6 +46,8 @@ struct RunSummary {
   double sim_to_wall = 0;
   long ticks = 0;
   int map_nodes = 0;
+  double stuck_s = 0;   // TrapMeter (sim/traps.hpp): within 0.5 m for >= 60 s, not reloading
+  double reflex_s = 0;  // the avoidance reflex overrode the BG
   std::string error;  // NonFinite: the message
 };
 

@@ -209,6 +209,11 @@ void Simulation::end_tick() {
   if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Selected) stand = true;
   if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Usable)
     stand = s.perception.usable[static_cast<int>(s.dorsal_act == control::kReloadE ? ResourceType::E : ResourceType::Ep)];
+  // No orbit: the world drives at 0.4 cos(error) m/s while turning at 10 deg/s, so a target
+  // about 90 deg off is a stable circle of radius v / omega (0.15 m at 87 deg: an exp1 run
+  // circled a planned node from 2520 s until its death). Beyond max_drive_error_rad the BG's
+  // command turns in place; inside it the distance to a fixed target always shrinks. (The
+  // reflex's own commands keep the cosine law: it slides along walls by asking for 90 deg.)
   desired.translate = s.bg_heading_rad.has_value() && !stand;
   desired.rotate = s.bg_heading_rad.has_value();
   desired.heading_rad = s.bg_heading_rad.value_or(s.pose.heading_rad);
@@ -216,6 +221,13 @@ void Simulation::end_tick() {
       avoidance_reflex(params_.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, reflex_state_);
   reflex_state_ = reflex.next;
   s.reflex = reflex.command.has_value();
+  // The reflex sees the command as the BG gives it (it slides along a wall by overriding a
+  // translating command); the no-orbit rule applies to the BG's command only when the reflex
+  // leaves it alone: applied before, it made the command stop translating whenever the reflex had
+  // turned the body away, the reflex let go, the body turned back into the wall (50 % reflex).
+  if (!s.reflex && desired.translate &&
+      std::abs(world::wrap_pi(desired.heading_rad - s.perception.compass_heading_rad)) > params_.max_drive_error_rad)
+    desired.translate = false;
   s.motor = reflex.command.value_or(desired);
 
   // 10. Metabolism: the selected act at the resource in reach, if any (ground truth: this is

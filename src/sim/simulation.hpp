@@ -45,6 +45,13 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_random_height = 1.0;
   p.closure_link_checked = true;  // no planned path through a wall after a wrong estimate
   p.plan_sonar_min = true;        // no string pulled past a wall end
+  p.links_checked = true;         // no link through a wall, whatever made it
+  p.hebb_learn_radius_m = 0.5;    // goals where the resource is usable
+  p.plan_arrive_m = 1.0;          // the last metre belongs to the taxon
+  p.plan_start_keep_m = 0.5;      // no flip between two routes of nearly equal length
+  p.expl_local_keep_min = 0.05;   // no flip between local novelty and a frontier
+  p.plan_decay_m = 25.0;          // a resource across the arena still drives the animat
+  p.lost_after_s = 10.0;          // a stale estimate beyond a thin wall is dropped
   return p;
 }
 
@@ -86,6 +93,10 @@ struct SimParams {
   // kinematics note): a command flickering between two far-apart headings otherwise pinned the
   // animat on the spot (measured in exp1).
   bool turn_commit = true;
+  // The BG's command does not translate while its heading is more than this from the compass
+  // heading: the animat turns in place first (Simulation::end_tick, the no-orbit rule). The
+  // paper gives speeds, no motor law.
+  double max_drive_error_rad = world::deg_to_rad(75.0);
 };
 
 struct SimEvent {
