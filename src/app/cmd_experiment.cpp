@@ -45,6 +45,7 @@ struct ExpArgs {
   int jobs = 0;
   int seeds = 1;       // reproduce: scene seed indices 0 .. seeds - 1
   int seed_index = 0;  // the one run_one plans with (sim::plan_experiment)
+  bool map_per_test = false;  // experiments 2 and 3: each test from its own map
 };
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -112,13 +113,13 @@ void claim_folder(const std::string& out_dir, const nlohmann::ordered_json& meta
 // Stopped by a signal, it keeps every finished run and writes results that say how many are
 // missing (rows holds only finished runs).
 Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
-  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index);
+  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index, a.map_per_test);
   const int jobs = a.jobs > 0 ? a.jobs : default_jobs();
   auto [shard, shards] = a.shard.empty() ? std::pair{0, 1} : parse_shard(a.shard);
   const nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
                                        {"scenes", a.scenes}, {"seed_index", a.seed_index}, {"shard", shard + 1},
                                        {"shards", shards}, {"total_runs", plan.runs.size()},
-                                       {"plan", sim::plan_fingerprint(plan)}};
+                                       {"map_per_test", a.map_per_test}, {"plan", sim::plan_fingerprint(plan)}};
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
@@ -171,6 +172,7 @@ void add_experiment_command(CLI::App& app, Action& run) {
   sub->add_option("--out", a->out, "output directory (default: out/NAME)");
   sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
   sub->add_option("--shard", a->shard, "K/N: run only the K-th of N shares of the runs (combine with animat merge)");
+  sub->add_flag("--map-per-test", a->map_per_test, "experiments 2 and 3: each test from its own map (its own mapping seed)");
   sub->callback([a, &run] {
     run = [a]() {
       const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
@@ -191,7 +193,7 @@ std::string seed_dir(const std::string& out, int k, const std::string& name) {
 // The outcome of one experiment already on disk (reproduce --report-only): its plan, the rows of
 // out_dir/runs.csv, and the analysis redone (results.json / results.md rewritten).
 Outcome load_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
-  sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, 0, a.runs_scale, out_dir, a.seed_index);
+  sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, 0, a.runs_scale, out_dir, a.seed_index, a.map_per_test);
   const std::string path = (fs::path(out_dir) / "runs.csv").string();
   std::ifstream f(path);
   if (!f) throw InputError(path, "cannot open (run `animat reproduce` with the same --out and --seeds first)");
@@ -211,6 +213,7 @@ void add_reproduce_command(CLI::App& app, Action& run) {
   CLI::App* sub = app.add_subcommand("reproduce", "Run all five experiments and write one report");
   sub->add_option("--runs-scale", a->runs_scale, "multiply the paper's run counts by K")->capture_default_str();
   sub->add_option("--seeds", a->seeds, "run every experiment at N scene seeds (the first: the scenes' own)")->capture_default_str();
+  sub->add_flag("--map-per-test", a->map_per_test, "experiments 2 and 3: each test from its own map (its own mapping seed)");
   sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
   sub->add_option("--out", a->out, "output directory")->default_str("out/reproduce");
   sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
@@ -286,7 +289,7 @@ void add_merge_command(CLI::App& app, Action& run) {
       }
       const std::string name = first["experiment"];
       const sim::ExperimentPlan plan = sim::plan_experiment(name, first["scenes"], first["runs"], first["runs_scale"], *out,
-                                                            first.value("seed_index", 0));
+                                                            first.value("seed_index", 0), first.value("map_per_test", false));
       // An interrupted shard holds fewer runs than its share: refuse it by name.
       for (const auto& [d, meta, n] : per_dir) {
         const int k = meta.value("shard", 1), want = sim::shard_size(plan, k - 1, first["shards"]);

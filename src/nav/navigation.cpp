@@ -564,18 +564,33 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
       if (!map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m)) return false;
     return true;
   };
+  // With `aim`, nodes within plan_aim_reached_m are reached: aiming at the node the animat
+  // stands on gives a direction that turns as it moves (the orbit of the issue).
+  const double reached_m = aim ? std::max(0.05, params_.plan_aim_reached_m) : 0.05;
   for (std::size_t k = last + 1; k-- > 0;) {
     const auto [tx, ty] = pos(path[k]);
     const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
-    if (len < std::max(0.05, kept < path.size() ? params_.plan_aim_reached_m : 0.0) && k > 0) continue;
-    if (len < 0.05) continue;
-    const double free_m = params_.plan_sonar_min ? sonar.min_at(std::atan2(ly, lx)) : sonar.at(std::atan2(ly, lx));
+    if (len < reached_m) continue;
+    const double dir = std::atan2(ly, lx);
+    // Free for the target node's own stored sonars looking back at the animat (static: the
+    // current sonars turn with the body, and the aim then turned with it), or for the current
+    // sonars (the lesser of the two nearest with plan_sonar_min).
+    const double free_m = params_.plan_visibility_from_target ? map_.node_sonar_min_at(path[k], dir + kPi)
+                          : params_.plan_sonar_min            ? sonar.min_at(dir)
+                                                              : sonar.at(dir);
     bool ok = (free_m >= len + params_.link_free_margin_m || k == 0) && in_mapped_space(lx, ly, len);
-    if (!ok && k == kept) ok = sonar.at(std::atan2(ly, lx)) >= len && in_mapped_space(lx, ly, len);  // relaxed
-    if (ok || k == 0) {
+    if (!ok && k == kept) ok = free_m >= len && in_mapped_space(lx, ly, len);  // relaxed
+    if (ok || (k == 0 && !aim)) {
       if (aim) *aim = path[k];
       return std::atan2(ly, lx);
     }
+  }
+  // With `aim`, no node passed: the first path node beyond reach (the way the path leaves).
+  for (std::size_t k = 0; aim && k < path.size(); ++k) {
+    const auto [tx, ty] = pos(path[k]);
+    if (std::hypot(tx - x_m, ty - y_m) < reached_m) continue;
+    *aim = path[k];
+    return std::atan2(ty - y_m, tx - x_m);
   }
   // Every path node is on top of the animat: head along the path's last segment.
   if (path.size() >= 2) {

@@ -113,6 +113,8 @@ struct NavParams {
   bool plan_sonar_min = false;        // string pulling sees free the lesser of the two nearest
                                       // sonars (interpolating them saw past wall ends: exp1)
   double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
+  bool plan_visibility_from_target = false;  // the sonar test of string pulling from the target
+                                             // node's stored sonars (static), not the current
   double plan_arrive_m = 0.0;         // > 0: the last metre belongs to the taxon: a place's bump
                                       // fades linearly to 0 as the estimate comes within this of
                                       // the place's nearest goal node, while the resource is

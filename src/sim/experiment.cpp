@@ -40,21 +40,26 @@ int add_scene(ExperimentPlan& p, const std::string& dir, const std::string& file
 }
 
 // Mapping spec for scene i if its protocol has a mapping phase; returns the map path or "".
-std::string add_mapping(ExperimentPlan& p, int scene, const std::string& out_dir) {
+// `test` empty: the protocol's one pre-built map (the paper's); "row/replicate": that test's own
+// map (ExperimentPlan::map_per_test), from its own mapping seed.
+std::string add_mapping(ExperimentPlan& p, int scene, const std::string& out_dir, const std::string& test = "") {
   const world::Scene& s = p.scenes[scene];
   if (s.protocol.mapping_duration_s <= 0) return "";
   MappingSpec m;
   m.scene = scene;
-  m.seed = mapping_seed(s);
+  m.seed = test.empty() ? mapping_seed(s) : derive_seed(s.seed, ("mapping/" + test).c_str());
   m.duration_s = s.protocol.mapping_duration_s;
-  m.map_path = (fs::path(out_dir) / "maps" / (s.name + ".map.json")).string();
+  std::string file = s.name + (test.empty() ? "" : "." + test) + ".map.json";
+  std::replace(file.begin(), file.end(), '/', '_');
+  m.map_path = (fs::path(out_dir) / "maps" / file).string();
   p.mappings.push_back(m);
   return m.map_path;
 }
 
 // Rows of a scene's protocol (or one default row) as runs.
-void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& map_path, int runs_override, double scale,
+void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& out_dir, int runs_override, double scale,
                        const std::string& label_prefix) {
+  const std::string shared_map = p.map_per_test ? "" : add_mapping(p, scene, out_dir);
   const world::Scene& s = p.scenes[scene];
   std::vector<world::ProtocolRow> rows = s.protocol.rows;
   if (rows.empty()) rows.push_back(world::ProtocolRow{});
@@ -71,7 +76,8 @@ void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& map_path
       rs.replicate = i;
       rs.scene = scene;
       rs.params.seed = run_seed(s.seed, p.name, row, i);
-      rs.params.map_in = map_path;
+      rs.params.map_in =
+          p.map_per_test ? add_mapping(p, scene, out_dir, std::to_string(row) + "/" + std::to_string(i)) : shared_map;
       rs.params.absent = r.absent;
       rs.params.E = r.E;
       rs.params.Ep = r.Ep;
@@ -94,10 +100,11 @@ std::uint64_t scene_seed(std::uint64_t own, int seed_index) {
 }
 
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
-                               double runs_scale, const std::string& out_dir, int seed_index) {
+                               double runs_scale, const std::string& out_dir, int seed_index, bool map_per_test) {
   ExperimentPlan p;
   p.name = name;
   p.seed_index = seed_index;
+  p.map_per_test = map_per_test;
   if (name == "exp1") {
     const int sc = add_scene(p, scenes_dir, "exp1.json");
     const world::Scene& s = p.scenes[sc];
@@ -120,16 +127,16 @@ ExperimentPlan plan_experiment(const std::string& name, const std::string& scene
     }
   } else if (name == "exp2_new" || name == "exp2_exhausted") {
     const int sc = add_scene(p, scenes_dir, name + ".json");
-    add_protocol_rows(p, sc, add_mapping(p, sc, out_dir), runs_override, runs_scale, "");
+    add_protocol_rows(p, sc, out_dir, runs_override, runs_scale, "");
   } else if (name == "exp3_danger") {
     const int sc = add_scene(p, scenes_dir, "exp3_danger.json");
-    add_protocol_rows(p, sc, add_mapping(p, sc, out_dir), runs_override, runs_scale, "DA, ");
+    add_protocol_rows(p, sc, out_dir, runs_override, runs_scale, "DA, ");
     const int nc = add_scene(p, scenes_dir, "exp3_nodanger.json");
-    add_protocol_rows(p, nc, add_mapping(p, nc, out_dir), runs_override, runs_scale, "no DA, ");
+    add_protocol_rows(p, nc, out_dir, runs_override, runs_scale, "no DA, ");
   } else if (name == "exp3_tmaze") {
     for (const char* f : {"exp3_tmaze_1.json", "exp3_tmaze_1.5.json", "exp3_tmaze_2.json"}) {
       const int sc = add_scene(p, scenes_dir, f);
-      add_protocol_rows(p, sc, add_mapping(p, sc, out_dir), runs_override, runs_scale, "");
+      add_protocol_rows(p, sc, out_dir, runs_override, runs_scale, "");
     }
   } else {
     std::string known;

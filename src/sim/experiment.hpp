@@ -54,6 +54,7 @@ struct ExperimentPlan {
   std::vector<RunSpec> runs;
   std::vector<std::string> row_labels;
   int seed_index = 0;  // which of the scene seeds (see scene_seed)
+  bool map_per_test = false;  // every test of experiments 2 and 3 from its own map (own mapping seed)
 };
 
 // runs_override > 0 replaces every row's run count; runs_scale multiplies the paper's counts
@@ -61,7 +62,8 @@ struct ExperimentPlan {
 // `seed`; k > 0 replaces it by scene_seed(seed, k): N indices give N maps and run sets
 // (`animat reproduce --seeds N`).
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
-                               double runs_scale, const std::string& out_dir, int seed_index = 0);
+                               double runs_scale, const std::string& out_dir, int seed_index = 0,
+                               bool map_per_test = false);
 // The k-th scene seed: the scene's own for k = 0, else derived from it (deterministic).
 std::uint64_t scene_seed(std::uint64_t own, int seed_index);
 

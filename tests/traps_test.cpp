@@ -1,0 +1,121 @@
+// Tests of the navigation traps (issue "The paper's five results, robust on any seed"): the
+// trap meters of src/sim/traps.hpp, and that no map link crosses a wall in maps built in every
+// shipped scene. Links are checked against ground truth: the true positions at which their two
+// nodes were created (the navigation never sees them). ANIMAT_TRAP_SEEDS (default 1) sets how
+// many mapping seeds per scene the crossing test runs.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <map>
+
+#include "sim/runner.hpp"
+#include "sim/simulation.hpp"
+#include "sim/traps.hpp"
+#include "test_util.hpp"
+#include "world/geometry.hpp"
+#include "world/scene.hpp"
+
+using namespace animat;
+using namespace animat::sim;
+
+namespace {
+
+world::Scene shipped(const std::string& file) {
+  return world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + file);
+}
+
+// Runs a mapping-phase simulation (E = E_P = 1, exploration only, as the experiments' pre-built
+// maps are made) and returns how many links cross a wall, with their count.
+std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
+  SimParams p;
+  p.seed = seed;
+  p.phase = world::Phase::Mapping;
+  p.E = 1.0, p.Ep = 1.0;
+  world::Scene sc = scene;
+  sc.saliences.preset = "exp1_2";  // as run_mappings
+  Simulation sim(sc, p);
+  std::map<int, world::Vec2> born;  // node index -> true position at creation
+  while (sim.state().t_s < duration_s) {
+    sim.tick();
+    for (const SimEvent& e : sim.state().events)
+      if (e.what == "node_created") born[std::stoi(e.detail)] = {sim.state().pose.x_m, sim.state().pose.y_m};
+  }
+  int crossings = 0;
+  const auto& links = sim.navigation().map().links();
+  for (const auto& l : links) {
+    const world::Vec2 a = born.at(l.a), b = born.at(l.b);
+    for (const world::Wall& w : scene.walls)
+      if (world::segments_intersect(a, b, w.a, w.b)) {
+        ++crossings;
+        break;
+      }
+  }
+  return {crossings, static_cast<int>(links.size())};
+}
+
+}  // namespace
+
+TEST(TrapMeter, CountsTimeWithinHalfAMetreAfterAMinuteAndTheReflex) {
+  const world::Scene scene = shipped("exp1.json");
+  Simulation sim(scene, SimParams{});
+  SimState s = sim.state();
+  TrapMeter m;
+  const double dt = 0.05;
+  s.pose.x_m = 1.0, s.pose.y_m = 1.0, s.dorsal_act = -1;
+  for (int k = 0; k <= 2000; ++k) {  // 100 s standing (small jitter inside the disc)
+    s.t_s = k * dt;
+    s.pose.x_m = 1.0 + 0.1 * (k % 2);
+    s.reflex = k < 200;              // the first 10 s under the reflex
+    m.observe(s, dt);
+  }
+  EXPECT_NEAR(m.stuck_s(), 100.0, 1e-6);  // the whole stay, once it lasted 60 s
+  EXPECT_NEAR(m.reflex_s(), 10.0, 1e-6);
+  double left = 0.0;
+  for (int k = 2001; k <= 3000; ++k) {  // walks away at 0.4 m/s for 50 s
+    s.t_s = k * dt;
+    s.pose.x_m += 0.02;
+    m.observe(s, dt);
+    if (k == 2030) left = m.stuck_s();  // out of the disc after 25 ticks (0.5 m)
+  }
+  EXPECT_NEAR(left, 101.25, 0.06);     // the last 1.25 s inside the disc still count
+  EXPECT_EQ(m.stuck_s(), left);        // walking is never stuck
+  // Reloading restarts the clock: 50 s standing, 5 s reloading, 50 s standing is never stuck.
+  TrapMeter r;
+  for (int k = 0; k <= 2100; ++k) {
+    s.t_s = 200 + k * dt;
+    const bool reload = k >= 1000 && k < 1100;
+    s.dorsal_act = reload ? control::kReloadE : -1;
+    s.perception.usable[static_cast<int>(ResourceType::E)] = reload;
+    r.observe(s, dt);
+  }
+  EXPECT_EQ(r.stuck_s(), 0.0);
+}
+
+TEST(TrapMeter, InRunSummaryAndRunsCsv) {
+  Simulation sim(shipped("exp1.json"), SimParams{});
+  StopRule rule;
+  rule.max_duration_s = 120;
+  const RunSummary s = run_to_end(sim, rule, nullptr, nullptr);
+  const std::string js = summary_json(s);
+  EXPECT_NE(js.find("\"stuck_s\""), std::string::npos);
+  EXPECT_NE(js.find("\"reflex_s\""), std::string::npos);
+  EXPECT_GE(s.stuck_s, 0.0);
+  EXPECT_LE(s.stuck_s, s.survival_s);
+  EXPECT_LE(s.reflex_s, s.survival_s);
+}
+
+TEST(MapLinks, NoLinkCrossesAWallInAnyShippedScene) {
+  const char* env = std::getenv("ANIMAT_TRAP_SEEDS");
+  const int seeds = env ? std::max(1, std::atoi(env)) : 1;
+  int total = 0;
+  for (const char* f : {"exp1.json", "exp2_new.json", "exp3_danger.json", "exp3_tmaze_1.json", "exp3_tmaze_2.json"}) {
+    const world::Scene scene = shipped(f);
+    for (int k = 0; k < seeds; ++k) {
+      const auto [crossing, links] = crossing_links(scene, derive_seed(scene.seed + static_cast<std::uint64_t>(k), "trap-test"), 300.0);
+      EXPECT_EQ(crossing, 0) << f << " seed index " << k << ": " << crossing << " of " << links << " links cross a wall";
+      EXPECT_GT(links, 20) << f << ": the map hardly grew";
+      total += links;
+    }
+  }
+  RecordProperty("links_checked", total);
+}
