@@ -27,7 +27,7 @@ using namespace animat::sim;
 namespace {
 
 constexpr long kTicks = 2000;  // 100 simulated seconds: the map grows, the loops select
-constexpr std::uint64_t kPinned = 0x301539504ea2ac19ull;
+constexpr std::uint64_t kPinned = 0x8b3be77a43bd251eull;
 
 class Fnv1a {
  public:

@@ -151,7 +151,7 @@ TEST(Simulation, OverlaySaysWhyTheAnimatStands) {
       ++reloading;
     }
     if (!sim.state().bg_heading_rad && !sim.state().reflex) {
-      EXPECT_EQ(f.overlay.stand_reason, "no ventral channel disinhibited");
+      EXPECT_EQ(f.overlay.stand_reason, "no channel disinhibited");
     }
   }
   EXPECT_GT(reloading, 20);

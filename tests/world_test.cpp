@@ -179,7 +179,7 @@ TEST(Scene, CaptionErrorsNameTheKeyPathAndWhatWasExpected) {
   const std::vector<Case> cases = {
       {not_array, "t.json: captions: expected an array, got a string"},
       {not_object, "t.json: captions[1]: expected an object, got a number"},
-      {unknown, "t.json: captions[1].colour: unknown key (allowed here: duration_s, t_s, text, _comment)"},
+      {unknown, "t.json: captions[1].colour: unknown key (allowed here: duration_s, on, t_s, text, _comment)"},
       {with("t_s", nullptr), "t.json: captions[1].t_s: missing required key"},
       {with("t_s", -1), "t.json: captions[1].t_s: expected a number >= 0 (simulated seconds), got -1"},
       {with("t_s", "10s"), "t.json: captions[1].t_s: expected a number >= 0 (simulated seconds), got \"10s\""},
