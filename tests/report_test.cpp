@@ -278,3 +278,18 @@ TEST(Document, HtmlEscapesTextAndKeepsCodeSpans) {
   EXPECT_NE(h.find("<td>1 &lt; 2</td><td><code>x</code></td>"), std::string::npos) << h;
   EXPECT_EQ(doc.markdown(), "## E_P < 1 & more\n\nrun `animat reproduce --seeds 3` <now>\n\n| a | b |\n| --- | --- |\n| 1 < 2 | `x` |\n\n");
 }
+
+TEST(Analysis, TrapTimePerRow) {
+  // Row A: every run 1000 s long, 100 s of it stuck and 250 s under the reflex; row B: none.
+  const auto o = outcome("exp1", 2, 0, [](sim::RunRow& r) {
+    r.survival_s = 1000;
+    r.stuck_s = r.row == 0 ? 100 : 0;
+    r.reflex_s = r.row == 0 ? 250 : 0;
+  });
+  const auto& t = o.analysis.results["traps"]["A: taxon + planning"];
+  EXPECT_DOUBLE_EQ(t["stuck_s"].get<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(t["run_time_s"].get<double>(), 2000.0);
+  EXPECT_NE(o.analysis.markdown.find("| A: taxon + planning | 2 | 200 s (10.0 %) | 500 s (25.0 %) |"), std::string::npos)
+      << o.analysis.markdown;
+  EXPECT_NE(o.analysis.markdown.find("| B: taxon only | 2 | 0 s (0.0 %) | 0 s (0.0 %) |"), std::string::npos);
+}

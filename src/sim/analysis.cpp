@@ -264,10 +264,31 @@ Analysis analyse_exhausted(const std::vector<RunRow>& rows, const ExperimentPlan
   return a;
 }
 
+// Trap time per row (issue "The paper's five results, robust on any seed"; sim/traps.hpp):
+// the share of all simulated time the runs of a row spent stuck, and under the reflex.
+void add_traps(Analysis& a, const std::vector<RunRow>& rows, const ExperimentPlan& plan) {
+  Table t{{"row", "runs", "time stuck (share of run time)", "time under the reflex (share)"}, {}};
+  for (std::size_t r = 0; r < plan.row_labels.size(); ++r) {
+    double total = 0, stuck = 0, reflex = 0;
+    int n = 0;
+    for (const RunRow& x : rows)
+      if (x.row == static_cast<int>(r)) total += x.survival_s, stuck += x.stuck_s, reflex += x.reflex_s, ++n;
+    const double share_stuck = total > 0 ? stuck / total : 0.0, share_reflex = total > 0 ? reflex / total : 0.0;
+    t.rows.push_back({plan.row_labels[r], std::to_string(n), fmt(stuck, 0) + " s (" + fmt(100 * share_stuck, 1) + " %)",
+                      fmt(reflex, 0) + " s (" + fmt(100 * share_reflex, 1) + " %)"});
+    a.results["traps"][plan.row_labels[r]] = {{"stuck_s", stuck}, {"reflex_s", reflex}, {"run_time_s", total}};
+  }
+  a.doc.heading(3, "Traps");
+  a.doc.text("Stuck: within 0.5 m of one point for at least 60 s while not reloading (src/sim/traps.hpp). "
+             "Reflex: the avoidance reflex overrode the BG (pushing along or against walls).");
+  a.doc.table(t);
+}
+
 }  // namespace
 
 Analysis analyse(const std::string& name, const std::vector<RunRow>& rows, const ExperimentPlan& plan) {
   Analysis a = name == "exp1" ? analyse_exp1(rows, plan) : name == "exp2_exhausted" ? analyse_exhausted(rows, plan) : analyse_choices(name, rows, plan);
+  add_traps(a, rows, plan);
   a.markdown = a.doc.markdown();
   return a;
 }
