@@ -63,5 +63,5 @@ TEST(CliExperiment, BadArguments) {
   expect_clean_error(run_animat("experiment exp1 --runs 1" + sc + " --out '" + (d / "file" / "sub").string() + "'", d), "sub");
   expect_clean_error(run_animat("merge '" + (d / "nothing").string() + "'", d), "shard.json");
   expect_clean_error(run_animat("reproduce --seeds 0 --out '" + (d / "o").string() + "'", d), "--seeds");
-  expect_clean_error(run_animat("reproduce --report-only --out '" + (d / "none").string() + "'", d), "runs.csv");
+  expect_clean_error(run_animat("reproduce --report-only" + sc + " --out '" + (d / "none").string() + "'", d), "runs.csv");
 }
