@@ -10,11 +10,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "core/csv.hpp"
+#include "core/stop.hpp"
 #include "render/video.hpp"
 #include "sim/experiment.hpp"
 #include "test_util.hpp"
@@ -281,4 +283,36 @@ TEST(Stop, ExperimentRefusesAFolderOfAnotherPlan) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("another plan"), std::string::npos) << r.err;
+}
+
+// The handler itself, in child processes (death tests): the first signal only sets the flag; the
+// same signal again within the repeat window (what `timeout` does: child, then process group) is
+// the same stop; a second signal after the window kills the program as if never caught.
+TEST(StopHandler, RepeatWithinTheWindowIsOneStopALaterOneKills) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const animat::stop::StopScope scope;
+        raise(SIGTERM);
+        raise(SIGTERM);
+        std::_Exit(animat::stop::requested() && animat::stop::exit_code() == 143 ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(
+      {
+        const animat::stop::StopScope scope;
+        raise(SIGINT);
+        std::this_thread::sleep_for(std::chrono::nanoseconds(animat::stop::kRepeatWindowNs) + std::chrono::milliseconds(200));
+        raise(SIGINT);
+        std::_Exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
+  EXPECT_EXIT(
+      {
+        const animat::stop::StopScope scope;
+        raise(SIGTERM);
+        raise(SIGINT);  // another signal is never a repeat
+        std::_Exit(0);
+      },
+      ::testing::KilledBySignal(SIGINT), "");
 }

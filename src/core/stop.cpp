@@ -1,6 +1,7 @@
 #include "core/stop.hpp"
 
 #include <csignal>
+#include <ctime>
 #include <mutex>
 
 namespace animat::stop {
@@ -8,20 +9,34 @@ namespace animat::stop {
 namespace {
 std::atomic<bool> g_requested{false};
 std::atomic<int> g_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+std::atomic<long long> g_first_ns{0};  // CLOCK_MONOTONIC time of the first signal
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free &&
+              std::atomic<long long>::is_always_lock_free);
+
+long long monotonic_ns() {  // clock_gettime is async-signal-safe (POSIX.1-2008)
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
 
 std::mutex g_mu;  // guards the scope count and the saved dispositions (never the handler)
 int g_scopes = 0;
 struct sigaction g_old_int, g_old_term;
 
 extern "C" void on_stop_signal(int sig) {
-  if (g_requested.load()) {  // second signal: act as if we had never caught it
+  const long long now = monotonic_ns();
+  if (g_requested.load()) {
+    // The same stop delivered twice within kRepeatWindowNs is one stop: coreutils `timeout`
+    // signals its child and then its whole process group, so the child gets SIGTERM twice.
+    if (sig == g_signal.load() && now - g_first_ns.load() < kRepeatWindowNs) return;
+    // A later second signal: act as if we had never caught it.
     std::signal(sig, SIG_DFL);
     std::raise(sig);
     return;
   }
   int none = 0;
   g_signal.compare_exchange_strong(none, sig);
+  g_first_ns.store(now);
   g_requested.store(true);
 }
 }  // namespace
@@ -55,6 +70,7 @@ int exit_code() {
 void request(int signal_number) {
   int none = 0;
   g_signal.compare_exchange_strong(none, signal_number);
+  g_first_ns.store(monotonic_ns());
   g_requested.store(true);
 }
 

@@ -3,7 +3,9 @@
 // tick, finalise every file up to that moment and exit with 128 + the signal (130 for SIGINT,
 // 143 for SIGTERM: main.cpp). A second signal while the first is being handled restores the
 // default action and re-raises it, so a stuck program can still be killed by pressing Ctrl-C
-// twice (it then leaves `.partial` files, as SIGKILL does).
+// twice (it then leaves `.partial` files, as SIGKILL does). A repeat of the first signal within
+// kRepeatWindowNs counts as the same stop: `timeout` sends SIGTERM to its child and then to its
+// process group, so a program run under it receives the signal twice at once.
 //
 // The flag is never cleared: once a stop is requested the program is ending. The handler only
 // touches lock-free atomics and async-signal-safe calls (signal, raise).
@@ -11,6 +13,8 @@
 #include <atomic>
 
 namespace animat::stop {
+
+inline constexpr long long kRepeatWindowNs = 1'000'000'000;  // 1 s
 
 // While a StopScope lives (nesting allowed, any thread), SIGINT and SIGTERM set the flag; the
 // previous dispositions are restored when the last one ends.
