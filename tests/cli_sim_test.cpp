@@ -65,3 +65,28 @@ TEST(CliExperiment, BadArguments) {
   expect_clean_error(run_animat("reproduce --seeds 0 --out '" + (d / "o").string() + "'", d), "--seeds");
   expect_clean_error(run_animat("reproduce --report-only" + sc + " --out '" + (d / "none").string() + "'", d), "runs.csv");
 }
+
+// The main job's clip rule (tools/reload_clip.sh, called by tools/main.sh): the first E_P reload
+// and the next conversion at E, 20 s either side; the first ReloadE when the run never reloads
+// E_P; exit 1 (with a message) when it never reloads E.
+TEST(MainJob, ReloadClipRuleAndItsFallbacks) {
+  const auto d = scratch_dir("reload_clip");
+  auto clip = [&](const std::string& name, const std::string& rows) {
+    write_file(d / name, "t,event,detail\n" + rows);
+    const std::string cmd = "bash '" + std::string(ANIMAT_SOURCE_DIR) + "/tools/reload_clip.sh' '" + (d / name).string() +
+                            "' >'" + (d / "out.txt").string() + "' 2>'" + (d / "err.txt").string() + "'";
+    const int status = std::system(cmd.c_str());
+    return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(d / "out.txt") + read_file(d / "err.txt")};
+  };
+  const auto both = clip("both.csv",
+                         "5,reload_start,ReloadE\n6,reload_stop,ReloadE\n100,reload_start,ReloadEp\n"
+                         "110,reload_stop,ReloadEp\n300,reload_start,ReloadE\n320,reload_stop,ReloadE\n");
+  EXPECT_EQ(both.first, 0);
+  EXPECT_EQ(both.second, "80.00 340.00\n");
+  const auto e_only = clip("e_only.csv", "10,reload_start,ReloadE\n12,reload_stop,ReloadE\n50,reload_start,ReloadE\n");
+  EXPECT_EQ(e_only.first, 0);
+  EXPECT_EQ(e_only.second, "0.00 32.00\n");
+  const auto none = clip("none.csv", "3,resource_reached,E\n");
+  EXPECT_EQ(none.first, 1);
+  EXPECT_NE(none.second.find("no reload of E"), std::string::npos) << none.second;
+}

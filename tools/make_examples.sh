@@ -3,7 +3,7 @@
 # renderer, from scenes/exp1.json (condition A, its seed 1) and its captions:
 #   exp1_60s.png         `animat render --at 60s`: exploring, the map's first nodes
 #   exp1_600s.png        `animat render --at 600s`: the map of ten minutes of exploration
-#   exp1_reload.png      `animat render --at` 2 s into the first ReloadE_P (tools/reload_clip.sh)
+#   exp1_reload.png      `animat render --at` 2 s into the clip's first reload (tools/reload_clip.sh)
 #   exp1.mp4             the main job's clip (tools/main.sh: the first E_P reload and the
 #                        conversion at E) at 854x480, 30 fps, x20 with x2 slow motion around
 #                        selections and reloads and the scene's event captions at reading pace;
@@ -24,7 +24,7 @@ mkdir -p "$out"
 rm -f "$out/exp1_scene.png"  # made by earlier versions of this script (t = 0, no simulation)
 ./build/animat render scenes/exp1.json --at 60s --size 1280x720 --out "$out/exp1_60s.png"
 ./build/animat render scenes/exp1.json --at 600s --size 1280x720 --out "$out/exp1_600s.png"
-./build/animat run scenes/exp1.json --condition A --duration 60min --out "$tmp/exp1_events" >/dev/null
+./build/animat run scenes/exp1.json --condition A --out "$tmp/exp1_events" >/dev/null
 clip=$(bash tools/reload_clip.sh "$tmp/exp1_events/events.csv")
 read -r from to <<<"$clip"
 ./build/animat render scenes/exp1.json --at "$(awk -v f="$from" 'BEGIN { print f + 22 }')s" --size 1280x720 --out "$out/exp1_reload.png"
