@@ -92,10 +92,11 @@ TEST(Inputs, RunsSeedsAndSizeLimits) {
   j["protocol"]["runs"] = 0;
   write_file(d / "runs0.json", j.dump());
   expect_clean_error(run_animat("check " + q(d / "runs0.json"), d), "protocol.runs");
-  // One seed rule for the command line and the scenes: 0 .. 2^63 - 1.
+  // A run's seed is any 64-bit number (experiments derive them so, and runs.csv's seeds replay
+  // with `run --seed`); a scene's own seed is 0 .. 2^63 - 1.
   expect_clean_error(run_animat("run " + q(kExp1) + " --seed -1 --out " + q(d / "o"), d), "--seed");
-  expect_clean_error(run_animat("run " + q(kExp1) + " --seed 9223372036854775808 --out " + q(d / "o"), d), "--seed");
-  EXPECT_EQ(run_animat("run " + q(kExp1) + " --seed 9223372036854775807 --duration 1s --out " + q(d / "o"), d).exit_code, 0);
+  expect_clean_error(run_animat("run " + q(kExp1) + " --seed 18446744073709551616 --out " + q(d / "o"), d), "--seed");
+  EXPECT_EQ(run_animat("run " + q(kExp1) + " --seed 18446744073709551615 --duration 1s --out " + q(d / "o"), d).exit_code, 0);
   j = exp1();
   j["seed"] = -1;
   write_file(d / "seed.json", j.dump());

@@ -49,8 +49,6 @@ RunSetup make_run_setup(const RunArgs& a) {
   const long sub = std::lround(r.params.tick_s / r.params.bg_dt_s);
   if (sub < 1 || std::abs(sub * r.params.bg_dt_s - r.params.tick_s) > 1e-9)
     throw InputError("--tick", "expected a whole number of milliseconds (the BG step)");
-  if (a.seed && *a.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
-    throw InputError("--seed", "expected an integer in 0 .. 9223372036854775807 (the rule for a scene's seed)");
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
   r.scene = world::load_scene(a.scene);
   r.params.condition = a.condition == "A" ? sim::Condition::A : sim::Condition::B;
