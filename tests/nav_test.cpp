@@ -183,6 +183,32 @@ TEST(NavMatch, SamePlaceMatchesWhateverTheHeading) {
 
 // ---- Plan fusion ------------------------------------------------------------------------------
 
+// The dense-link test's free range (SonarView::chord_at): one straight wall 0.4 m north of the
+// animat, seen by 8 noiseless sonars at any body heading. The chord through the two echoes either
+// side of a direction meets the wall where the true ray does, whatever the heading; linear
+// interpolation between a beam across the wall and one along it sees far beyond it (the exp1
+// link 26-54 through the upper cross wall).
+TEST(NavSonar, ChordThroughTwoEchoesFindsAStraightWallAtAnyHeading) {
+  const double wall_m = 0.4, far_m = 5.0;
+  auto range = [&](double dir) { return std::sin(dir) > 1e-9 ? std::min(far_m, wall_m / std::sin(dir)) : far_m; };
+  double worst_chord = 0.0, worst_lerp = 0.0;
+  for (double heading = 0.0; heading < 2 * kPi; heading += 0.05) {
+    SonarView v;
+    v.heading_rad = heading;
+    for (int k = 0; k < kSonars; ++k) v.range_m[static_cast<std::size_t>(k)] = range(heading + k * kPi / 4);
+    for (double dir = 0.6; dir <= kPi - 0.6; dir += 0.1) {  // rays that meet the wall within 0.7 m
+      worst_chord = std::max(worst_chord, std::abs(v.chord_at(dir) - range(dir)));
+      worst_lerp = std::max(worst_lerp, v.at(dir) - range(dir));
+    }
+  }
+  EXPECT_LT(worst_chord, 0.03);  // exact but where a beam beyond 5 m is cut at the sonar range
+  EXPECT_GT(worst_lerp, 0.5);
+  // On a beam, every reading is that beam's.
+  SonarView v;
+  v.range_m = {1, 2, 3, 4, 5, 1, 2, 3};
+  for (int k = 0; k < kSonars; ++k) EXPECT_NEAR(v.chord_at(k * kPi / 4), v.range_m[static_cast<std::size_t>(k)], 1e-12);
+}
+
 TEST(NavPlan, FusionFollowsModelFormula) {
   std::array<Vec36, kResourceTypes> p{};
   p[0].fill(0.5), p[1].fill(0.4), p[2].fill(0.0);

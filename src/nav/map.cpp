@@ -45,22 +45,38 @@ void TopoMap::add_link(int a, int b, double dx_m, double dy_m) {
   adj_[static_cast<std::size_t>(b)].push_back({a, l});
 }
 
-double TopoMap::node_sonar_at(int i, double dir_rad) const {
-  const Node& n = nodes_[static_cast<std::size_t>(i)];
-  double f = std::fmod(dir_rad - n.sonar_heading_rad, kTwoPi);
+namespace {
+// The two sonars either side of allocentric direction dir_rad, and the fraction of the 45 deg
+// step from the first to it.
+struct SonarPair {
+  double r0, r1, w;
+};
+SonarPair sonar_pair(const SonarView& v, double dir_rad) {
+  double f = std::fmod(dir_rad - v.heading_rad, kTwoPi);
   if (f < 0) f += kTwoPi;
   f /= kSonarStepRad;  // fractional sonar index in [0, 8)
   const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
-  const double w = f - std::floor(f);
-  return (1.0 - w) * n.sonar_m[static_cast<std::size_t>(k0)] + w * n.sonar_m[static_cast<std::size_t>(k1)];
+  return {v.range_m[static_cast<std::size_t>(k0)], v.range_m[static_cast<std::size_t>(k1)], f - std::floor(f)};
+}
+}  // namespace
+
+double SonarView::at(double dir_rad) const {
+  const SonarPair s = sonar_pair(*this, dir_rad);
+  return (1.0 - s.w) * s.r0 + s.w * s.r1;
 }
 
-double TopoMap::node_sonar_min_at(int i, double dir_rad) const {
-  const Node& n = nodes_[static_cast<std::size_t>(i)];
-  double f = std::fmod(dir_rad - n.sonar_heading_rad, kTwoPi);
-  if (f < 0) f += kTwoPi;
-  const int k0 = static_cast<int>(f / kSonarStepRad) % kSonars, k1 = (k0 + 1) % kSonars;
-  return std::min(n.sonar_m[static_cast<std::size_t>(k0)], n.sonar_m[static_cast<std::size_t>(k1)]);
+double SonarView::min_at(double dir_rad) const {
+  const SonarPair s = sonar_pair(*this, dir_rad);
+  return std::min(s.r0, s.r1);
+}
+
+double SonarView::chord_at(double dir_rad) const {
+  const SonarPair s = sonar_pair(*this, dir_rad);
+  // The ray at angle phi = w * step from the first beam meets the line through the echoes
+  // (r0 at angle 0, r1 at angle step) at r0 r1 sin(step) / (r0 sin(phi) + r1 sin(step - phi)).
+  const double phi = s.w * kSonarStepRad;
+  const double den = s.r0 * std::sin(phi) + s.r1 * std::sin(kSonarStepRad - phi);
+  return den > 0.0 ? s.r0 * s.r1 * std::sin(kSonarStepRad) / den : std::min(s.r0, s.r1);
 }
 
 Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCameraSectors>& gray,

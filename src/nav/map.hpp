@@ -41,6 +41,22 @@ namespace animat::nav {
 
 inline constexpr int kMapFormatVersion = 1;
 
+// 8 sonar ranges with the allocentric direction of sonar 0 (the current sonars, or a node's
+// stored ones), read at any direction from the two sonars either side of it.
+struct SonarView {
+  std::array<double, kSonars> range_m{};
+  double heading_rad = 0.0;
+  // Linear interpolation of the two ranges.
+  double at(double dir_rad) const;
+  // The lesser of the two (a conservative free range: linear interpolation between sonars
+  // 45 deg apart sees past a wall end).
+  double min_at(double dir_rad) const;
+  // The distance along dir_rad to the chord through the two echoes: exact, whatever the
+  // heading, when one straight wall makes both; linear interpolation sees far beyond a wall met
+  // obliquely (one beam along it, one across it), and how far changes as the body turns.
+  double chord_at(double dir_rad) const;
+};
+
 struct Node {
   std::array<double, kCameraSectors> gray{};
   std::array<double, kSonars> sonar_m{};
@@ -79,10 +95,11 @@ class TopoMap {
   // Perception versus node i (sonar readings taken with sonar 0 at heading_rad).
   Match match(const NavParams& p, int i, const std::array<double, kCameraSectors>& gray,
               const std::array<double, kSonars>& sonar_m, double heading_rad) const;
-  // Node i's sonar reading interpolated at allocentric direction dir_rad.
-  double node_sonar_at(int i, double dir_rad) const;
-  // The lesser of node i's two stored sonars either side of dir_rad (a conservative free range).
-  double node_sonar_min_at(int i, double dir_rad) const;
+  // Node i's stored sonars.
+  SonarView node_sonar(int i) const {
+    const Node& n = nodes_[static_cast<std::size_t>(i)];
+    return {n.sonar_m, n.sonar_heading_rad};
+  }
 
   // Gauss-Seidel relaxation of positions against the links; rebuilds the grid if anything moved
   // (and then returns true).

@@ -17,7 +17,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kSectorRad = kTwoPi / kCameraSectors;
-constexpr double kSonarStepRad = kTwoPi / kSonars;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double wrap_pi(double a) {
@@ -29,29 +28,7 @@ double wrap_pi(double a) {
 // Current sonar range interpolated at allocentric direction dir (sonar k at heading + k 45 deg).
 double sonar_at(const Perception& in, double dir_rad) { return SonarView{in.sonar_m, in.compass_heading_rad}.at(dir_rad); }
 
-// The two sonars either side of allocentric direction dir, and the weight of the second.
-struct SonarPair {
-  std::size_t k0, k1;
-  double w;
-};
-SonarPair sonar_pair(double dir_rad, double heading_rad) {
-  double f = std::fmod(dir_rad - heading_rad, kTwoPi);
-  if (f < 0) f += kTwoPi;
-  f /= kSonarStepRad;
-  const int k0 = static_cast<int>(f) % kSonars;
-  return {static_cast<std::size_t>(k0), static_cast<std::size_t>((k0 + 1) % kSonars), f - std::floor(f)};
-}
 }  // namespace
-
-double SonarView::min_at(double dir_rad) const {
-  const SonarPair p = sonar_pair(dir_rad, heading_rad);
-  return std::min(range_m[p.k0], range_m[p.k1]);
-}
-
-double SonarView::at(double dir_rad) const {
-  const SonarPair p = sonar_pair(dir_rad, heading_rad);
-  return (1.0 - p.w) * range_m[p.k0] + p.w * range_m[p.k1];
-}
 
 // ---- Construction -----------------------------------------------------------------------------
 
@@ -292,7 +269,8 @@ bool Navigation::reachable_between(int i, int j) const {
   const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), dir = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
   if (dist > params_.link_radius_m) return false;
   auto free_m = [&](int k, double d) {
-    return params_.link_sonar_min ? map_.node_sonar_min_at(k, d) : map_.node_sonar_at(k, d);
+    const SonarView v = map_.node_sonar(k);
+    return params_.link_sonar_chord ? v.chord_at(d) : v.at(d);
   };
   if (free_m(i, dir) < dist + params_.link_free_margin_m) return false;
   return free_m(j, dir + kPi) >= dist + params_.link_free_margin_m;
@@ -389,7 +367,7 @@ bool Navigation::novel_direction_from_node(int i) const {
   constexpr int kDirs = 12;
   for (int k = 0; k < kDirs; ++k) {
     const double dir = k * kTwoPi / kDirs;
-    const double reach = std::min(params_.expl_range_m, map_.node_sonar_at(i, dir) - params_.expl_clearance_m);
+    const double reach = std::min(params_.expl_range_m, map_.node_sonar(i).at(dir) - params_.expl_clearance_m);
     const double c = std::cos(dir), s = std::sin(dir);
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
       if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
@@ -575,7 +553,7 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     // Free for the target node's own stored sonars looking back at the animat (static: the
     // current sonars turn with the body, and the aim then turned with it), or for the current
     // sonars (the lesser of the two nearest with plan_sonar_min).
-    const double free_m = params_.plan_visibility_from_target ? map_.node_sonar_min_at(path[k], dir + kPi)
+    const double free_m = params_.plan_visibility_from_target ? map_.node_sonar(path[k]).min_at(dir + kPi)
                           : params_.plan_sonar_min            ? sonar.min_at(dir)
                                                               : sonar.at(dir);
     bool ok = (free_m >= len + params_.link_free_margin_m || k == 0) && in_mapped_space(lx, ly, len);
@@ -725,7 +703,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const double dir = static_cast<double>(k) * kSectorRad;
-    const double reach = std::min(params_.expl_range_m, sonar_at(in, dir) - params_.expl_clearance_m);
+    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m);
     const double c = std::cos(dir), s = std::sin(dir);
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {

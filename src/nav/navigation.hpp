@@ -93,17 +93,6 @@ struct NavOutput {
   int closures = 0;                           // loop closures so far (perceptual re-localisations)
 };
 
-// 8 sonar ranges with the allocentric direction of sonar 0; range at any direction by linear
-// interpolation between the two nearest sonars.
-struct SonarView {
-  std::array<double, kSonars> range_m{};
-  double heading_rad = 0.0;
-  double at(double dir_rad) const;
-  // The lesser of the two sonars either side of dir_rad (a conservative free range: linear
-  // interpolation between sonars 45 deg apart sees past a wall end).
-  double min_at(double dir_rad) const;
-};
-
 // Motivations that weight the planning vectors (MODEL.md §3): m(E), m(Ep), m(DA) = F.
 struct PlanMotivations {
   double m_e = 0.0, m_ep = 0.0, m_da = 0.0;

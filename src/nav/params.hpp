@@ -45,8 +45,9 @@ struct NavParams {
                                       // the anchor) only under the dense-link test: an exp1 map
                                       // linked a corridor node to a room node across a wall
                                       // while the estimate was 0.55 m off
-  bool link_sonar_min = false;        // the dense-link test sees free the lesser of the two
-                                      // stored sonars either side of the link's direction
+  bool link_sonar_chord = false;      // the dense-link test's free range along the link is the
+                                      // chord through the two stored echoes either side of it
+                                      // (SonarView::chord_at), not their interpolation
   double relax_rate = 0.5;            // relaxation step toward the links' mean (0 = no relaxation)
   int relax_sweeps_per_update = 1;    // Jacobi sweeps over the whole map per update (until converged)
 

@@ -46,6 +46,7 @@ inline nav::NavParams simulation_nav_params() {
   p.closure_link_checked = true;  // no planned path through a wall after a wrong estimate
   p.plan_sonar_min = true;        // no string pulled past a wall end
   p.links_checked = true;         // no link through a wall, whatever made it
+  p.link_sonar_chord = true;      // ...nor past a wall met obliquely
   p.hebb_learn_radius_m = 0.5;    // goals where the resource is usable
   p.plan_arrive_m = 1.0;          // the last metre belongs to the taxon
   p.plan_visibility_from_target = true;  // the aim does not turn with the body
