@@ -46,6 +46,12 @@ TEST(CliRun, BadArguments) {
   expect_clean_error(run_animat("run '" + kExp1 + "' --sample 0" + out, d), "--sample");
   expect_clean_error(run_animat("run '" + kExp1 + "' --tick 0.0005" + out, d), "--tick");
   expect_clean_error(run_animat("run '" + kExp1 + "' --E 1.5" + out, d), "--E");
+  // The overrides obey the scene's ranges (world::kOverrideFields), with one wording: Fear is in
+  // [0, 1] as the scene's internal.fear, E = 0 (death) is refused as internal.E is.
+  expect_clean_error(run_animat("run '" + kExp1 + "' --fear 1.5" + out, d), "--fear: expected a number in [0, 1], got 1.5");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --E 0" + out, d), "--E: expected a number in (0, 1], got 0");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --w-plan 11" + out, d), "--w-plan: expected a number in [0, 10], got 11");
+  expect_clean_error(run_animat("run '" + kExp1 + "' --tick 0.0015" + out, d), "--tick: expected a whole number of BG steps of 0.001 s");
   expect_clean_error(run_animat("run '" + (d / "none.json").string() + "'" + out, d), "none.json");
   EXPECT_FALSE(fs::exists(d / "o" / "trace.csv"));
   write_file(d / "file", "x");

@@ -419,17 +419,18 @@ TEST(FrameJson, CarriesEverythingTheOverlayShows) {
 // ---- captions and pacing (no GL) -----------------------------------------------------------
 
 TEST(CaptionTrack, EventCaptionsFireInOrderAtTheirEvents) {
+  using animat::EventKind;
   using animat::sim::SimEvent;
   using animat::world::Caption;
   CaptionTrack track({Caption{0, "fixed", 10, ""}, Caption{0, "reload", 5, "reload_start:ReloadEp"},
                       Caption{0, "then E", 5, "resource_reached:E"}});
   EXPECT_EQ(track.text_at(1), "fixed");
-  track.observe({SimEvent{2, "resource_reached", "E"}});  // before the reload: not yet its turn
+  track.observe({SimEvent{2, EventKind::ResourceReached, "E"}});  // before the reload: not yet its turn
   EXPECT_EQ(track.text_at(2.5), "fixed");
-  track.observe({SimEvent{3, "reload_start", "ReloadE"}});  // wrong detail
-  track.observe({SimEvent{4, "reload_start", "ReloadEp"}});
+  track.observe({SimEvent{3, EventKind::ReloadStart, "ReloadE"}});  // wrong detail
+  track.observe({SimEvent{4, EventKind::ReloadStart, "ReloadEp"}});
   EXPECT_EQ(track.text_at(4.5), "reload");  // started later than "fixed": wins
-  track.observe({SimEvent{12, "resource_reached", "E"}});
+  track.observe({SimEvent{12, EventKind::ResourceReached, "E"}});
   EXPECT_EQ(track.text_at(12), "then E");
   EXPECT_EQ(track.text_at(17), "");
   const auto r = track.resolved();

@@ -206,8 +206,8 @@ TEST(Scenes, Exp3DangerBlocksTheDirectAccessToTheNearerResource) {
   EXPECT_FALSE(sees(w, start, dg.resource_index("Ep2")));
   EXPECT_TRUE(sees(w, start, dg.resource_index("DA")));
   ASSERT_EQ(dg.protocol.rows.size(), 2u);
-  EXPECT_EQ(*dg.protocol.rows[0].Ep, 0.5);
-  EXPECT_EQ(*dg.protocol.rows[1].Ep, 0.1);
+  EXPECT_EQ(*dg.protocol.rows[0].overrides.Ep, 0.5);
+  EXPECT_EQ(*dg.protocol.rows[1].overrides.Ep, 0.1);
 }
 
 TEST(Scenes, TMazeBranchLengthRatios) {

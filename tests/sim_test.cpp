@@ -1,6 +1,7 @@
 // Tests of src/sim: Simulation::tick and the runner on small inline scenes and on exp1.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "render/sim_frame.hpp"
@@ -60,6 +61,20 @@ TEST(Simulation, DeathAtZeroEnergyEndsTheRun) {
   EXPECT_EQ(sim.state().tick, ticks);
 }
 
+TEST(Simulation, NonFiniteStateEndsTheRunWithItsTick) {
+  // A NaN energy (the live window's set_energy takes any double) is caught after the tick that
+  // carries it: the runner ends with NonFinite and the message, and does not count it as death.
+  Simulation sim(room("", 0.5, 0.5), SimParams{});
+  sim.tick();
+  sim.set_energy(std::nan(""), 0.5);
+  StopRule rule;
+  rule.max_duration_s = 10;
+  const RunSummary s = run_to_end(sim, rule, nullptr, nullptr);
+  EXPECT_EQ(s.cause, EndCause::NonFinite);
+  EXPECT_NE(s.error.find("non-finite simulation state at tick 2"), std::string::npos) << s.error;
+  EXPECT_THROW(sim.tick(), NonFiniteState);  // the state stays non-finite; the exception is its own type
+}
+
 TEST(Simulation, ReloadsEpThenEWhenBothAreInReachAndNeeded) {
   // E and E_P squares both within 0.70 m of the start; E = 0.5, E_P = 0.1: m(E_P) = 0.9 wins
   // first (m(E) = 0.5 * sqrt(1 - 0.81) = 0.22); once E_P is full, m(E_P) = 0 and m(E) = 0.5.
@@ -70,8 +85,8 @@ TEST(Simulation, ReloadsEpThenEWhenBothAreInReachAndNeeded) {
   for (int i = 0; i < 20 * 120 && first_e < 0; ++i) {
     sim.tick();
     for (const auto& e : sim.state().events) {
-      if (e.what == "reload_start" && e.detail == "ReloadEp" && first_ep < 0) first_ep = e.t_s;
-      if (e.what == "reload_start" && e.detail == "ReloadE" && first_e < 0) first_e = e.t_s;
+      if (e.kind == EventKind::ReloadStart && e.detail == "ReloadEp" && first_ep < 0) first_ep = e.t_s;
+      if (e.kind == EventKind::ReloadStart && e.detail == "ReloadE" && first_e < 0) first_e = e.t_s;
     }
     ep_max = std::max(ep_max, sim.state().internal.potential_energy);
   }

@@ -30,7 +30,7 @@ std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed
   SimParams p;
   p.seed = seed;
   p.phase = world::Phase::Mapping;
-  p.E = 1.0, p.Ep = 1.0;
+  p.overrides.E = 1.0, p.overrides.Ep = 1.0;
   world::Scene sc = scene;
   sc.saliences.preset = "exp1_2";  // as run_mappings
   Simulation sim(sc, p);
@@ -38,7 +38,7 @@ std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed
   while (sim.state().t_s < duration_s) {
     sim.tick();
     for (const SimEvent& e : sim.state().events)
-      if (e.what == "node_created") born[std::stoi(e.detail)] = {sim.state().pose.x_m, sim.state().pose.y_m};
+      if (e.kind == EventKind::NodeCreated) born[std::stoi(e.detail)] = {sim.state().pose.x_m, sim.state().pose.y_m};
   }
   int crossings = 0;
   const auto& links = sim.navigation().map().links();

@@ -17,11 +17,11 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_option("--tick", a.tick, "world/senses/navigation step")->capture_default_str();
   sub->add_option("--phase", a.phase, "mapping | test: which resource presence of the scene applies")->capture_default_str();
   sub->add_option("--map-in", a.map_in, "start from this saved topological map");
-  sub->add_option("--E", a.E, "initial Energy in [0, 1] (default: the scene's)");
-  sub->add_option("--Ep", a.Ep, "initial Potential Energy in [0, 1] (default: the scene's)");
-  sub->add_option("--fear", a.fear, "Fear, >= 0 (default: the scene's)");
-  sub->add_option("--w-plan", a.w_plan, "W_plan of the ventral saliences (default: the scene's)");
-  sub->add_option("--w-taxon-ep", a.w_taxon_ep, "W_taxon^Ep of the ventral saliences (default: the scene's)");
+  sub->add_option("--E", a.overrides.E, "initial Energy in (0, 1] (default: the scene's)");
+  sub->add_option("--Ep", a.overrides.Ep, "initial Potential Energy in [0, 1] (default: the scene's)");
+  sub->add_option("--fear", a.overrides.fear, "Fear in [0, 1] (default: the scene's)");
+  sub->add_option("--w-plan", a.overrides.w_plan, "W_plan of the ventral saliences, in [0, 10] (default: the scene's)");
+  sub->add_option("--w-taxon-ep", a.overrides.w_taxon_ep, "W_taxon^Ep of the ventral saliences, in [0, 10] (default: the scene's)");
   sub->add_option("--stand", a.stand, "when an executed dorsal act stops translation: never (the paper: the shunt alone), selected (always), usable (its resource in reach)")->capture_default_str();
   sub->add_option("--ventral-readout", a.ventral_readout, "ventral threshold: fixed (--ventral-threshold) or relative (the loop's highest output minus --ventral-margin)")->capture_default_str();
   sub->add_option("--ventral-threshold", a.ventral_threshold, "fixed ventral threshold on EP/SNr (default 0.30)");
@@ -36,30 +36,22 @@ RunSetup make_run_setup(const RunArgs& a) {
     throw InputError("--condition", "expected A or B, got '" + a.condition + "'");
   if (a.phase != "mapping" && a.phase != "test")
     throw InputError("--phase", "expected mapping or test, got '" + a.phase + "'");
-  auto unit = [](const std::optional<double>& v, const char* opt) {
-    if (v && !(*v >= 0.0 && *v <= 1.0)) throw InputError(opt, "expected a number in [0, 1], got " + std::to_string(*v));
-  };
-  unit(a.E, "--E");
-  unit(a.Ep, "--Ep");
-  if (a.fear && !(*a.fear >= 0.0 && std::isfinite(*a.fear))) throw InputError("--fear", "expected a number >= 0");
-  for (auto [v, opt] : {std::pair{a.w_plan, "--w-plan"}, std::pair{a.w_taxon_ep, "--w-taxon-ep"}})
-    if (v && !(std::isfinite(*v) && *v >= 0)) throw InputError(opt, "expected a finite weight >= 0");
+  // The scene's own ranges (world::kOverrideFields), with the value as it was typed.
+  for (const world::OverrideField& f : world::kOverrideFields)
+    if (const std::optional<double>& v = a.overrides.*f.value; v && !world::override_allows(f, *v)) {
+      std::string got;
+      append_double(got, *v);
+      throw InputError(f.option, world::override_range(f) + ", got " + got);
+    }
   r.params.tick_s = parse_duration_s(a.tick, "--tick");
-  if (!(r.params.tick_s > 0) || r.params.tick_s > 1.0) throw InputError("--tick", "expected a step in (0, 1] s");
-  const long sub = std::lround(r.params.tick_s / r.params.bg_dt_s);
-  if (sub < 1 || std::abs(sub * r.params.bg_dt_s - r.params.tick_s) > 1e-9)
-    throw InputError("--tick", "expected a whole number of milliseconds (the BG step)");
+  if (const std::string e = sim::step_error(r.params.tick_s, r.params.bg_dt_s); !e.empty()) throw InputError("--tick", e);
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
   r.scene = world::load_scene(a.scene);
   r.params.condition = a.condition == "A" ? sim::Condition::A : sim::Condition::B;
   r.params.seed = a.seed.value_or(r.scene.seed);
   r.params.phase = a.phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
   r.params.map_in = a.map_in;
-  r.params.E = a.E;
-  r.params.Ep = a.Ep;
-  r.params.fear = a.fear;
-  r.params.w_plan = a.w_plan;
-  r.params.w_taxon_ep = a.w_taxon_ep;
+  r.params.overrides = a.overrides;
   r.rule.max_duration_s = a.duration.empty() ? r.scene.protocol.max_duration_s : parse_duration_s(a.duration, "--duration");
   if (!(r.rule.max_duration_s > 0)) throw InputError("--duration", "expected a positive duration");
   r.rule.stop_on_reload_ep = a.stop_on_reload_ep;

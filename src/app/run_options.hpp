@@ -18,7 +18,7 @@ struct RunArgs {
   std::string tick = "0.05s";
   std::string phase = "test";
   std::string map_in;
-  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  world::StateOverrides overrides;  // --E, --Ep, --fear, --w-plan, --w-taxon-ep
   bool stop_on_reload_ep = false;
   std::string stand = "usable";
   std::string ventral_readout = "relative";

@@ -18,6 +18,14 @@ class InputError : public std::runtime_error {
   InputError(const std::string& where, const std::string& what);
 };
 
+// The simulation's state became NaN or infinite (STYLE.md's third tier): the run stops with
+// EndCause::NonFinite and this message. Not an InputError, so a run loop catches it alone and
+// bad input still reaches main's one-line report.
+class NonFiniteState : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // "file:line:col" helper.
 std::string location(const std::string& file, long line = 0, long col = 0);
 

@@ -2,9 +2,18 @@
 
 namespace animat::render {
 
-CaptionTrack::CaptionTrack(std::vector<world::Caption> captions) : captions_(std::move(captions)), start_(captions_.size()) {
-  for (std::size_t i = 0; i < captions_.size(); ++i)
-    if (captions_[i].on.empty()) start_[i] = captions_[i].t_s;
+CaptionTrack::CaptionTrack(std::vector<world::Caption> captions)
+    : captions_(std::move(captions)), on_kind_(captions_.size()), on_detail_(captions_.size()), start_(captions_.size()) {
+  for (std::size_t i = 0; i < captions_.size(); ++i) {
+    const std::string& on = captions_[i].on;
+    if (on.empty()) {
+      start_[i] = captions_[i].t_s;
+      continue;
+    }
+    const std::size_t colon = on.find(':');
+    on_kind_[i] = event_kind(std::string_view(on).substr(0, colon));
+    if (colon != std::string::npos) on_detail_[i] = on.substr(colon + 1);
+  }
   skip_fixed();
 }
 
@@ -16,10 +25,8 @@ void CaptionTrack::observe(const std::vector<sim::SimEvent>& events) {
   for (const sim::SimEvent& e : events) {
     if (next_ >= captions_.size()) return;
     const world::Caption& c = captions_[next_];
-    const std::size_t colon = c.on.find(':');
-    const std::string what = c.on.substr(0, colon);
-    const bool detail_ok = colon == std::string::npos || e.detail == c.on.substr(colon + 1);
-    if (e.what != what || !detail_ok || e.t_s < c.t_s || e.t_s < last_start_) continue;
+    const bool detail_ok = !on_detail_[next_] || e.detail == *on_detail_[next_];
+    if (on_kind_[next_] != e.kind || !detail_ok || e.t_s < c.t_s || e.t_s < last_start_) continue;
     start_[next_] = last_start_ = e.t_s;
     ++next_;
     skip_fixed();

@@ -27,6 +27,10 @@ class CaptionTrack {
 
  private:
   std::vector<world::Caption> captions_;
+  // Per caption, its `on` parsed once (the scene loader checked it): the kind, and the detail
+  // it needs (nullopt: any detail). Fixed-time captions leave both unset.
+  std::vector<std::optional<EventKind>> on_kind_;
+  std::vector<std::optional<std::string>> on_detail_;
   std::vector<std::optional<double>> start_;  // per caption: its start (fixed: t_s)
   std::size_t next_ = 0;                      // the next event caption waiting for its event
   double last_start_ = 0;

@@ -52,8 +52,8 @@ void EventLog::observe(const sim::Simulation& sim) {
   const sim::SimState& s = sim.state();
   bool hit = (select_ && s.dorsal_act >= 0 && s.dorsal_act != last_act_) || (reflex_ && s.reflex && !last_reflex_);
   for (const sim::SimEvent& e : s.events)
-    hit = hit || (reload_ && (e.what == "reload_start" || e.what == "reload_stop")) || (node_ && e.what == "node_created") ||
-          (resource_ && e.what == "resource_reached");
+    hit = hit || (reload_ && (e.kind == EventKind::ReloadStart || e.kind == EventKind::ReloadStop)) ||
+          (node_ && e.kind == EventKind::NodeCreated) || (resource_ && e.kind == EventKind::ResourceReached);
   last_act_ = s.dorsal_act;
   last_reflex_ = s.reflex;
   if (hit) times_.push_back(s.t_s);

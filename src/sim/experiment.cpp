@@ -79,11 +79,7 @@ void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& out_dir,
       rs.params.map_in =
           p.map_per_test ? add_mapping(p, scene, out_dir, std::to_string(row) + "/" + std::to_string(i)) : shared_map;
       rs.params.absent = r.absent;
-      rs.params.E = r.E;
-      rs.params.Ep = r.Ep;
-      rs.params.fear = r.fear;
-      rs.params.w_plan = r.w_plan;
-      rs.params.w_taxon_ep = r.w_taxon_ep;
+      rs.params.overrides = r.overrides;
       rs.rule.max_duration_s = s.protocol.max_duration_s;
       rs.rule.stop_on_reload_ep = s.protocol.stop_on == "reload_Ep";
       p.runs.push_back(rs);
@@ -187,8 +183,8 @@ bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_
   p.seed = seed;
   p.phase = world::Phase::Mapping;
   p.condition = Condition::A;
-  p.E = 1.0;
-  p.Ep = 1.0;
+  p.overrides.E = 1.0;
+  p.overrides.Ep = 1.0;
   // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
   // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
   // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.

@@ -71,7 +71,7 @@ std::string plan_fingerprint(const ExperimentPlan& plan) {
     f.add(p.tick_s), f.add(p.bg_dt_s);
     f.add_int(p.phase == world::Phase::Mapping ? 0 : 1);
     for (const auto& a : p.absent) f.add(a);
-    f.add(p.E), f.add(p.Ep), f.add(p.fear), f.add(p.w_plan), f.add(p.w_taxon_ep);
+    for (const world::OverrideField& o : world::kOverrideFields) f.add(p.overrides.*o.value);  // E, Ep, fear, w_plan, w_taxon_ep
     f.add(p.map_in.empty() ? std::string() : fs::path(p.map_in).filename().string());
     f.add_int(static_cast<int>(p.stand));
     f.add(r.rule.max_duration_s);

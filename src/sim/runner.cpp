@@ -94,7 +94,9 @@ void Recorder::record(const Simulation& sim) {
   const SimState& s = sim.state();
   for (const auto& e : s.events) {
     append_double(ebuf_, e.t_s);
-    ebuf_ += ',' + e.what + ',' + e.detail + '\n';
+    ebuf_ += ',';
+    ebuf_ += event_name(e.kind);
+    ebuf_ += ',' + e.detail + '\n';
   }
   if (s.t_s + 1e-9 >= next_sample_s_) {
     row(sim);
@@ -159,7 +161,7 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
     }
     try {
       sim.tick();
-    } catch (const std::runtime_error& e) {
+    } catch (const NonFiniteState& e) {
       out.cause = EndCause::NonFinite;
       out.error = e.what();
       break;

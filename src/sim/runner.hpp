@@ -75,7 +75,8 @@ class Recorder {
 };
 
 // Runs until death, the stop rule or `interrupt` becomes true. `on_tick` (optional) is called
-// after every tick with the simulation (capture, progress). Non-finite state ends the run
+// after every tick with the simulation (capture, progress). Non-finite state (NonFiniteState,
+// caught alone: any other exception, an InputError included, goes on to the caller) ends the run
 // with cause NonFinite and the message in summary.error.
 RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, const std::atomic<bool>* interrupt,
                       const std::function<void(const Simulation&)>& on_tick = {});

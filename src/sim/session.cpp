@@ -36,7 +36,7 @@ void Session::step_tick() {
   }
   try {
     sim_.tick();
-  } catch (const std::runtime_error& e) {
+  } catch (const NonFiniteState& e) {
     error_ = e.what();
     end(EndCause::NonFinite);
     return;
@@ -53,7 +53,7 @@ void Session::step_bg() {
   bool completed = false;
   try {
     completed = sim_.step_bg();
-  } catch (const std::runtime_error& e) {
+  } catch (const NonFiniteState& e) {
     error_ = e.what();
     end(EndCause::NonFinite);
     return;

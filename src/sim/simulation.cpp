@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/csv.hpp"
+
 namespace animat::sim {
 
 const char* end_cause_name(EndCause c) {
@@ -28,6 +30,19 @@ std::uint64_t derive_seed(std::uint64_t seed, const char* stream) {
   return z ^ (z >> 31);
 }
 
+std::string step_error(double tick_s, double bg_dt_s) {
+  if (!(tick_s > 0) || tick_s > 1.0) return "expected a step in (0, 1] s";
+  if (!(bg_dt_s > 0) || !std::isfinite(bg_dt_s)) return "expected a BG step bg_dt_s > 0";
+  const long sub = std::lround(tick_s / bg_dt_s);
+  if (sub < 1 || std::abs(static_cast<double>(sub) * bg_dt_s - tick_s) > 1e-9)
+  {
+    std::string e = "expected a whole number of BG steps of ";
+    append_double(e, bg_dt_s);
+    return e + " s";
+  }
+  return "";
+}
+
 namespace {
 
 bg::CoupledModel make_bg_model(const bg::BgPreset& p, double dt) {
@@ -39,8 +54,8 @@ control::SalienceWeights make_weights(const world::Scene& s, const SimParams& p)
   control::SalienceWeights w = control::salience_preset(s.saliences.preset);
   if (s.saliences.w_plan) w.ventral.plan = *s.saliences.w_plan;
   if (s.saliences.w_taxon_ep) w.ventral.taxon_ep = *s.saliences.w_taxon_ep;
-  if (p.w_plan) w.ventral.plan = *p.w_plan;
-  if (p.w_taxon_ep) w.ventral.taxon_ep = *p.w_taxon_ep;
+  if (p.overrides.w_plan) w.ventral.plan = *p.overrides.w_plan;
+  if (p.overrides.w_taxon_ep) w.ventral.taxon_ep = *p.overrides.w_taxon_ep;
   return w;
 }
 
@@ -69,11 +84,10 @@ Simulation::Simulation(const world::Scene& scene, const SimParams& params)
       weights_(make_weights(scene, params)),
       bg_model_(make_bg_model(bg_preset_, params.bg_dt_s)),
       state_(bg_model_) {
-  if (!(params.tick_s > 0) || !(params.bg_dt_s > 0) || params.bg_dt_s > bg_preset_.gpr.tau_s)
-    throw std::invalid_argument("Simulation: tick_s and bg_dt_s must be positive, bg_dt_s <= tau");
+  if (const std::string e = step_error(params.tick_s, params.bg_dt_s); !e.empty())
+    throw std::invalid_argument("Simulation: tick_s " + std::to_string(params.tick_s) + ": " + e);
+  if (params.bg_dt_s > bg_preset_.gpr.tau_s) throw std::invalid_argument("Simulation: bg_dt_s must be <= the BG's tau");
   bg_substeps_ = static_cast<int>(std::lround(params.tick_s / params.bg_dt_s));
-  if (bg_substeps_ < 1 || std::abs(bg_substeps_ * params.bg_dt_s - params.tick_s) > 1e-9)
-    throw std::invalid_argument("Simulation: tick_s must be a whole number of bg_dt_s");
 
   world_ = std::make_unique<world::World>(scene_, params.phase, params.absent);
   world_->set_turn_commit(params.turn_commit);
@@ -83,39 +97,36 @@ Simulation::Simulation(const world::Scene& scene, const SimParams& params)
   nav_ = std::make_unique<nav::Navigation>(np, derive_seed(params.seed, "navigation"));
   if (!params.map_in.empty() && np.use_map) nav_->load_map(params.map_in);
 
-  const double E = params.E.value_or(scene.initial.E), Ep = params.Ep.value_or(scene.initial.Ep);
-  metabolism_ = world::Metabolism(scene.metabolism, E, Ep);
-  state_.internal = {E, Ep, params.fear.value_or(scene.initial.fear), 0.0};
+  const world::StateOverrides& o = params.overrides;
+  state_.internal = {o.E.value_or(scene.initial.E), o.Ep.value_or(scene.initial.Ep), o.fear.value_or(scene.initial.fear), 0.0};
   state_.pose = world_->pose();
   state_.dorsal_external = Eigen::ArrayXd::Zero(control::kDorsalChannels);
   state_.ventral_external = Eigen::ArrayXd::Zero(control::kVentralChannels);
   state_.dorsal_salience = state_.dorsal_external;
   state_.ventral_salience = state_.ventral_external;
   state_.motor = {false, world_->pose().heading_rad, false};
-  for (const auto& r : world_->resources()) prev_resource_state_.push_back(r.state);
+  for (const auto& r : world_->resources()) state_.prev_resource_state.push_back(r.state);
 }
 
 Simulation::~Simulation() = default;
 
 void Simulation::set_energy(double E, double Ep) {
-  metabolism_.state().E = E;
-  metabolism_.state().Ep = Ep;
   state_.internal.energy = E;
   state_.internal.potential_energy = Ep;
 }
 
 void Simulation::tick() {
   if (state_.dead) return;
-  if (bg_step_ == 0) begin_tick();
-  while (bg_step_ < bg_substeps_) bg_substep();
+  if (state_.bg_step == 0) begin_tick();
+  while (state_.bg_step < bg_substeps_) bg_substep();
   end_tick();
 }
 
 bool Simulation::step_bg() {
   if (state_.dead) return false;
-  if (bg_step_ == 0) begin_tick();
+  if (state_.bg_step == 0) begin_tick();
   bg_substep();
-  if (bg_step_ < bg_substeps_) return false;
+  if (state_.bg_step < bg_substeps_) return false;
   end_tick();
   return true;
 }
@@ -124,7 +135,7 @@ void Simulation::set_hebbian_gain(double forget_rate_per_s) { nav_->set_hebb_for
 
 int Simulation::add_resource(const world::ResourceSpec& spec) {
   const int i = world_->add_resource(spec);
-  prev_resource_state_.push_back(world_->resources()[static_cast<std::size_t>(i)].state);
+  state_.prev_resource_state.push_back(world_->resources()[static_cast<std::size_t>(i)].state);
   return i;
 }
 
@@ -143,12 +154,12 @@ void Simulation::begin_tick() {
   s.distance_m += std::hypot(s.pose.x_m - before.x_m, s.pose.y_m - before.y_m);
   const auto& res = world_->resources();
   for (std::size_t i = 0; i < res.size(); ++i) {
-    if (res[i].state == prev_resource_state_[i]) continue;
-    const char* what = res[i].state == world::ResourceState::Present   ? "resource_appeared"
-                       : res[i].state == world::ResourceState::Absent ? "resource_removed"
-                                                                       : "resource_exhausted";
+    if (res[i].state == s.prev_resource_state[i]) continue;
+    const EventKind what = res[i].state == world::ResourceState::Present   ? EventKind::ResourceAppeared
+                           : res[i].state == world::ResourceState::Absent ? EventKind::ResourceRemoved
+                                                                           : EventKind::ResourceExhausted;
     s.events.push_back({s.t_s, what, res[i].spec.label});
-    prev_resource_state_[i] = res[i].state;
+    s.prev_resource_state[i] = res[i].state;
   }
 
   // 2. Senses.
@@ -156,11 +167,9 @@ void Simulation::begin_tick() {
 
   // 3. Navigation (sees the perception only).
   s.nav = nav_->update(s.perception);
-  if (s.nav.created) s.events.push_back({s.t_s, "node_created", std::to_string(s.nav.node_count - 1)});
+  if (s.nav.created) s.events.push_back({s.t_s, EventKind::NodeCreated, std::to_string(s.nav.node_count - 1)});
 
   // 4. Motivations.
-  s.internal.energy = metabolism_.state().E;
-  s.internal.potential_energy = metabolism_.state().Ep;
   s.internal.disorientation = s.nav.d;
   s.motivations = control::motivations(s.internal);
 
@@ -183,13 +192,13 @@ void Simulation::bg_substep() {
   control::add_persistence(weights_, s.dorsal_external, s.ventral_external, s.bg.dorsal.y[bg::P],
                            s.bg.ventral.y[bg::P], s.dorsal_salience, s.ventral_salience);
   bg::step(bg_model_, s.bg, s.dorsal_salience, s.ventral_salience);
-  ++bg_step_;
+  ++s.bg_step;
 }
 
 // Stages 7-10: readouts, reflex, motor command, metabolism.
 void Simulation::end_tick() {
   SimState& s = state_;
-  bg_step_ = 0;
+  s.bg_step = 0;
   const double dt = params_.tick_s;
   const auto& res = world_->resources();
 
@@ -199,8 +208,8 @@ void Simulation::end_tick() {
   s.ventral_threshold = bg::ventral_threshold_now(s.bg.ventral.y[bg::EP], bg_preset_.readout);
   s.bg_heading_rad = bg::ventral_heading_rad(s.bg.ventral.y[bg::EP], s.ventral_threshold);
   if (s.dorsal_act != prev_act) {
-    if (prev_act >= 0) s.events.push_back({s.t_s, "reload_stop", act_name(prev_act)});
-    if (s.dorsal_act >= 0) s.events.push_back({s.t_s, "reload_start", act_name(s.dorsal_act)});
+    if (prev_act >= 0) s.events.push_back({s.t_s, EventKind::ReloadStop, act_name(prev_act)});
+    if (s.dorsal_act >= 0) s.events.push_back({s.t_s, EventKind::ReloadStart, act_name(s.dorsal_act)});
   }
 
   // 8-9. Reflex override, motor command.
@@ -218,8 +227,8 @@ void Simulation::end_tick() {
   desired.rotate = s.bg_heading_rad.has_value();
   desired.heading_rad = s.bg_heading_rad.value_or(s.pose.heading_rad);
   const ReflexOutput reflex =
-      avoidance_reflex(params_.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, reflex_state_);
-  reflex_state_ = reflex.next;
+      avoidance_reflex(params_.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, s.reflex_memory);
+  s.reflex_memory = reflex.next;
   s.reflex = reflex.command.has_value();
   // The reflex sees the command as the BG gives it (it slides along a wall by overriding a
   // translating command); the no-orbit rule applies to the BG's command only when the reflex
@@ -238,24 +247,23 @@ void Simulation::end_tick() {
   if (s.dorsal_act == control::kReloadEp) act = world::ConsummatoryAct::ReloadEp, rtype = ResourceType::Ep;
   for (int t = 0; t < kResourceTypes; ++t) {
     const int u = world_->usable_resource(static_cast<ResourceType>(t));
-    if (u >= 0 && u != prev_usable_[t]) s.events.push_back({s.t_s, "resource_reached", res[u].spec.label});
-    prev_usable_[t] = u;
+    if (u >= 0 && u != s.prev_usable[static_cast<std::size_t>(t)]) s.events.push_back({s.t_s, EventKind::ResourceReached, res[u].spec.label});
+    s.prev_usable[static_cast<std::size_t>(t)] = u;
   }
   const int ri = act == world::ConsummatoryAct::None ? -1 : world_->usable_resource(rtype);
   const double available = ri >= 0 ? res[ri].remaining : 0.0;
-  const double taken = metabolism_.step(dt, act, ri >= 0, available);
+  const double taken =
+      world::metabolism_step(scene_.metabolism, dt, act, ri >= 0, available, s.internal.energy, s.internal.potential_energy);
   if (ri >= 0 && taken > 0) {
     world_->consume(ri, taken);
     if (s.first_reload_resource.empty()) s.first_reload_resource = res[ri].spec.label;
   }
-  s.internal.energy = metabolism_.state().E;
-  s.internal.potential_energy = metabolism_.state().Ep;
-  if (metabolism_.dead() && !s.dead) {
+  if (s.internal.energy <= 0.0 && !s.dead) {
     s.dead = true;
-    s.events.push_back({s.t_s, "death", ""});
+    s.events.push_back({s.t_s, EventKind::Death, ""});
   }
   if (!finite_state(s))
-    throw std::runtime_error("non-finite simulation state at tick " + std::to_string(s.tick) + " (t = " +
+    throw NonFiniteState("non-finite simulation state at tick " + std::to_string(s.tick) + " (t = " +
                              std::to_string(s.t_s) + " s)");
 }
 

@@ -13,9 +13,14 @@
 // computed at the end of a tick drives the world during the next one.
 //
 // The state is one value (SimState) that the recorder, the renderer and the live window read
-// after a tick, and never write. Non-finite state stops the run with the tick number.
+// after a tick, and never write. It holds everything a tick carries to the next one apart from
+// what the world, the senses and the navigation own (the body and resources, the sensor noise
+// streams, the map): E and E_P live in SimState::internal only, and the tick's bookkeeping (BG
+// step, reflex memory, last resource states) sits beside them. Non-finite state stops the run
+// with the tick number (NonFiniteState, core/errors.hpp).
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -29,6 +34,8 @@
 #include "bg/presets.hpp"
 #include "control/motivations.hpp"
 #include "control/saliences.hpp"
+#include "core/errors.hpp"
+#include "core/event_kind.hpp"
 #include "nav/navigation.hpp"
 #include "world/metabolism.hpp"
 #include "world/scene.hpp"
@@ -71,8 +78,7 @@ struct SimParams {
   double bg_dt_s = 0.001;        // BG step (MODEL.md §1 reference)
   world::Phase phase = world::Phase::Test;
   std::vector<std::string> absent;  // resource labels removed for the whole run
-  // Overrides of the scene's initial state and salience weights (protocol rows, CLI).
-  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  world::StateOverrides overrides;  // of the scene's initial state and weights (protocol rows, CLI)
   std::string map_in;            // load this map before the first tick (experiments 2 and 3)
   // Navigation parameters; use_map is set from the condition. The simulation's defaults differ
   // from NavParams' (README, "Exploration drive" and "Ventral readout"): Expl focused on one
@@ -103,9 +109,8 @@ struct SimParams {
 
 struct SimEvent {
   double t_s = 0;
-  std::string what;    // reload_start, reload_stop, resource_reached, death, resource_appeared,
-                       // resource_removed, resource_exhausted, node_created
-  std::string detail;  // act or resource label, node index
+  EventKind kind = EventKind::Death;  // named in core/event_kind.hpp (events.csv's `event`)
+  std::string detail;                 // act or resource label, node index
 };
 
 enum class EndCause { None, Death, MaxDuration, ReloadEp, Interrupted, NonFinite, Quit };  // Quit: a script or the window
@@ -132,6 +137,11 @@ struct SimState {
   double distance_m = 0.0;
   std::vector<SimEvent> events;     // events of this tick
   std::string first_reload_resource;  // label of the resource first reloaded from
+  // What a tick compares with the last one.
+  int bg_step = 0;                  // BG steps done in the current tick (step_bg); 0 between ticks
+  ReflexState reflex_memory;        // the avoidance reflex's state after the last tick
+  std::array<int, kResourceTypes> prev_usable{-1, -1, -1};  // usable resource per type (-1: none)
+  std::vector<world::ResourceState> prev_resource_state;    // per resource, after the last tick
   explicit SimState(const bg::CoupledModel& m) : bg(m) {}
 };
 
@@ -149,7 +159,7 @@ class Simulation {
   // external saliences held, exactly as inside tick(): bg_substeps() calls of step_bg() equal
   // one tick(). Returns true when this step completed a tick.
   bool step_bg();
-  int bg_step_in_tick() const { return bg_step_; }  // 0: between ticks
+  int bg_step_in_tick() const { return state_.bg_step; }  // 0: between ticks
   int bg_substeps() const { return bg_substeps_; }
   const SimState& state() const { return state_; }
   const world::World& world() const { return *world_; }
@@ -179,17 +189,17 @@ class Simulation {
   std::unique_ptr<world::World> world_;
   std::unique_ptr<Senses> senses_;
   std::unique_ptr<nav::Navigation> nav_;
-  world::Metabolism metabolism_;
   SimState state_;
   int bg_substeps_ = 50;
-  int bg_step_ = 0;  // BG steps done in the current tick (step_bg); 0 between ticks
   void begin_tick();
   void bg_substep();
   void end_tick();
-  ReflexState reflex_state_;
-  int prev_usable_[kResourceTypes] = {-1, -1, -1};
-  std::vector<world::ResourceState> prev_resource_state_;
 };
+
+// "" when a run can step at tick_s with BG steps of bg_dt_s (tick_s in (0, 1] s, a whole number
+// of BG steps), else what was expected: the constructor throws it, the command line reports it
+// as --tick's error.
+std::string step_error(double tick_s, double bg_dt_s);
 
 // Deterministic 64-bit stream seeds derived from the run seed and a stream name.
 std::uint64_t derive_seed(std::uint64_t seed, const char* stream);

@@ -32,6 +32,13 @@ struct MetabolismState {
   bool dead = false;
 };
 
+// One step of the metabolism on E and E_P held by the caller (the simulation keeps them in its
+// SimState, once): the act, then the decay, as above. Returns what was taken from the resource.
+// E <= 0 afterwards is death; the caller stops stepping then.
+double metabolism_step(const MetabolismParams& p, double dt_s, ConsummatoryAct act, bool usable, double available,
+                       double& E, double& Ep);
+
+// The metabolism with its own state (the world's step_metabolism, tests).
 class Metabolism {
  public:
   Metabolism() = default;

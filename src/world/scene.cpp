@@ -9,7 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string_view>
 
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/json_error.hpp"
 
@@ -19,6 +22,25 @@ using json = nlohmann::json;
 
 const char* resource_type_name(ResourceType t) {
   return t == ResourceType::E ? "E" : t == ResourceType::Ep ? "Ep" : "DA";
+}
+
+const OverrideField& override_field(const char* key) {
+  for (const OverrideField& f : kOverrideFields)
+    if (std::string_view(f.key) == key) return f;
+  throw std::logic_error(std::string("override_field: no field ") + key);
+}
+
+std::string override_range(const OverrideField& f) {
+  std::string r = "expected a number in ";
+  r += f.lo_open ? "(" : "[";
+  append_double(r, f.lo);
+  r += ", ";
+  append_double(r, f.hi);
+  return r + "]";
+}
+
+bool override_allows(const OverrideField& f, double v) {
+  return std::isfinite(v) && (f.lo_open ? v > f.lo : v >= f.lo) && v <= f.hi;
 }
 
 int Scene::resource_index(const std::string& label) const {
@@ -147,6 +169,12 @@ double number(const Ctx& c, const json& j, const std::string& path, double lo, d
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (!ok) c.fail(path, "expected a number in " + range() + ", got " + shown(j));
   return v;
+}
+
+// A reader of a value an override may replace: its range is kOverrideFields' (one range for the
+// scene key, the protocol rows and the command line).
+auto overridable(const Ctx& c, const OverrideField& f) {
+  return [&c, &f](const json& v, const std::string& at) { return number(c, v, at, f.lo, f.hi, f.lo_open); };
 }
 
 long integer(const Ctx& c, const json& j, const std::string& path, long lo, long hi) {
@@ -306,12 +334,7 @@ void read_protocol(const Ctx& c, const json& j, Scene& s) {
       ProtocolRow row;
       row.label = string(c, r.req("label"), r.at("label"));
       optional_into(r, "runs", row.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
-      auto unit = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); };
-      optional_into(r, "E", row.E, unit);
-      optional_into(r, "Ep", row.Ep, unit);
-      optional_into(r, "fear", row.fear, unit);
-      optional_into(r, "w_plan", row.w_plan, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); });
-      optional_into(r, "w_taxon_ep", row.w_taxon_ep, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); });
+      for (const OverrideField& f : kOverrideFields) optional_into(r, f.key, row.overrides.*f.value, overridable(c, f));
       if (const json* ab = r.opt("absent")) {
         array(c, *ab, r.at("absent"));
         for (std::size_t k = 0; k < ab->size(); ++k) {
@@ -349,12 +372,12 @@ void read_captions(const Ctx& c, const json& j, Scene& s) {
     cap.duration_s = d.get<double>();
     if (const json* on = o.opt("on")) {
       std::string known;
-      for (const char* e : kCaptionEvents) known += std::string(known.empty() ? "" : ", ") + e;
+      for (EventKind e : kCaptionEvents) known += std::string(known.empty() ? "" : ", ") + std::string(event_name(e));
       const std::string want = "expected an event name (" + known + "), optionally ':DETAIL', got ";
       if (!on->is_string()) c.fail(o.at("on"), want + shown(*on));
       cap.on = on->get<std::string>();
-      const std::string what = cap.on.substr(0, cap.on.find(':'));
-      if (std::none_of(std::begin(kCaptionEvents), std::end(kCaptionEvents), [&](const char* e) { return what == e; }))
+      const std::optional<EventKind> kind = event_kind(std::string_view(cap.on).substr(0, cap.on.find(':')));
+      if (!kind || std::find(std::begin(kCaptionEvents), std::end(kCaptionEvents), *kind) == std::end(kCaptionEvents))
         c.fail(o.at("on"), want + shown(*on));
     }
     o.done();
@@ -513,18 +536,16 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   s.start = read_pose(c, o.req("start"), "start");
   if (const json* in = o.opt("internal")) {
     Obj q(c, *in, "internal");
-    auto unit = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); };
-    optional_into(q, "E", s.initial.E, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1, true); });
-    optional_into(q, "Ep", s.initial.Ep, unit);
-    optional_into(q, "fear", s.initial.fear, unit);
+    optional_into(q, "E", s.initial.E, overridable(c, override_field("E")));
+    optional_into(q, "Ep", s.initial.Ep, overridable(c, override_field("Ep")));
+    optional_into(q, "fear", s.initial.fear, overridable(c, override_field("fear")));
     q.done();
   }
   {
     Obj q(c, o.req("saliences"), "saliences");
     s.saliences.preset = one_of(c, q.req("preset"), q.at("preset"), {"exp1_2", "exp3_1", "exp3_2"});
-    auto w = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10); };
-    optional_into(q, "w_plan", s.saliences.w_plan, w);
-    optional_into(q, "w_taxon_ep", s.saliences.w_taxon_ep, w);
+    optional_into(q, "w_plan", s.saliences.w_plan, overridable(c, override_field("w_plan")));
+    optional_into(q, "w_taxon_ep", s.saliences.w_taxon_ep, overridable(c, override_field("w_taxon_ep")));
     q.done();
   }
   optional_into(o, "bg_preset", s.bg_preset, [&](const json& v, const std::string& at) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "animat/perception.hpp"
+#include "core/event_kind.hpp"
 #include "world/geometry.hpp"
 #include "world/metabolism.hpp"
 
@@ -72,6 +73,35 @@ struct InternalInit {  // initial internal variables (paper, "The animat")
   double E = 1.0, Ep = 1.0, fear = 0.0;
 };
 
+// Overrides of the scene's initial state and salience weights: a protocol row's (below), the
+// command line's (app/run_options.cpp); sim::SimParams carries one. Every field obeys the range of
+// the scene key it overrides (kOverrideFields), wherever the value comes from.
+struct StateOverrides {
+  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+};
+
+// One overridable value: its scene key (internal.*, saliences.*, protocol.rows[i].*), its
+// command-line option and its range, [lo, hi] or (lo, hi] when lo_open.
+struct OverrideField {
+  std::optional<double> StateOverrides::*value;
+  const char* key;
+  const char* option;
+  double lo, hi;
+  bool lo_open;
+};
+inline constexpr OverrideField kOverrideFields[] = {
+    {&StateOverrides::E, "E", "--E", 0, 1, true},  // E = 0 is death
+    {&StateOverrides::Ep, "Ep", "--Ep", 0, 1, false},
+    {&StateOverrides::fear, "fear", "--fear", 0, 1, false},
+    {&StateOverrides::w_plan, "w_plan", "--w-plan", 0, 10, false},
+    {&StateOverrides::w_taxon_ep, "w_taxon_ep", "--w-taxon-ep", 0, 10, false},
+};
+// The field of kOverrideFields with this key (a programming error if none).
+const OverrideField& override_field(const char* key);
+// "expected a number in (0, 1]" for f: the one wording of every range error of an override.
+std::string override_range(const OverrideField& f);
+bool override_allows(const OverrideField& f, double v);
+
 struct SalienceSpec {  // which appendix equations the control layer uses, and their weights
   std::string preset = "exp1_2";         // exp1_2 | exp3_1 | exp3_2
   std::optional<double> w_plan;          // default of the preset when absent
@@ -104,7 +134,7 @@ struct SensorParams {
 struct ProtocolRow {  // one condition of an experiment (a row of the paper's tables)
   std::string label;
   std::optional<int> runs;
-  std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
+  StateOverrides overrides;
   std::vector<std::string> absent;  // resource labels removed in this row (control runs)
 };
 
@@ -119,8 +149,8 @@ struct Protocol {
 
 // A teaching caption drawn into captured frames (issue 6), on simulated time (the run's t_s,
 // as the overlay shows it, counted from the start of the phase): shown on [t_s, t_s + duration_s).
-// With `on` (an event, "reload_start" or "reload_start:ReloadEp", sim::SimEvent's what and
-// detail) it is shown instead from the first such event at or after t_s and after the previous
+// With `on` (an event, "reload_start" or "reload_start:ReloadEp", an EventKind's name and
+// sim::SimEvent's detail) it is shown instead from the first such event at or after t_s and after the previous
 // event caption of the list started (render::CaptionTrack), so that a caption narrates what
 // this run does whatever its timing.
 struct Caption {
@@ -129,9 +159,10 @@ struct Caption {
   double duration_s = 0;
   std::string on;  // "": fixed time
 };
-// Event names a caption's `on` accepts (sim::SimEvent::what).
-inline constexpr const char* kCaptionEvents[] = {"reload_start", "reload_stop", "resource_reached", "resource_appeared",
-                                                 "resource_removed", "resource_exhausted", "node_created"};
+// Events a caption's `on` accepts: every EventKind but death (the run ends there).
+inline constexpr EventKind kCaptionEvents[] = {EventKind::ReloadStart,      EventKind::ReloadStop,      EventKind::ResourceReached,
+                                               EventKind::ResourceAppeared, EventKind::ResourceRemoved, EventKind::ResourceExhausted,
+                                               EventKind::NodeCreated};
 inline constexpr std::size_t kCaptionMaxChars = 160;  // about two lines of the caption box
 
 // The caption in effect at simulated time t: among the captions with t_s <= t < t_s + duration_s,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/errors.hpp"
+
 namespace animat::world {
 
 const char* resource_state_name(ResourceState s) {
@@ -56,7 +58,7 @@ World::~World() = default;
 void World::step(double dt_s, const MotorCommand& cmd) {
   if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::runtime_error("world: step needs a finite dt > 0");
   if (!std::isfinite(cmd.heading_rad))
-    throw std::runtime_error("world: non-finite motor command heading at t = " + std::to_string(t_s_) + " s");
+    throw NonFiniteState("world: non-finite motor command heading at t = " + std::to_string(t_s_) + " s");
   // Turn first (at most turn_rate * dt), then drive at the speed the remaining error allows.
   double speed = 0.0;
   if (cmd.rotate || cmd.translate) {
@@ -83,7 +85,7 @@ void World::step(double dt_s, const MotorCommand& cmd) {
   const b2Vec2 p = body_->GetPosition();
   const Vec2 np{p.x, p.y};
   if (!std::isfinite(np.x) || !std::isfinite(np.y))
-    throw std::runtime_error("world: non-finite animat position at t = " + std::to_string(t_s_) + " s");
+    throw NonFiniteState("world: non-finite animat position at t = " + std::to_string(t_s_) + " s");
   distance_m_ += norm(np - position());
   pose_.x_m = np.x;
   pose_.y_m = np.y;
