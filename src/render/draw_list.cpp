@@ -1,5 +1,5 @@
-// Draw-list builder (see draw_list.hpp): the layout, the entry point, the colour helpers and
-// layer parsing. The sections live in draw_world.cpp (the arena), draw_panels.cpp (the BG
+// Draw-list builder (see draw_list.hpp): the colour helpers, the layout, the entry point and
+// layer parsing, in that order. The sections live in draw_world.cpp (the arena), draw_panels.cpp (the BG
 // panels and the timeline) and draw_overlay.cpp (overlay, legend, caption).
 #include "render/draw_list.hpp"
 
@@ -28,7 +28,7 @@ Color resource_color(ResourceType t) {
     case ResourceType::Ep: return palette::kEp;
     case ResourceType::DA: return palette::kDA;
   }
-  return {255, 0, 255, 255};
+  return palette::kUnknown;
 }
 
 namespace {
@@ -96,7 +96,7 @@ DrawList build_draw_list(const FrameState& st, const RenderOptions& o) {
   DrawList d;
   d.width_px = o.width_px;
   d.height_px = o.height_px;
-  d.background = {18, 20, 26, 255};
+  d.background = palette::kBackground;
   d.layout = compute_layout(st, o);
   Builder b{d, static_cast<float>(o.height_px) / 720.0f, {}};
   const Layout& l = d.layout;

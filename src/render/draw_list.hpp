@@ -172,6 +172,19 @@ inline constexpr Color kReflex{255, 70, 70, 255};
 inline constexpr Color kSonar{210, 210, 160, 110};
 inline constexpr Color kAnimat{200, 206, 218, 255};
 inline constexpr Color kMapLink{110, 120, 140, 150};
+inline constexpr Color kAnimatHeading{10, 20, 30, 255};  // the heading stroke on the body
+inline constexpr Color kFloor{38, 56, 76, 255};
+inline constexpr Color kWallHalo{110, 130, 150, 255};    // behind every wall, whatever its gray
+// Surfaces, darkest first: the frame (also under the timeline's raster), plots inside a panel,
+// panels, the caption band, a bar's track.
+inline constexpr Color kBackground{18, 20, 26, 255};
+inline constexpr Color kPlotArea{22, 24, 32, 255};
+inline constexpr Color kPanel{28, 31, 40, 255};
+inline constexpr Color kCaptionBand{34, 38, 50, 255};
+inline constexpr Color kBarTrack{44, 48, 60, 255};
+inline constexpr Color kGrid{70, 74, 86, 255};           // grid lines of plots and rings
+inline constexpr Color kAxis{120, 124, 136, 255};        // zero lines and the salience ring
+inline constexpr Color kUnknown{255, 0, 255, 255};       // magenta: a value no colour was given for
 }  // namespace palette
 
 Layout compute_layout(const FrameState& s, const RenderOptions& o);

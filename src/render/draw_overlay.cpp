@@ -16,7 +16,7 @@ void value_bar(Builder& b, float y, const std::string& name, double v, Color c, 
   const float s = b.s, h = b.px(12);
   const float x0 = col.x0 + label_w, value_w = b.px(12) * 3.2f, x1 = col.x1 - value_w;
   b.text({col.x0, y}, name, 12, Align::Left, palette::kText, Tag::Bar);
-  b.rect({x0, y + 1 * s, x1, y + h}, {44, 48, 60, 255}, kZPanel, Tag::Bar);
+  b.rect({x0, y + 1 * s, x1, y + h}, palette::kBarTrack, kZPanel, Tag::Bar);
   const double f = clamp01(v);
   if (f > 0) b.rect({x0, y + 1 * s, static_cast<float>(x0 + f * (x1 - x0)), y + h}, c, kZData, Tag::Bar);
   b.text({col.x1, y}, std::isfinite(v) ? fmt("%.3f", v) : "?", 12, Align::Right, palette::kText, Tag::Bar);
@@ -25,10 +25,10 @@ void value_bar(Builder& b, float y, const std::string& name, double v, Color c, 
 // E, E_P and D over the last history_span_s on 0..1, with the range and the span printed.
 void history_plot(Builder& b, const OverlayValues& v, Box area) {
   const float s = b.s;
-  b.rect(area, {22, 24, 32, 255}, kZPanel, Tag::History);
+  b.rect(area, palette::kPlotArea, kZPanel, Tag::History);
   for (double y : {0.0, 0.5, 1.0}) {
     const float py = static_cast<float>(area.y1 - y * area.h());
-    b.line({area.x0, py}, {area.x1, py}, 1, {70, 74, 86, 255}, kZPanel, Tag::Axis);
+    b.line({area.x0, py}, {area.x1, py}, 1, palette::kGrid, kZPanel, Tag::Axis);
   }
   b.text({area.x0 - 3 * s, area.y0 - b.px(11) / 2}, "1", 11, Align::Right, palette::kDimText, Tag::Axis);
   b.text({area.x0 - 3 * s, area.y1 - b.px(11) / 2}, "0", 11, Align::Right, palette::kDimText, Tag::Axis);
@@ -145,7 +145,7 @@ void build_legend(Builder& b, const FrameState& st, std::uint32_t layers, Box bo
 
 void build_caption(Builder& b, const std::string& text, Box box) {
   b.panel = box;
-  b.rect(box, {34, 38, 50, 255}, kZPanel, Tag::Caption);
+  b.rect(box, palette::kCaptionBand, kZPanel, Tag::Caption);
   TextItem t{{box.x0 + 10 * b.s, box.y0 + 5 * b.s}, text, palette::kText, b.px(16), Align::Left, Tag::Caption, -1, box,
              box.w() - 20 * b.s};
   b.d.texts.push_back(std::move(t));

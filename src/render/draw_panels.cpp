@@ -15,9 +15,6 @@ namespace animat::render::detail {
 
 namespace {
 
-constexpr Color kAxis{120, 124, 136, 255};
-constexpr Color kGrid{70, 74, 86, 255};
-
 double finite_or0(double v) { return std::isfinite(v) ? v : 0.0; }
 
 // Two significant digits ("0.0064", "0.19", "0"): enough to compare an output with T.
@@ -33,7 +30,7 @@ void dorsal_zoom(Builder& b, const DorsalView& v, Box z, float group, float x0) 
   const float s = b.s;
   const double T = v.threshold > 0 ? v.threshold : 1e-3, top = 4 * T;
   auto y_of = [&](double y) { return static_cast<float>(z.y1 - std::clamp(finite_or0(y) / top, 0.0, 1.0) * z.h()); };
-  b.rect(z, {22, 24, 32, 255}, kZPanel, Tag::DorsalZoom);
+  b.rect(z, palette::kPlotArea, kZPanel, Tag::DorsalZoom);
   const float ty = y_of(T);
   b.line({z.x0, ty}, {z.x1, ty}, 1.5f * s, palette::kThreshold, kZDataTop, Tag::DorsalThreshold, 1);
   b.text({z.x0 - 3 * s, ty - b.px(11) / 2}, "T", 11, Align::Right, palette::kThreshold);
@@ -50,7 +47,7 @@ void dorsal_zoom(Builder& b, const DorsalView& v, Box z, float group, float x0) 
 
 float Builder::begin_panel(Box b, const std::string& title) {
   panel = b;
-  rect(b, {28, 31, 40, 255}, kZPanel, Tag::Panel);
+  rect(b, palette::kPanel, kZPanel, Tag::Panel);
   text({b.x0 + 8 * s, b.y0 + 5 * s}, title, 15);
   return b.y0 + 5 * s + row(15);
 }
@@ -77,7 +74,7 @@ void build_dorsal(Builder& b, const DorsalView& v, Box box) {
   auto y_of = [&](double x) { return static_cast<float>(area.y1 - std::clamp(finite_or0(x) / top, 0.0, 1.0) * area.h()); };
   for (double t : {0.0, 0.25 * top, 0.5 * top, 0.75 * top, top}) {
     const float y = y_of(t);
-    b.line({area.x0, y}, {area.x1, y}, 1, t == 0 ? kAxis : kGrid, kZPanel, Tag::Axis);
+    b.line({area.x0, y}, {area.x1, y}, 1, t == 0 ? palette::kAxis : palette::kGrid, kZPanel, Tag::Axis);
     if (t == 0 || t == 0.5 * top || t == top)
       b.text({area.x0 - 4 * s, y - b.px(11) / 2}, fmt("%.2g", t), 11, Align::Right, palette::kDimText, Tag::Axis);
   }
@@ -153,11 +150,11 @@ void build_ventral(Builder& b, const FrameState& st, Box box) {
   // Radial scale of EP/SNr: circles at 0, 0.5 and 1 with their values along the 45 deg ray.
   for (double y : {0.0, 0.5, 1.0}) {
     const float r = r_e0 + static_cast<float>(y) * (r_e1 - r_e0);
-    b.circle(c, r + 0.5f, r - 0.5f, kGrid, kZPanel, Tag::Axis);
+    b.circle(c, r + 0.5f, r - 0.5f, palette::kGrid, kZPanel, Tag::Axis);
   }
   b.text(polar(c, kPi / 4, r_e1 + 2 * s), "1", 11, Align::Left, palette::kDimText, Tag::Axis);
   b.text(polar(c, kPi / 4, r_e0 - b.px(11)), "0", 11, Align::Right, palette::kDimText, Tag::Axis);
-  b.circle(c, r_s0, r_s0 - 1, kAxis, kZPanel, Tag::Axis);
+  b.circle(c, r_s0, r_s0 - 1, palette::kAxis, kZPanel, Tag::Axis);
   const float rt = r_e0 + static_cast<float>(clamp01(v.threshold)) * (r_e1 - r_e0);
   b.circle(c, rt + 1.0f * s, rt - 1.0f * s, palette::kThreshold, kZDataTop, Tag::VentralThreshold);
   b.text({c.x + R + 4 * s, c.y - b.px(11) / 2}, "0", 11, Align::Left, palette::kDimText);
@@ -194,7 +191,7 @@ void build_timeline(Builder& b, const Timeline& t, Box box) {
     const float y0 = ch < nd ? area.y0 + dh * ch : area.y0 + nd * dh + gap + (ch - nd) * unit;
     return Box{x0, y0, x1, y0 + (ch < nd ? dh : unit)};
   };
-  b.rect(area, {18, 20, 26, 255}, kZPanel, Tag::Panel);
+  b.rect(area, palette::kBackground, kZPanel, Tag::Panel);
   const int cols = static_cast<int>(std::lround(t.span_s / t.sample_s));
   const float cw = area.w() / std::max(1, cols);
   const int first = cols - static_cast<int>(t.rows.size());  // columns before the first sample are empty

@@ -19,12 +19,12 @@ const char* type_name(ResourceType t) {
 void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixels& wm) {
   const float s = b.s;
   const P2 lo = wm(st.arena_min_m), hi = wm(st.arena_max_m);
-  b.rect({lo.x, hi.y, hi.x, lo.y}, {38, 56, 76, 255}, kZFloor, Tag::Floor);
+  b.rect({lo.x, hi.y, hi.x, lo.y}, palette::kFloor, kZFloor, Tag::Floor);
   for (size_t i = 0; i < st.walls.size(); ++i) {
     const Wall& w = st.walls[i];
     const float width = std::max(3.0f * s, wm.len(0.05));
     // A light halo first, so that dark walls stay visible on the dark floor.
-    b.line(wm(w.a_m), wm(w.b_m), width + 2.0f * s, {110, 130, 150, 255}, kZWorld, Tag::WallHalo, static_cast<int>(i));
+    b.line(wm(w.a_m), wm(w.b_m), width + 2.0f * s, palette::kWallHalo, kZWorld, Tag::WallHalo, static_cast<int>(i));
     b.line(wm(w.a_m), wm(w.b_m), width, gray(w.gray), kZWorld, Tag::Wall, static_cast<int>(i));
   }
   for (size_t i = 0; i < st.resources.size(); ++i) {
@@ -118,7 +118,7 @@ void build_animat(Builder& b, const FrameState& st, const RenderOptions& o, cons
   }
   if (!(o.layers & kLayerAnimat)) return;
   b.circle(c, body, 0, palette::kAnimat, kZAnimat, Tag::AnimatBody);
-  b.line(c, polar(c, an.heading_rad, body), std::max(1.5f, 2.0f * s), {10, 20, 30, 255}, kZAnimat, Tag::AnimatHeading);
+  b.line(c, polar(c, an.heading_rad, body), std::max(1.5f, 2.0f * s), palette::kAnimatHeading, kZAnimat, Tag::AnimatHeading);
   // The three headings from the body's edge, staggered in length so that equal directions
   // stay distinguishable: plan longest, then the ventral choice, then the motor command.
   const auto hs = headings(st);

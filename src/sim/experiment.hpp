@@ -60,7 +60,8 @@ struct ExperimentPlan {
 // runs_override > 0 replaces every row's run count; runs_scale multiplies the paper's counts
 // (rounded, at least 1). Map files go to out_dir/maps/. seed_index 0 keeps every scene's own
 // `seed`; k > 0 replaces it by scene_seed(seed, k): N indices give N maps and run sets
-// (`animat reproduce --seeds N`).
+// (`animat reproduce --seeds N`). map_per_test gives every test of experiments 2 and 3 a map
+// of its own (its own mapping seed) instead of one map per scene (`--map-per-test`).
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
                                double runs_scale, const std::string& out_dir, int seed_index = 0,
                                bool map_per_test = false);
