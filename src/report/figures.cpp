@@ -28,7 +28,7 @@ Mark paper_share(const std::string& exp, const std::string& row, int group) {
 }
 
 DotChart exp1_chart(const ExperimentOutcome& o) {
-  DotChart c{"Experiment 1: survival time per run", "survival (s)", {"A: taxon + planning", "B: taxon only"}, {}};
+  DotChart c{"Experiment 1: survival time per run", "survival (s)", {sim::kExp1RowLabels[0], sim::kExp1RowLabels[1]}, {}};
   Layer runs{"our runs", Layer::Style::Points, kOurs, {}}, med{"our median, 95 % CI (order statistics)", Layer::Style::Estimate, kOrange, {}},
       paper{"paper: median and range (Table 1)", Layer::Style::Reference, kPaper, {}};
   const sim::PaperResults& p = sim::paper_results();
@@ -132,7 +132,7 @@ std::vector<Pooled> pool_over_seeds(const std::vector<const ExperimentOutcome*>&
   if (exp == "exp1") {
     const sim::PaperResults& pr = sim::paper_results();
     for (int g = 0; g < 2; ++g) {
-      Pooled p{g == 0 ? "A: taxon + planning" : "B: taxon only", "median survival (s)", {}, 0};
+      Pooled p{sim::kExp1RowLabels[g], "median survival (s)", {}, 0};
       std::vector<double> all;
       for (const auto* o : seeds) {
         const auto v = sim::survival_of(o->rows, g);

@@ -106,7 +106,7 @@ Analysis analyse_exp1(const std::vector<RunRow>& rows, const ExperimentPlan& pla
     a.results[c == 0 ? "A" : "B"] = {{"runs", s.n}, {"median_s", s.median}, {"median_ci_s", {mi.lo, mi.hi}}, {"median_ci_coverage", mi.coverage},
                                      {"min_s", s.min}, {"max_s", s.max}, {"reached_cap", capped(v)}, {"survival_s", v},
                                      {"sign_test_vs_paper_p", sp}};
-    t.rows.push_back({c == 0 ? "A: taxon + planning" : "B: taxon only", fmt(p.median_s) + " (" + fmt(p.min_s, 0) + " : " + fmt(p.max_s, 0) + ")",
+    t.rows.push_back({kExp1RowLabels[c], fmt(p.median_s) + " (" + fmt(p.min_s, 0) + " : " + fmt(p.max_s, 0) + ")",
                       fmt(s.median) + " [" + fmt(mi.lo, 0) + ", " + fmt(mi.hi, 0) + "] (" + fmt(s.min, 0) + " : " + fmt(s.max, 0) + ")",
                       std::to_string(capped(v)) + " / " + std::to_string(s.n), s.n ? verdict(sp, "sign test") : "-"});
   }

@@ -106,7 +106,7 @@ ExperimentPlan plan_experiment(const std::string& name, const std::string& scene
     const world::Scene& s = p.scenes[sc];
     for (int c = 0; c < 2; ++c) {
       const int row = c;
-      p.row_labels.push_back(c == 0 ? "A: taxon + planning" : "B: taxon only");
+      p.row_labels.push_back(kExp1RowLabels[c]);
       const int n = scaled(s.protocol.runs, runs_override, runs_scale);
       for (int i = 0; i < n; ++i) {
         RunSpec rs;

@@ -29,6 +29,10 @@ namespace animat::sim {
 
 std::vector<std::string> experiment_names();
 
+// Experiment 1's two rows (row index = Condition: 0 A, 1 B), named once for runs.csv, the
+// analysis and the report's figures.
+inline constexpr const char* kExp1RowLabels[2] = {"A: taxon + planning", "B: taxon only"};
+
 struct RunSpec {
   int index = 0;      // position in the experiment's run list
   int row = 0;        // row of the table (condition, weight row, ratio, control)
