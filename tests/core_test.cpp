@@ -1,9 +1,12 @@
 // Tests of src/core: strict number parsing, round-trip formatting, durations, atomic files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
+#include "core/angles.hpp"
 #include "core/csv.hpp"
+#include "core/event_kind.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "test_util.hpp"
@@ -27,6 +30,32 @@ TEST(Csv, AppendDoubleRoundTrips) {
     append_double(s, v);
     EXPECT_EQ(*parse_finite(s), v) << s;
   }
+}
+
+TEST(Angles, TheTwoWrapsKeepTheirIntervals) {
+  // (-pi, pi]: +pi stays, -pi becomes +pi; [-pi, pi): the other way round.
+  EXPECT_EQ(wrap_pi(kPi), kPi);
+  EXPECT_EQ(wrap_pi(-kPi), kPi);
+  EXPECT_EQ(wrap_neg_pi(-kPi), -kPi);
+  EXPECT_EQ(wrap_neg_pi(kPi), -kPi);
+  for (double a : {0.3, -2.0, 7.0, -13.5, 100.0}) {
+    const double w = wrap_pi(a), v = wrap_neg_pi(a);
+    EXPECT_GT(w, -kPi);
+    EXPECT_LE(w, kPi);
+    EXPECT_GE(v, -kPi);
+    EXPECT_LT(v, kPi);
+    EXPECT_NEAR(std::remainder(w - a, kTwoPi), 0.0, 1e-12);
+    EXPECT_NEAR(w, v, 1e-12);  // the same angle; the last bits may differ (core/angles.hpp)
+  }
+  EXPECT_DOUBLE_EQ(rad_to_deg(deg_to_rad(75.0)), 75.0);
+}
+
+TEST(EventKind, EveryKindHasOneNameAndBack) {
+  for (const auto& [kind, name] : kEventNames) {
+    EXPECT_EQ(event_name(kind), name);
+    EXPECT_EQ(event_kind(name), kind);
+  }
+  EXPECT_EQ(event_kind("reload"), std::nullopt);
 }
 
 TEST(Units, Durations) {

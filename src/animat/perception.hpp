@@ -5,13 +5,12 @@
 #pragma once
 #include <array>
 
+#include "core/resource_type.hpp"
+
 namespace animat {
 
 inline constexpr int kCameraSectors = 36;  // 10 deg sectors, sector k centred on k * 10 deg allocentric
 inline constexpr int kSonars = 8;
-
-enum class ResourceType : int { E = 0, Ep = 1, DA = 2 };
-inline constexpr int kResourceTypes = 3;
 
 struct Perception {
   double t_s = 0.0;

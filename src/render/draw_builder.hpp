@@ -6,15 +6,13 @@
 #include <cmath>
 #include <cstdio>
 #include <array>
-#include <numbers>
 #include <optional>
 #include <string>
 
+#include "core/angles.hpp"
 #include "render/draw_list.hpp"
 
 namespace animat::render::detail {
-
-inline constexpr double kPi = std::numbers::pi;
 
 inline std::uint8_t u8(double v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L)); }
 inline Color gray(double g) { return {u8(g), u8(g), u8(g), 255}; }

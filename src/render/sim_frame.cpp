@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.hpp"
 #include "render/bg_frame.hpp"
 #include "render/world_frame.hpp"
 
@@ -76,7 +77,7 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   for (const auto& l : sim.navigation().map().links()) f.map.links.push_back({l.a, l.b});
   // Planned direction: the strongest direction of Plan, if any.
   const auto best = std::max_element(s.plan.begin(), s.plan.end());
-  if (*best > 0.05) f.map.planned_direction_rad = (best - s.plan.begin()) * 2.0 * 3.14159265358979323846 / s.plan.size();
+  if (*best > 0.05) f.map.planned_direction_rad = (best - s.plan.begin()) * 2.0 * kPi / s.plan.size();
 
   const auto& ro = sim.bg_preset().readout;
   f.dorsal = dorsal_view(s.bg.dorsal, s.dorsal_salience, ro.dorsal_threshold, {"ReloadE", "ReloadE_P"});

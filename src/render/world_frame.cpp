@@ -1,5 +1,7 @@
 #include "render/world_frame.hpp"
 
+#include "core/angles.hpp"
+
 namespace animat::render {
 
 namespace {
@@ -51,7 +53,7 @@ void fill_perception(FrameState& s, const Perception& p, double sonar_range_max_
   s.animat.camera_sector0_rad = 0;
   s.animat.sonar.clear();
   for (int i = 0; i < kSonars; ++i)
-    s.animat.sonar.push_back({p.compass_heading_rad + i * 2 * 3.14159265358979323846 / kSonars, p.sonar_m[i]});
+    s.animat.sonar.push_back({p.compass_heading_rad + i * 2 * kPi / kSonars, p.sonar_m[i]});
   s.animat.sonar_range_max_m = sonar_range_max_m;
 }
 

@@ -4,15 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 #include "sim/traps.hpp"
 
 namespace animat::sim {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kFlushPeriodS = 1.0;  // wall time between flushes of the partial files
 double wall_now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 const char* act_label(int a) { return a == control::kReloadE ? "ReloadE" : a == control::kReloadEp ? "ReloadEp" : "none"; }
@@ -66,7 +65,7 @@ void Recorder::row(const Simulation& sim) {
   append_double(buf_, s.t_s);
   num(s.pose.x_m);
   num(s.pose.y_m);
-  num(s.pose.heading_rad * kRadToDeg);
+  num(rad_to_deg(s.pose.heading_rad));
   num(start.x_m + s.nav.x_m);
   num(start.y_m + s.nav.y_m);
   num(s.internal.energy);
@@ -79,7 +78,7 @@ void Recorder::row(const Simulation& sim) {
   buf_ += ',';
   buf_ += act_label(s.dorsal_act);
   buf_ += ',';
-  if (s.motor.translate) append_double(buf_, s.motor.heading_rad * kRadToDeg);
+  if (s.motor.translate) append_double(buf_, rad_to_deg(s.motor.heading_rad));
   buf_ += ',' + std::to_string(s.nav.node_count) + (s.reflex ? ",1" : ",0");
   if (channels_) {
     for (int k = 0; k < control::kDorsalChannels; ++k) num(s.bg.dorsal.y[bg::EP][k]);

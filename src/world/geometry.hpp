@@ -4,12 +4,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.hpp"
+
 namespace animat::world {
 
-inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kTwoPi = 2.0 * kPi;
-inline constexpr double deg_to_rad(double d) { return d * (kPi / 180.0); }
-inline constexpr double rad_to_deg(double r) { return r * (180.0 / kPi); }
+// The world's angles are core's (the (-pi, pi] wrap: core/angles.hpp says why there are two).
+using animat::deg_to_rad;
+using animat::kPi;
+using animat::kTwoPi;
+using animat::rad_to_deg;
+using animat::wrap_pi;
 
 struct Vec2 {
   double x = 0.0, y = 0.0;
@@ -22,11 +26,6 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
 inline Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 
-// Angle wrapped into (-pi, pi].
-inline double wrap_pi(double a) {
-  a = std::remainder(a, kTwoPi);
-  return a <= -kPi ? a + kTwoPi : a;
-}
 // Angle wrapped into [0, 2 pi).
 inline double wrap_2pi(double a) {
   a = std::fmod(a, kTwoPi);

@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "animat/perception.hpp"
 #include "core/event_kind.hpp"
+#include "core/resource_type.hpp"
 #include "world/geometry.hpp"
 #include "world/metabolism.hpp"
 
