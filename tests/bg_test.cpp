@@ -331,7 +331,7 @@ TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
     I[TRN] = p.w_vl_trn * r.y[VL] + p.w_p_trn * r.y[P];
     I[P] = p.w_vl_p * r.y[VL];
     for (int n = 0; n < kNucleusCount; ++n) {
-      r.a[n] = r.a[n] + (I[n] - r.a[n]) * m.k;
+      r.a[n] = r.a[n] + (I[n] - r.a[n]) * m.k();
       for (int k = 0; k < 36; ++k) r.y[n][k] = transfer(r.a[n][k], p.transfer[n]);
     }
   }

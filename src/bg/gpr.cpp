@@ -15,21 +15,21 @@
 namespace animat::bg {
 
 LoopModel::LoopModel(const GprParams& p, LateralShape s, int n, double dt)
-    : params(p), shape(s), channels(n), dt_s(dt), k(dt / p.tau_s) {
+    : params_(p), shape_(s), channels_(n), dt_s_(dt), k_(dt / p.tau_s) {
   assert(n >= 1 && dt > 0 && p.tau_s > 0);
 }
 
 Eigen::MatrixXd LoopModel::lateral_weights() const {
-  const int n = channels;
+  const int n = channels_;
   Eigen::MatrixXd w = Eigen::MatrixXd::Zero(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       if (i == j) continue;
-      if (shape == LateralShape::Uniform) {
-        w(i, j) = params.w_lateral;
+      if (shape_ == LateralShape::Uniform) {
+        w(i, j) = params_.w_lateral;
       } else {
         const int d = std::min(std::abs(i - j), n - std::abs(i - j));
-        w(i, j) = params.w_lateral * d / (n / 2.0);
+        w(i, j) = params_.w_lateral * d / (n / 2.0);
       }
     }
   return w;
@@ -39,9 +39,9 @@ LoopState::LoopState(const LoopModel& m) { reset(m); }
 
 void LoopState::reset(const LoopModel& m) {
   for (int n = 0; n < kNucleusCount; ++n) {
-    a[n] = Eigen::ArrayXd::Zero(m.channels);
-    y[n] = Eigen::ArrayXd::Constant(m.channels, transfer(0.0, m.params.transfer[n]));
-    input[n] = Eigen::ArrayXd::Zero(m.channels);
+    a[n] = Eigen::ArrayXd::Zero(m.channels());
+    y[n] = Eigen::ArrayXd::Constant(m.channels(), transfer(0.0, m.params().transfer[n]));
+    input[n] = Eigen::ArrayXd::Zero(m.channels());
   }
 }
 
@@ -58,7 +58,7 @@ namespace {
 typedef double v2d __attribute__((vector_size(16)));
 
 void circular_pair(const LoopModel& m, const double* ya, const double* yb, double* oa, double* ob) {
-  const int n = m.channels, half = n / 2;
+  const int n = m.channels(), half = n / 2;
   // One pass for T, D_0 and A_0, two accumulators per sum (even / odd j) to halve the
   // dependency chains; n is even.
   v2d t0 = {0, 0}, t1 = {0, 0}, d0 = {0, 0}, d1 = {0, 0}, w0 = {0, 0}, w1 = {0, 0};
@@ -80,7 +80,7 @@ void circular_pair(const LoopModel& m, const double* ya, const double* yb, doubl
   const v2d total = t0 + t1;
   v2d dfirst = d0 + d1, w = w0 + w1;
   v2d dsecond = static_cast<double>(half) * total - dfirst;  // D_{N/2} = (N/2) T - D_0
-  const double scale = m.params.w_lateral / half;
+  const double scale = m.params().w_lateral / half;
   for (int i = 0; i < half; ++i) {
     oa[i] = dfirst[0] * scale;
     ob[i] = dfirst[1] * scale;
@@ -99,9 +99,9 @@ void circular_pair(const LoopModel& m, const double* ya, const double* yb, doubl
 }  // namespace
 
 void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& out) {
-  if (m.shape == LateralShape::Uniform) {
-    out = m.params.w_lateral * (y.sum() - y);
-  } else if (m.channels % 2 != 0) {  // odd N: no exact O(N) recurrence; dense product
+  if (m.shape() == LateralShape::Uniform) {
+    out = m.params().w_lateral * (y.sum() - y);
+  } else if (m.channels() % 2 != 0) {  // odd N: no exact O(N) recurrence; dense product
     out = (m.lateral_weights() * y.matrix()).array();
   } else {
     circular_pair(m, y.data(), y.data(), out.data(), out.data());  // one vector: both slots
@@ -199,8 +199,8 @@ ANIMAT_INLINE void step_block(const Pass& c, int i) {
 
 // Everything after the lateral sums.
 ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double* S, double extra_ep_input) {
-  const GprParams& p = m.params;
-  const int n = m.channels;
+  const GprParams& p = m.params();
+  const int n = m.channels();
   Pass c;
   for (int nu = 0; nu < kNucleusCount; ++nu) {
     c.a[nu] = s.a[nu].data(), c.y[nu] = s.y[nu].data(), c.in[nu] = s.input[nu].data();
@@ -212,7 +212,7 @@ ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double*
   for (int i = 0; i < n; ++i) trn_sum += c.y[TRN][i];
   c.g1 = 1.0 + p.dopamine, c.g2 = 1.0 - p.dopamine;
   c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
-  c.trn_sum = trn_sum, c.k = m.k;
+  c.trn_sum = trn_sum, c.k = m.k();
   c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
   c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
@@ -225,8 +225,8 @@ ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double*
 // The uniform lateral sum of 2 channels: Eigen's y.sum() - y[i] scaled, written out.
 inline void uniform_pair(const LoopModel& m, const double* y, double* out) {
   const double total = y[0] + y[1];
-  out[0] = m.params.w_lateral * (total - y[0]);
-  out[1] = m.params.w_lateral * (total - y[1]);
+  out[0] = m.params().w_lateral * (total - y[0]);
+  out[1] = m.params().w_lateral * (total - y[1]);
 }
 
 }  // namespace
@@ -234,11 +234,11 @@ inline void uniform_pair(const LoopModel& m, const double* y, double* out) {
 ANIMAT_CLONES
 void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extra_ep_input) {
   auto& I = s.input;
-  assert(S.size() == m.channels);
-  const int n = m.channels;
-  if (m.shape == LateralShape::Circular && n % 2 == 0) {
+  assert(S.size() == m.channels());
+  const int n = m.channels();
+  if (m.shape() == LateralShape::Circular && n % 2 == 0) {
     circular_pair(m, s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
-  } else if (m.shape == LateralShape::Uniform && n == 2) {
+  } else if (m.shape() == LateralShape::Uniform && n == 2) {
     uniform_pair(m, s.y[D1].data(), I[D1].data());
     uniform_pair(m, s.y[D2].data(), I[D2].data());
   } else {
@@ -253,7 +253,7 @@ void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_s
   // Read the dorsal STN of the previous step before the dorsal loop moves on.
   const double dorsal_stn = s.dorsal.y[STN].sum();
   step(m.dorsal, s.dorsal, dorsal_salience, 0.0);
-  step(m.ventral, s.ventral, ventral_salience, m.ventral.params.w_trans_stn * dorsal_stn);
+  step(m.ventral, s.ventral, ventral_salience, m.ventral.params().w_trans_stn * dorsal_stn);
 }
 
 }  // namespace animat::bg

@@ -77,17 +77,26 @@ struct GprParams {
 enum class LateralShape { Uniform, Circular };
 
 // What is fixed for one loop during a run: parameters, shape, size and dt-derived constants
-// (computed once, as in NEST calibrate()).
-struct LoopModel {
-  GprParams params;
-  LateralShape shape = LateralShape::Uniform;
-  int channels = 2;
-  double dt_s = 0.001;
-  double k = 0.04;  // dt / tau, derived
-  LoopModel() = default;
+// (computed once, as in NEST calibrate()). Read-only after construction, so the derived k can
+// never disagree with dt and tau: a different loop is a new LoopModel.
+class LoopModel {
+ public:
+  LoopModel() : LoopModel(GprParams{}, LateralShape::Uniform, 2, 0.001) {}
   LoopModel(const GprParams& p, LateralShape s, int n, double dt);
+  const GprParams& params() const { return params_; }
+  LateralShape shape() const { return shape_; }
+  int channels() const { return channels_; }
+  double dt_s() const { return dt_s_; }
+  double k() const { return k_; }  // dt / tau
   // Dense lateral weight matrix w_ij (zero diagonal), for inspection and tests.
   Eigen::MatrixXd lateral_weights() const;
+
+ private:
+  GprParams params_;
+  LateralShape shape_;
+  int channels_;
+  double dt_s_;
+  double k_;
 };
 
 // What changes: activations and outputs of the eight nuclei, plus step workspace.

@@ -119,7 +119,7 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
     const double dorsal_stn = has_d ? ds.y[STN].sum() : 0.0;
     if (has_d) step(model.dorsal, ds, sd, 0.0);
     if (has_v)
-      step(model.ventral, vs, sv, opt.loop == LoopKind::Coupled ? model.ventral.params.w_trans_stn * dorsal_stn : 0.0);
+      step(model.ventral, vs, sv, opt.loop == LoopKind::Coupled ? model.ventral.params().w_trans_stn * dorsal_stn : 0.0);
 
     result.steps = i + 1;
     const bool go_on = observe(i + 1);
