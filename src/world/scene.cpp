@@ -500,111 +500,142 @@ json parse_json(const Ctx& c, const std::string& text) {
 
 }  // namespace
 
+namespace {
+
+// The optional keys of the scene's parameter blocks, read the same way: a number in a range,
+// maybe converted to the unit the code uses (degrees to radians, a diameter to a radius).
+struct Range {
+  double lo, hi;
+  bool lo_open = false;
+};
+double identity(double v) { return v; }
+double half(double v) { return v / 2; }
+double inverse(double v) { return 1.0 / v; }
+
+void opt_number(const Ctx& c, Obj& q, const char* key, double& out, Range r, double (*convert)(double) = identity) {
+  optional_into(q, key, out, [&](const json& v, const std::string& at) { return convert(number(c, v, at, r.lo, r.hi, r.lo_open)); });
+}
+
+void read_arena(const Ctx& c, Obj& o, Scene& s) {
+  Obj a(c, o.req("arena"), "arena");
+  s.width_m = number(c, a.req("width_m"), a.at("width_m"), 0, 1000, true);
+  s.height_m = number(c, a.req("height_m"), a.at("height_m"), 0, 1000, true);
+  a.done();
+}
+
+void read_body(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "body");
+  opt_number(c, q, "diameter_m", s.body.radius_m, {0, 5, true}, half);
+  opt_number(c, q, "speed_mps", s.body.speed_mps, {0, 10, true});
+  opt_number(c, q, "turn_rate_deg_s", s.body.turn_rate_rad_s, {0, 3600, true}, deg_to_rad);
+  q.done();
+}
+
+void read_internal(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "internal");
+  optional_into(q, "E", s.initial.E, overridable(c, override_field("E")));
+  optional_into(q, "Ep", s.initial.Ep, overridable(c, override_field("Ep")));
+  optional_into(q, "fear", s.initial.fear, overridable(c, override_field("fear")));
+  q.done();
+}
+
+void read_saliences(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "saliences");
+  s.saliences.preset = one_of(c, q.req("preset"), q.at("preset"), {"exp1_2", "exp3_1", "exp3_2"});
+  optional_into(q, "w_plan", s.saliences.w_plan, overridable(c, override_field("w_plan")));
+  optional_into(q, "w_taxon_ep", s.saliences.w_taxon_ep, overridable(c, override_field("w_taxon_ep")));
+  q.done();
+}
+
+void read_noise(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "noise");
+  optional_into(q, "enabled", s.noise.enabled, [&](const json& v, const std::string& at) { return boolean(c, v, at); });
+  opt_number(c, q, "sonar_direction_deg", s.noise.sonar_direction_rad, {0, 90}, deg_to_rad);
+  opt_number(c, q, "sonar_distance_m", s.noise.sonar_distance_m, {0, 5});
+  opt_number(c, q, "odometry_fraction", s.noise.odometry_fraction, {0, 1});
+  opt_number(c, q, "compass_deg", s.noise.compass_rad, {0, 180}, deg_to_rad);
+  q.done();
+}
+
+void read_metabolism(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "metabolism");
+  opt_number(c, q, "e_full_duration_s", s.metabolism.e_decay_per_s, {0, 1e9, true}, inverse);
+  opt_number(c, q, "ep_reload_per_s", s.metabolism.ep_reload_per_s, {0, 1000});
+  opt_number(c, q, "e_reload_per_s", s.metabolism.e_reload_per_s, {0, 1000});
+  opt_number(c, q, "ep_decay_per_s", s.metabolism.ep_decay_per_s, {0, 1000});
+  q.done();
+}
+
+void read_sensors(const Ctx& c, const json& j, Scene& s) {
+  Obj q(c, j, "sensors");
+  optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, [&](const json& v, const std::string& at) {
+    return static_cast<int>(integer(c, v, at, 1, 64));
+  });
+  opt_number(c, q, "sonar_cone_half_angle_deg", s.sensors.sonar_cone_half_angle_rad, {0, 45}, deg_to_rad);
+  opt_number(c, q, "sonar_range_m", s.sensors.sonar_range_m, {0, 100, true});
+  opt_number(c, q, "usable_distance_m", s.sensors.usable_distance_m, {0, 10, true});
+  q.done();
+}
+
+void read_regions(const Ctx& c, const json& rg, Scene& s) {
+  array(c, rg, "regions");
+  for (std::size_t i = 0; i < rg.size(); ++i) {
+    Obj q(c, rg[i], index("regions", i));
+    Region r;
+    r.name = string(c, q.req("name"), q.at("name"));
+    r.min = point(c, q.req("min_m"), q.at("min_m"));
+    r.max = point(c, q.req("max_m"), q.at("max_m"));
+    q.done();
+    if (!(r.min.x < r.max.x && r.min.y < r.max.y)) c.fail(q.at("max_m"), "expected max_m above and to the right of min_m");
+    if (r.min.x < 0 || r.min.y < 0 || r.max.x > s.width_m || r.max.y > s.height_m) c.fail(q.path(), "region not inside the arena");
+    if (s.region(r.name)) c.fail(q.at("name"), "duplicate region name \"" + r.name + "\"");
+    s.regions.push_back(r);
+  }
+}
+
+std::vector<std::string> read_comment(const json& root) {
+  std::vector<std::string> out;
+  if (const json* cm = root.is_object() && root.contains("_comment") ? &root["_comment"] : nullptr) {
+    if (cm->is_string()) out.push_back(cm->get<std::string>());
+    else
+      for (const auto& l : *cm) out.push_back(l.get<std::string>());
+  }
+  return out;
+}
+
+}  // namespace
+
+// The keys in the order they are checked (the first bad one is the error); the geometric checks
+// after all of them.
 Scene parse_scene(const std::string& text, const std::string& name) {
   const Ctx c{name};
   const json root = parse_json(c, text);
   Obj o(c, root, "");
   Scene s;
   s.file = name;
-  if (const json* cm = root.is_object() && root.contains("_comment") ? &root["_comment"] : nullptr) {
-    if (cm->is_string()) s.comment.push_back(cm->get<std::string>());
-    else
-      for (const auto& l : *cm) s.comment.push_back(l.get<std::string>());
-  }
+  s.comment = read_comment(root);
   s.name = string(c, o.req("name"), "name");
-  {
-    Obj a(c, o.req("arena"), "arena");
-    s.width_m = number(c, a.req("width_m"), a.at("width_m"), 0, 1000, true);
-    s.height_m = number(c, a.req("height_m"), a.at("height_m"), 0, 1000, true);
-    a.done();
-  }
+  read_arena(c, o, s);
   // Optional parameter blocks first: the body radius is needed by the start check.
-  if (const json* b = o.opt("body")) {
-    Obj q(c, *b, "body");
-    optional_into(q, "diameter_m", s.body.radius_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5, true) / 2; });
-    optional_into(q, "speed_mps", s.body.speed_mps, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 10, true); });
-    optional_into(q, "turn_rate_deg_s", s.body.turn_rate_rad_s, [&](const json& v, const std::string& at) {
-      return deg_to_rad(number(c, v, at, 0, 3600, true));
-    });
-    q.done();
-  }
+  if (const json* b = o.opt("body")) read_body(c, *b, s);
   std::vector<WallSource> src;
   read_walls(c, o.req("walls"), s, src);
   if (s.walls.size() > kMaxWallSegments)
     c.fail("walls", std::to_string(s.walls.size()) + " wall segments; at most " + std::to_string(kMaxWallSegments) + " are accepted");
   read_resources(c, o.req("resources"), s);
   s.start = read_pose(c, o.req("start"), "start");
-  if (const json* in = o.opt("internal")) {
-    Obj q(c, *in, "internal");
-    optional_into(q, "E", s.initial.E, overridable(c, override_field("E")));
-    optional_into(q, "Ep", s.initial.Ep, overridable(c, override_field("Ep")));
-    optional_into(q, "fear", s.initial.fear, overridable(c, override_field("fear")));
-    q.done();
-  }
-  {
-    Obj q(c, o.req("saliences"), "saliences");
-    s.saliences.preset = one_of(c, q.req("preset"), q.at("preset"), {"exp1_2", "exp3_1", "exp3_2"});
-    optional_into(q, "w_plan", s.saliences.w_plan, overridable(c, override_field("w_plan")));
-    optional_into(q, "w_taxon_ep", s.saliences.w_taxon_ep, overridable(c, override_field("w_taxon_ep")));
-    q.done();
-  }
+  if (const json* in = o.opt("internal")) read_internal(c, *in, s);
+  read_saliences(c, o.req("saliences"), s);
   optional_into(o, "bg_preset", s.bg_preset, [&](const json& v, const std::string& at) {
     auto p = string(c, v, at);
     if (p.empty()) c.fail(at, "expected a non-empty preset name");
     return p;
   });
   s.seed = static_cast<std::uint64_t>(integer(c, o.req("seed"), "seed", 0, std::numeric_limits<long>::max()));
-  if (const json* n = o.opt("noise")) {
-    Obj q(c, *n, "noise");
-    optional_into(q, "enabled", s.noise.enabled, [&](const json& v, const std::string& at) { return boolean(c, v, at); });
-    optional_into(q, "sonar_direction_deg", s.noise.sonar_direction_rad, [&](const json& v, const std::string& at) {
-      return deg_to_rad(number(c, v, at, 0, 90));
-    });
-    optional_into(q, "sonar_distance_m", s.noise.sonar_distance_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5); });
-    optional_into(q, "odometry_fraction", s.noise.odometry_fraction, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1); });
-    optional_into(q, "compass_deg", s.noise.compass_rad, [&](const json& v, const std::string& at) { return deg_to_rad(number(c, v, at, 0, 180)); });
-    q.done();
-  }
-  if (const json* m = o.opt("metabolism")) {
-    Obj q(c, *m, "metabolism");
-    optional_into(q, "e_full_duration_s", s.metabolism.e_decay_per_s, [&](const json& v, const std::string& at) {
-      return 1.0 / number(c, v, at, 0, 1e9, true);
-    });
-    auto rate = [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1000); };
-    optional_into(q, "ep_reload_per_s", s.metabolism.ep_reload_per_s, rate);
-    optional_into(q, "e_reload_per_s", s.metabolism.e_reload_per_s, rate);
-    optional_into(q, "ep_decay_per_s", s.metabolism.ep_decay_per_s, rate);
-    q.done();
-  }
-  if (const json* se = o.opt("sensors")) {
-    Obj q(c, *se, "sensors");
-    optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, [&](const json& v, const std::string& at) {
-      return static_cast<int>(integer(c, v, at, 1, 64));
-    });
-    optional_into(q, "sonar_cone_half_angle_deg", s.sensors.sonar_cone_half_angle_rad, [&](const json& v, const std::string& at) {
-      return deg_to_rad(number(c, v, at, 0, 45));
-    });
-    optional_into(q, "sonar_range_m", s.sensors.sonar_range_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 100, true); });
-    optional_into(q, "usable_distance_m", s.sensors.usable_distance_m, [&](const json& v, const std::string& at) {
-      return number(c, v, at, 0, 10, true);
-    });
-    q.done();
-  }
-  if (const json* rg = o.opt("regions")) {
-    array(c, *rg, "regions");
-    for (std::size_t i = 0; i < rg->size(); ++i) {
-      Obj q(c, (*rg)[i], index("regions", i));
-      Region r;
-      r.name = string(c, q.req("name"), q.at("name"));
-      r.min = point(c, q.req("min_m"), q.at("min_m"));
-      r.max = point(c, q.req("max_m"), q.at("max_m"));
-      q.done();
-      if (!(r.min.x < r.max.x && r.min.y < r.max.y)) c.fail(q.at("max_m"), "expected max_m above and to the right of min_m");
-      if (r.min.x < 0 || r.min.y < 0 || r.max.x > s.width_m || r.max.y > s.height_m) c.fail(q.path(), "region not inside the arena");
-      if (s.region(r.name)) c.fail(q.at("name"), "duplicate region name \"" + r.name + "\"");
-      s.regions.push_back(r);
-    }
-  }
+  if (const json* n = o.opt("noise")) read_noise(c, *n, s);
+  if (const json* m = o.opt("metabolism")) read_metabolism(c, *m, s);
+  if (const json* se = o.opt("sensors")) read_sensors(c, *se, s);
+  if (const json* rg = o.opt("regions")) read_regions(c, *rg, s);
   if (const json* p = o.opt("protocol")) read_protocol(c, *p, s);
   if (const json* cp = o.opt("captions")) read_captions(c, *cp, s);
   o.done();
