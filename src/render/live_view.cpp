@@ -1,5 +1,6 @@
-// The live window (see live_view.hpp). Sections: window and context, hit tests, nucleus
-// history, controls, main loop.
+// The live window (see live_view.hpp). Sections: window and context, nucleus history, action
+// log, frame pacing, the frame in the window, controls (ViewUi: mouse, keys and the column of
+// panels), main loop (run_view: one frame = events, ticks, draw, blit, controls, swap).
 #include "render/live_view.hpp"
 
 #include "render/gl_api.hpp"  // before GLFW: GLFW_INCLUDE_NONE keeps GL/gl.h out
@@ -146,6 +147,377 @@ sim::ScriptAction set_action(sim::LiveParam p, double v) {
   return a;
 }
 
+sim::ScriptAction step_action(sim::StepUnit unit) {
+  sim::ScriptAction a = action(sim::ActionKind::Step);
+  a.unit = unit;
+  return a;
+}
+
+// The controls: their own ImGui context, GLFW input, the same OpenGL3 backend.
+struct Controls {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ImGuiContext* ui = ImGui::CreateContext();
+  bool gl_ok = false;
+  explicit Controls(GLFWwindow* w) {
+    ImGui::SetCurrentContext(ui);
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(w, true);
+    gl_ok = imgui_gl_init(glfw_proc);
+  }
+  ~Controls() {
+    ImGui::SetCurrentContext(ui);
+    if (gl_ok) imgui_gl_shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext(ui);
+    ImGui::SetCurrentContext(previous);
+  }
+  Controls(const Controls&) = delete;
+  Controls& operator=(const Controls&) = delete;
+};
+
+// ---- frame pacing: ticks for this frame --------------------------------------------------------
+// The session's speed times the wall time since the last frame, at most 1/30 s of work per frame,
+// and never a backlog caught up.
+class Pacer {
+ public:
+  Pacer() : t_start_(std::chrono::steady_clock::now()), last_wall_(wall()) {}
+  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start_).count(); }
+  void advance(sim::Session& ses, double tick_s) {
+    const double now = wall();
+    const double dt = std::min(0.25, now - last_wall_);
+    last_wall_ = now;
+    if (!ses.running()) {
+      budget_s_ = 0;
+      return;
+    }
+    const bool flat_out = ses.jumping() || std::isinf(ses.speed());
+    budget_s_ = flat_out ? std::numeric_limits<double>::infinity() : budget_s_ + dt * ses.speed();
+    const double frame_end = now + 1.0 / 30.0;
+    while (ses.running() && budget_s_ >= tick_s && !ses.ended() && wall() < frame_end) {
+      ses.advance();
+      budget_s_ -= tick_s;
+      ses.fire_due();
+    }
+    if (flat_out || budget_s_ > 4 * tick_s) budget_s_ = 0;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t_start_;
+  double last_wall_, budget_s_ = 0;
+};
+
+// ---- the frame in the window ------------------------------------------------------------------
+// Where the W x H frame sits in the window: it fills what the controls column leaves, at its
+// aspect, centred.
+struct WindowFit {
+  int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;  // framebuffer and window sizes
+  double fit = 1;                                // frame pixels -> framebuffer pixels
+  int dx = 0, dy = 0, dw = 0, dh = 0;            // the frame's rectangle in the framebuffer (GL: y up)
+  // A mouse position (window coordinates) in frame pixels.
+  P2 to_frame(ImVec2 mouse) const {
+    const double px_per_win = win_w > 0 ? static_cast<double>(fb_w) / win_w : 1.0;
+    return {static_cast<float>((mouse.x * px_per_win - dx) / fit), static_cast<float>((mouse.y * px_per_win - (fb_h - dy - dh)) / fit)};
+  }
+};
+
+WindowFit fit_frame(GLFWwindow* window, int W, int H) {
+  WindowFit f;
+  glfwGetFramebufferSize(window, &f.fb_w, &f.fb_h);
+  glfwGetWindowSize(window, &f.win_w, &f.win_h);
+  const int panel_fb = f.win_w > 0 ? kControlsW * f.fb_w / f.win_w : kControlsW;
+  f.fit = std::min(static_cast<double>(std::max(1, f.fb_w - panel_fb)) / W, static_cast<double>(f.fb_h) / H);
+  f.dw = static_cast<int>(W * f.fit), f.dh = static_cast<int>(H * f.fit);
+  f.dx = panel_fb + (f.fb_w - panel_fb - f.dw) / 2, f.dy = (f.fb_h - f.dh) / 2;
+  return f;
+}
+
+// The renderer's FBO onto the window.
+void blit_frame(const GlRenderer& r, const WindowFit& f, int W, int H) {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl.Viewport(0, 0, f.fb_w, f.fb_h);
+  gl.ClearColor(0, 0, 0, 1);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, r.framebuffer());
+  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  gl.BlitFramebuffer(0, 0, W, H, f.dx, f.dy, f.dx + f.dw, f.dy + f.dh, GL_COLOR_BUFFER_BIT, f.fit == 1.0 ? GL_NEAREST : GL_LINEAR);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// The whole window as the user sees it (frame and controls), for docs and tests.
+void save_window_png(const WindowFit& f, const std::string& path) {
+  Image img;
+  img.width = f.fb_w;
+  img.height = f.fb_h;
+  img.rgba.resize(static_cast<std::size_t>(f.fb_w) * f.fb_h * 4);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, f.fb_w, f.fb_h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  std::vector<std::uint8_t> flipped(img.rgba.size());
+  const std::size_t stride = static_cast<std::size_t>(f.fb_w) * 4;
+  for (int y = 0; y < f.fb_h; ++y) std::copy_n(img.rgba.data() + (f.fb_h - 1 - y) * stride, stride, flipped.data() + y * stride);
+  img.rgba = std::move(flipped);
+  write_png(img, path);
+}
+
+// ---- controls -----------------------------------------------------------------------------------
+// What the controls keep between frames. Every change they make to the run is a script action
+// applied by the session (user()), so that the action log replays it; its errors go to the
+// status line.
+class ViewUi {
+ public:
+  ViewUi(sim::Simulation& sim, LiveFrames& live) : sim_(sim), live_(live) {}
+  void attach(sim::Session& ses) { ses_ = &ses; }
+  void set_status(std::string s) { status_ = std::move(s); }
+  void plot(bool dorsal, int channel) { plot_dorsal_ = dorsal, plot_channel_ = channel; }
+  NucleusHistory& history() { return history_; }
+
+  void mouse(const FrameState& f, const DrawList& d, P2 m, bool captured);
+  void keys(bool captured);
+  void window(float fps_shown, int win_h);
+
+ private:
+  sim::Simulation& sim_;
+  LiveFrames& live_;
+  sim::Session* ses_ = nullptr;
+  NucleusHistory history_;
+  bool plot_dorsal_ = false;
+  int plot_channel_ = -1;
+  std::string status_;  // last message of the controls (a saved still, an error)
+  int dragging_ = -1;
+  int placing_ = -1;  // resource type to add at the next click, -1: none
+  float speed_ui_ = 1.0f;
+  double jump_ui_ = 60;
+  char still_name_[256] = "still.png", video_name_[256] = "recording.mp4";
+
+  void user(const sim::ScriptAction& a) {
+    try {
+      ses_->apply(a);
+    } catch (const std::exception& e) {
+      status_ = e.what();
+    }
+  }
+  void place_resource(const DrawList& d, P2 m);
+  void run_buttons();
+  void parameters();
+  void layers();
+  void resources();
+  void record();
+  void nuclei();
+};
+
+// Clicks on the frame: place a resource, pick one to drag, or pick a channel to plot.
+void ViewUi::mouse(const FrameState& f, const DrawList& d, P2 m, bool captured) {
+  if (!captured && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    if (placing_ >= 0 && d.layout.world.contains(m) && d.world_px.scale > 0) {
+      place_resource(d, m);
+    } else if (const int r = resource_at(f, d, m); r >= 0) {
+      dragging_ = r;
+    } else if (const int k = dorsal_channel_at(d, m); k >= 0) {
+      plot(true, k);
+    } else if (const int k2 = ventral_channel_at(d, m); k2 >= 0) {
+      plot(false, k2);
+    }
+  }
+  if (dragging_ < 0) return;
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) || !(d.world_px.scale > 0)) {
+    dragging_ = -1;
+    return;
+  }
+  const Vec2 w = d.world_px.to_world(m);
+  sim::ScriptAction a = action(sim::ActionKind::Move);
+  a.text = sim_.world().resources()[static_cast<std::size_t>(dragging_)].spec.label;
+  a.x_m = std::clamp(w.x, f.arena_min_m.x, f.arena_max_m.x);
+  a.y_m = std::clamp(w.y, f.arena_min_m.y, f.arena_max_m.y);
+  user(a);
+}
+
+void ViewUi::place_resource(const DrawList& d, P2 m) {
+  sim::ScriptAction a = action(sim::ActionKind::Add);
+  a.type = static_cast<animat::ResourceType>(placing_);
+  const char* names[] = {"E", "Ep", "DA"};
+  for (int n = 1;; ++n) {
+    a.text = std::string(names[placing_]) + "_user" + std::to_string(n);
+    if (sim_.world().resource_index(a.text) < 0) break;
+  }
+  const Vec2 w = d.world_px.to_world(m);
+  a.x_m = w.x, a.y_m = w.y;
+  user(a);
+  placing_ = -1;
+}
+
+// Keys (when no text field has the keyboard): space run/pause, right arrow one world step,
+// down arrow one BG step.
+void ViewUi::keys(bool captured) {
+  if (captured) return;
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
+    user(action(ses_->paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) user(step_action(sim::StepUnit::Tick));
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) user(step_action(sim::StepUnit::Bg));
+}
+
+// The controls column, docked left of the frame.
+void ViewUi::window(float fps_shown, int win_h) {
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kControlsW), static_cast<float>(std::max(1, win_h))), ImGuiCond_Always);
+  if (ImGui::Begin("controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
+    const sim::SimState& s = sim_.state();
+    const sim::Session& ses = *ses_;
+    ImGui::Text("t = %.3f s  tick %ld  BG step %d/%d", s.t_s, s.tick, sim_.bg_step_in_tick(), sim_.bg_substeps());
+    ImGui::Text("%s  %.0f fps%s", ses.paused() ? (ses.jumping() ? "paused (jumping)" : "paused") : "running", fps_shown,
+                ses.script().actions.empty() ? "" : ses.script_done() ? "  script done" : "  script running");
+    run_buttons();
+    if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) parameters();
+    if (ImGui::CollapsingHeader("Layers")) layers();
+    if (ImGui::CollapsingHeader("Resources")) resources();
+    if (ImGui::CollapsingHeader("Record")) record();
+    if (plot_channel_ >= 0 && ImGui::CollapsingHeader("Nuclei", ImGuiTreeNodeFlags_DefaultOpen)) nuclei();
+    if (plot_channel_ < 0) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      ImGui::TextWrapped("Click a dorsal bar or a ventral direction to plot its nuclei.");
+      ImGui::PopStyleColor();
+    }
+    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+  }
+  ImGui::End();
+}
+
+// Run / pause, steps, speed, jump.
+void ViewUi::run_buttons() {
+  const sim::Session& ses = *ses_;
+  if (ImGui::Button(ses.paused() ? "Run" : "Pause")) user(action(ses.paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
+  ImGui::SameLine();
+  if (ImGui::Button("Step world")) user(step_action(sim::StepUnit::Tick));
+  ImGui::SameLine();
+  if (ImGui::Button("Step BG")) user(step_action(sim::StepUnit::Bg));
+  bool max_speed = std::isinf(ses.speed());
+  if (!max_speed) speed_ui_ = static_cast<float>(ses.speed());
+  if (ImGui::Checkbox("max", &max_speed)) {
+    sim::ScriptAction a = action(sim::ActionKind::Speed);
+    a.value = max_speed ? std::numeric_limits<double>::infinity() : speed_ui_;
+    user(a);
+  }
+  // The value is printed beside the slider, not inside it where the handle covers it.
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(150);
+  if (ImGui::SliderFloat("##speed", &speed_ui_, static_cast<float>(sim::kMinSpeed), static_cast<float>(sim::kMaxSpeed), "",
+                         ImGuiSliderFlags_Logarithmic)) {
+    sim::ScriptAction a = action(sim::ActionKind::Speed);
+    a.value = std::clamp<double>(speed_ui_, sim::kMinSpeed, sim::kMaxSpeed);
+    user(a);
+  }
+  ImGui::SameLine();
+  if (max_speed) ImGui::TextUnformatted("speed max");
+  else ImGui::Text("speed x%.1f", ses.speed());
+  ImGui::InputDouble("##jump", &jump_ui_, 10, 60, "%.1f s");
+  ImGui::SameLine();
+  if (ImGui::Button("Jump to") && jump_ui_ > sim_.state().t_s) {
+    sim::ScriptAction a = action(sim::ActionKind::Jump);
+    a.value = jump_ui_;
+    user(a);
+  }
+}
+
+void ViewUi::parameters() {
+  const sim::SimState& s = sim_.state();
+  const auto& w = sim_.salience_weights();
+  float v[6] = {static_cast<float>(w.ventral.plan), static_cast<float>(w.ventral.taxon_ep), static_cast<float>(s.internal.fear),
+                static_cast<float>(s.internal.energy), static_cast<float>(s.internal.potential_energy),
+                static_cast<float>(sim_.navigation().params().hebb_forget_rate_per_s)};
+  const sim::LiveParam p[6] = {sim::LiveParam::WPlan, sim::LiveParam::WTaxon, sim::LiveParam::Fear,
+                               sim::LiveParam::E,     sim::LiveParam::Ep,     sim::LiveParam::Gain};
+  const char* label[6] = {"W_plan", "W_taxon", "Fear", "E", "E_P", "Hebbian gain"};
+  const float hi[6] = {1.5f, 1.5f, 1.0f, 1.0f, 1.0f, 1.0f};
+  for (int i = 0; i < 6; ++i)
+    if (ImGui::SliderFloat(label[i], &v[i], 0.0f, hi[i], i == 5 ? "%.4f" : "%.3f")) user(set_action(p[i], v[i]));
+}
+
+void ViewUi::layers() {
+  static const char* names[] = {"world", "animat", "camera", "sonar", "trajectories", "map", "dorsal", "ventral", "overlay", "caption",
+                                "legend", "timeline"};
+  for (int i = 0; i < 12; ++i) {
+    bool on = (live_.options().layers >> i) & 1u;
+    if (ImGui::Checkbox(names[i], &on)) {
+      sim::ScriptAction a = action(sim::ActionKind::Layer);
+      a.text = names[i];
+      a.on = on;
+      user(a);
+    }
+    if (i % 3 != 2) ImGui::SameLine();
+  }
+  ImGui::NewLine();
+}
+
+void ViewUi::resources() {
+  ImGui::TextWrapped("Drag a square to move it. Add: pick a type, then click in the arena.");
+  const auto& res = sim_.world().resources();
+  for (std::size_t i = 0; i < res.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    ImGui::Text("%-10s %-9s (%.2f, %.2f)", res[i].spec.label.c_str(), world::resource_state_name(res[i].state), res[i].spec.centre.x,
+                res[i].spec.centre.y);
+    ImGui::SameLine();
+    if (ImGui::SmallButton(res[i].removed ? "restore" : "remove")) {
+      sim::ScriptAction a = action(res[i].removed ? sim::ActionKind::Restore : sim::ActionKind::Remove);
+      a.text = res[i].spec.label;
+      user(a);
+    }
+    ImGui::PopID();
+  }
+  const char* types[] = {"add E", "add E_P", "add DA"};
+  for (int t = 0; t < 3; ++t) {
+    if (t) ImGui::SameLine();
+    if (ImGui::RadioButton(types[t], placing_ == t)) placing_ = placing_ == t ? -1 : t;
+  }
+}
+
+void ViewUi::record() {
+  ImGui::InputText("##still", still_name_, sizeof still_name_);
+  ImGui::SameLine();
+  if (ImGui::Button("Save still")) {
+    sim::ScriptAction a = action(sim::ActionKind::Screenshot);
+    a.text = still_name_;
+    user(a);
+  }
+  ImGui::InputText("##video", video_name_, sizeof video_name_);
+  ImGui::SameLine();
+  if (ImGui::Button(live_.recording() ? "Stop recording" : "Record")) {
+    sim::ScriptAction a = action(live_.recording() ? sim::ActionKind::RecordStop : sim::ActionKind::RecordStart);
+    a.text = video_name_;
+    user(a);
+    if (a.kind == sim::ActionKind::RecordStop) status_ = std::string("wrote ") + video_name_;
+  }
+  if (live_.recording()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording %s", live_.recording_path().c_str());
+}
+
+void ViewUi::nuclei() {
+  const int channels = plot_dorsal_ ? control::kDorsalChannels : control::kVentralChannels;
+  ImGui::Text("%s channel %d, last %.0f s", plot_dorsal_ ? "dorsal" : "ventral", plot_channel_, NucleusHistory::kSeconds);
+  for (int n = 0; n < bg::kNucleusCount; ++n) {
+    const std::vector<float> y = history_.series(plot_dorsal_, plot_channel_, n, channels);
+    ImGui::PlotLines(kNucleusNames[static_cast<std::size_t>(n)], y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f,
+                     ImVec2(250, 26));
+  }
+}
+
+// Frames per second as the controls show it, over half-second windows.
+class FpsMeter {
+ public:
+  explicit FpsMeter(double now) : mark_(now) {}
+  void frame(double now) {
+    ++frames_, ++window_frames_;
+    if (now - mark_ < 0.5) return;
+    shown_ = static_cast<float>(window_frames_ / (now - mark_));
+    mark_ = now;
+    window_frames_ = 0;
+  }
+  float shown() const { return shown_; }
+  long frames() const { return frames_; }
+
+ private:
+  double mark_;
+  long frames_ = 0, window_frames_ = 0;
+  float shown_ = 0;
+};
+
 }  // namespace
 
 // ---- main loop ---------------------------------------------------------------------------------
@@ -165,343 +537,70 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   rec.height_px = H;
   rec.current_context = glfw_proc;
   LiveFrames live(sim, o.render, rec);
-
-  // The controls: their own ImGui context, GLFW input, the same OpenGL3 backend.
-  struct Controls {
-    ImGuiContext* previous = ImGui::GetCurrentContext();
-    ImGuiContext* ui = ImGui::CreateContext();
-    bool gl_ok = false;
-    explicit Controls(GLFWwindow* w) {
-      ImGui::SetCurrentContext(ui);
-      ImGui::GetIO().IniFilename = nullptr;
-      ImGui::StyleColorsDark();
-      ImGui_ImplGlfw_InitForOpenGL(w, true);
-      gl_ok = imgui_gl_init(glfw_proc);
-    }
-    ~Controls() {
-      ImGui::SetCurrentContext(ui);
-      if (gl_ok) imgui_gl_shutdown();
-      ImGui_ImplGlfw_Shutdown();
-      ImGui::DestroyContext(ui);
-      ImGui::SetCurrentContext(previous);
-    }
-  } controls(glfw.window);
-  ImGuiContext* ui = controls.ui;
+  Controls controls(glfw.window);
   if (!controls.gl_ok) throw InputError(kWhere, "Dear ImGui's OpenGL3 backend failed on the window");
 
-  NucleusHistory history;
-  bool plot_dorsal = false;
-  int plot_channel = -1;
-  std::string status;  // last message of the controls (a saved still, an error)
+  ViewUi ui(sim, live);
   std::unique_ptr<sim::Session> session;
   sim::SessionHooks hooks;
   live.install(hooks);
   auto on_tick_live = hooks.on_tick;
   hooks.on_tick = [&] {
     on_tick_live();
-    history.observe(sim.state(), sim.params().tick_s);
+    ui.history().observe(sim.state(), sim.params().tick_s);
   };
   hooks.screenshot = [&](const std::string& path) {
     const FrameState f = live.frame(session->speed());
     write_png(frame_renderer->render(f, live.options()), path);
-    status = "saved " + path;
+    ui.set_status("saved " + path);
     std::printf("animat view: screenshot %s at t = %g s\n", path.c_str(), sim.state().t_s);
   };
-  hooks.plot = [&](bool dorsal, int channel) {
-    plot_dorsal = dorsal;
-    plot_channel = channel;
-  };
+  hooks.plot = [&](bool dorsal, int channel) { ui.plot(dorsal, channel); };
   // The action log is written and flushed line by line, so that a killed window (SIGKILL,
   // a crash) still leaves every action applied until then.
   ActionLog log(o.log_actions);
   if (log.open()) hooks.applied = [&](const sim::ScriptAction& a, double t_s) { log.add(a, t_s); };
   session = std::make_unique<sim::Session>(sim, std::move(script), hooks, rule);
   sim::Session& ses = *session;
-  // The user's actions are the script's actions, applied now; their errors go to the status line.
-  auto user = [&](const sim::ScriptAction& a) {
-    try {
-      ses.apply(a);
-    } catch (const std::exception& e) {
-      status = e.what();
-    }
-  };
+  ui.attach(ses);
 
-  const double tick_s = sim.params().tick_s;
-  const auto t_start = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
-  double last_wall = wall(), budget_s = 0;
-  long frames = 0;
-  float fps_shown = 0;
-  double fps_mark = last_wall;
-  long fps_frames = 0;
-  int dragging = -1;
-  int placing = -1;  // resource type to add at the next click, -1: none
-  float speed_ui = 1.0f;
-  double jump_ui = 60;
-  char still_name[256] = "still.png", video_name[256] = "recording.mp4";
-
+  Pacer pacer;
+  FpsMeter fps(pacer.wall());
   // SIGTERM and SIGINT close the window as the user would (core/stop.hpp): the log gets its
   // quit line, a recording is finished, and main exits with 128 + the signal.
   const stop::StopScope stop_scope;
   while (!glfwWindowShouldClose(glfw.window) && !ses.ended() && !stop::requested()) {
     glfwPollEvents();
     ses.fire_due();
-    // Ticks for this frame.
-    const double now = wall();
-    const double dt = std::min(0.25, now - last_wall);
-    last_wall = now;
-    if (ses.running()) {
-      const bool flat_out = ses.jumping() || std::isinf(ses.speed());
-      budget_s = flat_out ? std::numeric_limits<double>::infinity() : budget_s + dt * ses.speed();
-      const double frame_end = now + 1.0 / 30.0;
-      while (ses.running() && budget_s >= tick_s && !ses.ended() && wall() < frame_end) {
-        ses.advance();
-        budget_s -= tick_s;
-        ses.fire_due();
-      }
-      if (flat_out || budget_s > 4 * tick_s) budget_s = 0;  // never catch up a backlog
-    } else {
-      budget_s = 0;
-    }
-
+    pacer.advance(ses, sim.params().tick_s);
     // The frame, into the renderer's FBO, then onto the window.
     const FrameState f = live.frame(ses.speed());
     const DrawList d = build_draw_list(f, live.options());
     frame_renderer->draw(d, f);
-    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
-    glfwGetFramebufferSize(glfw.window, &fb_w, &fb_h);
-    glfwGetWindowSize(glfw.window, &win_w, &win_h);
-    // The frame fills what the controls column leaves, at its aspect.
-    const int panel_fb = win_w > 0 ? kControlsW * fb_w / win_w : kControlsW;
-    const double fit = std::min(static_cast<double>(std::max(1, fb_w - panel_fb)) / W, static_cast<double>(fb_h) / H);
-    const int dw = static_cast<int>(W * fit), dh = static_cast<int>(H * fit);
-    const int dx = panel_fb + (fb_w - panel_fb - dw) / 2, dy = (fb_h - dh) / 2;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-    gl.Viewport(0, 0, fb_w, fb_h);
-    gl.ClearColor(0, 0, 0, 1);
-    gl.Clear(GL_COLOR_BUFFER_BIT);
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, frame_renderer->framebuffer());
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    gl.BlitFramebuffer(0, 0, W, H, dx, dy, dx + dw, dy + dh, GL_COLOR_BUFFER_BIT, fit == 1.0 ? GL_NEAREST : GL_LINEAR);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
-
+    const WindowFit fit = fit_frame(glfw.window, W, H);
+    blit_frame(*frame_renderer, fit, W, H);
     // Controls.
-    ImGui::SetCurrentContext(ui);
+    ImGui::SetCurrentContext(controls.ui);
     imgui_gl_new_frame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    ImGuiIO& io = ImGui::GetIO();
-    // Mouse on the frame (window coordinates -> frame pixels).
-    const double px_per_win = win_w > 0 ? static_cast<double>(fb_w) / win_w : 1.0;
-    const P2 mouse{static_cast<float>((io.MousePos.x * px_per_win - dx) / fit),
-                   static_cast<float>((io.MousePos.y * px_per_win - (fb_h - dy - dh)) / fit)};
-    if (!io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-      if (placing >= 0 && d.layout.world.contains(mouse) && d.world_px.scale > 0) {
-        sim::ScriptAction a = action(sim::ActionKind::Add);
-        a.type = static_cast<animat::ResourceType>(placing);
-        const char* names[] = {"E", "Ep", "DA"};
-        for (int n = 1;; ++n) {
-          a.text = std::string(names[placing]) + "_user" + std::to_string(n);
-          if (sim.world().resource_index(a.text) < 0) break;
-        }
-        const Vec2 w = d.world_px.to_world(mouse);
-        a.x_m = w.x, a.y_m = w.y;
-        user(a);
-        placing = -1;
-      } else if (const int r = resource_at(f, d, mouse); r >= 0) {
-        dragging = r;
-      } else if (const int k = dorsal_channel_at(d, mouse); k >= 0) {
-        plot_dorsal = true, plot_channel = k;
-      } else if (const int k2 = ventral_channel_at(d, mouse); k2 >= 0) {
-        plot_dorsal = false, plot_channel = k2;
-      }
-    }
-    if (dragging >= 0) {
-      if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && d.world_px.scale > 0) {
-        const Vec2 w = d.world_px.to_world(mouse);
-        sim::ScriptAction a = action(sim::ActionKind::Move);
-        a.text = sim.world().resources()[static_cast<std::size_t>(dragging)].spec.label;
-        a.x_m = std::clamp(w.x, f.arena_min_m.x, f.arena_max_m.x);
-        a.y_m = std::clamp(w.y, f.arena_min_m.y, f.arena_max_m.y);
-        user(a);
-      } else {
-        dragging = -1;
-      }
-    }
-
-    // Keys (when no text field has the keyboard): space run/pause, right arrow one world step,
-    // down arrow one BG step.
-    if (!io.WantCaptureKeyboard) {
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false))
-        user(action(ses.paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_RightArrow))) user(action(sim::ActionKind::Step));
-      if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_DownArrow))) {
-        sim::ScriptAction a = action(sim::ActionKind::Step);
-        a.unit = sim::StepUnit::Bg;
-        user(a);
-      }
-    }
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kControlsW), static_cast<float>(std::max(1, win_h))), ImGuiCond_Always);
-    if (ImGui::Begin("controls", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
-      const sim::SimState& s = sim.state();
-      ImGui::Text("t = %.3f s  tick %ld  BG step %d/%d", s.t_s, s.tick, sim.bg_step_in_tick(), sim.bg_substeps());
-      ImGui::Text("%s  %.0f fps%s", ses.paused() ? (ses.jumping() ? "paused (jumping)" : "paused") : "running", fps_shown,
-                  ses.script().actions.empty() ? "" : ses.script_done() ? "  script done" : "  script running");
-      if (ImGui::Button(ses.paused() ? "Run" : "Pause")) user(action(ses.paused() ? sim::ActionKind::Resume : sim::ActionKind::Pause));
-      ImGui::SameLine();
-      if (ImGui::Button("Step world")) {
-        sim::ScriptAction a = action(sim::ActionKind::Step);
-        user(a);
-      }
-      ImGui::SameLine();
-      if (ImGui::Button("Step BG")) {
-        sim::ScriptAction a = action(sim::ActionKind::Step);
-        a.unit = sim::StepUnit::Bg;
-        user(a);
-      }
-      bool max_speed = std::isinf(ses.speed());
-      if (!max_speed) speed_ui = static_cast<float>(ses.speed());
-      if (ImGui::Checkbox("max", &max_speed)) {
-        sim::ScriptAction a = action(sim::ActionKind::Speed);
-        a.value = max_speed ? std::numeric_limits<double>::infinity() : speed_ui;
-        user(a);
-      }
-      // The value is printed beside the slider, not inside it where the handle covers it.
-      ImGui::SameLine();
-      ImGui::SetNextItemWidth(150);
-      if (ImGui::SliderFloat("##speed", &speed_ui, static_cast<float>(sim::kMinSpeed), static_cast<float>(sim::kMaxSpeed), "",
-                             ImGuiSliderFlags_Logarithmic)) {
-        sim::ScriptAction a = action(sim::ActionKind::Speed);
-        a.value = std::clamp<double>(speed_ui, sim::kMinSpeed, sim::kMaxSpeed);
-        user(a);
-      }
-      ImGui::SameLine();
-      if (max_speed) ImGui::TextUnformatted("speed max");
-      else ImGui::Text("speed x%.1f", ses.speed());
-      ImGui::InputDouble("##jump", &jump_ui, 10, 60, "%.1f s");
-      ImGui::SameLine();
-      if (ImGui::Button("Jump to") && jump_ui > s.t_s) {
-        sim::ScriptAction a = action(sim::ActionKind::Jump);
-        a.value = jump_ui;
-        user(a);
-      }
-
-      if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const auto& w = sim.salience_weights();
-        float v[6] = {static_cast<float>(w.ventral.plan), static_cast<float>(w.ventral.taxon_ep), static_cast<float>(s.internal.fear),
-                      static_cast<float>(s.internal.energy), static_cast<float>(s.internal.potential_energy),
-                      static_cast<float>(sim.navigation().params().hebb_forget_rate_per_s)};
-        const sim::LiveParam p[6] = {sim::LiveParam::WPlan, sim::LiveParam::WTaxon, sim::LiveParam::Fear,
-                                     sim::LiveParam::E,     sim::LiveParam::Ep,     sim::LiveParam::Gain};
-        const char* label[6] = {"W_plan", "W_taxon", "Fear", "E", "E_P", "Hebbian gain"};
-        const float hi[6] = {1.5f, 1.5f, 1.0f, 1.0f, 1.0f, 1.0f};
-        for (int i = 0; i < 6; ++i)
-          if (ImGui::SliderFloat(label[i], &v[i], 0.0f, hi[i], i == 5 ? "%.4f" : "%.3f")) user(set_action(p[i], v[i]));
-      }
-      if (ImGui::CollapsingHeader("Layers")) {
-        static const char* names[] = {"world", "animat", "camera", "sonar", "trajectories", "map", "dorsal", "ventral", "overlay", "caption",
-                                      "legend", "timeline"};
-        for (int i = 0; i < 12; ++i) {
-          bool on = (live.options().layers >> i) & 1u;
-          if (ImGui::Checkbox(names[i], &on)) {
-            sim::ScriptAction a = action(sim::ActionKind::Layer);
-            a.text = names[i];
-            a.on = on;
-            user(a);
-          }
-          if (i % 3 != 2) ImGui::SameLine();
-        }
-        ImGui::NewLine();
-      }
-      if (ImGui::CollapsingHeader("Resources")) {
-        ImGui::TextWrapped("Drag a square to move it. Add: pick a type, then click in the arena.");
-        const auto& res = sim.world().resources();
-        for (std::size_t i = 0; i < res.size(); ++i) {
-          ImGui::PushID(static_cast<int>(i));
-          ImGui::Text("%-10s %-9s (%.2f, %.2f)", res[i].spec.label.c_str(), world::resource_state_name(res[i].state), res[i].spec.centre.x,
-                      res[i].spec.centre.y);
-          ImGui::SameLine();
-          if (ImGui::SmallButton(res[i].removed ? "restore" : "remove")) {
-            sim::ScriptAction a = action(res[i].removed ? sim::ActionKind::Restore : sim::ActionKind::Remove);
-            a.text = res[i].spec.label;
-            user(a);
-          }
-          ImGui::PopID();
-        }
-        const char* types[] = {"add E", "add E_P", "add DA"};
-        for (int t = 0; t < 3; ++t) {
-          if (t) ImGui::SameLine();
-          if (ImGui::RadioButton(types[t], placing == t)) placing = placing == t ? -1 : t;
-        }
-      }
-      if (ImGui::CollapsingHeader("Record")) {
-        ImGui::InputText("##still", still_name, sizeof still_name);
-        ImGui::SameLine();
-        if (ImGui::Button("Save still")) {
-          sim::ScriptAction a = action(sim::ActionKind::Screenshot);
-          a.text = still_name;
-          user(a);
-        }
-        ImGui::InputText("##video", video_name, sizeof video_name);
-        ImGui::SameLine();
-        if (ImGui::Button(live.recording() ? "Stop recording" : "Record")) {
-          sim::ScriptAction a = action(live.recording() ? sim::ActionKind::RecordStop : sim::ActionKind::RecordStart);
-          a.text = video_name;
-          user(a);
-          if (a.kind == sim::ActionKind::RecordStop) status = std::string("wrote ") + video_name;
-        }
-        if (live.recording()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "recording %s", live.recording_path().c_str());
-      }
-      if (plot_channel >= 0 && ImGui::CollapsingHeader("Nuclei", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const int channels = plot_dorsal ? control::kDorsalChannels : control::kVentralChannels;
-        ImGui::Text("%s channel %d, last %.0f s", plot_dorsal ? "dorsal" : "ventral", plot_channel, NucleusHistory::kSeconds);
-        for (int n = 0; n < bg::kNucleusCount; ++n) {
-          const std::vector<float> y = history.series(plot_dorsal, plot_channel, n, channels);
-          ImGui::PlotLines(kNucleusNames[static_cast<std::size_t>(n)], y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f,
-                           ImVec2(250, 26));
-        }
-      }
-      if (plot_channel < 0) {
-        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-        ImGui::TextWrapped("Click a dorsal bar or a ventral direction to plot its nuclei.");
-        ImGui::PopStyleColor();
-      }
-      if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
-    }
-    ImGui::End();
+    const ImGuiIO& io = ImGui::GetIO();
+    ui.mouse(f, d, fit.to_frame(io.MousePos), io.WantCaptureMouse);
+    ui.keys(io.WantCaptureKeyboard);
+    ui.window(fps.shown(), fit.win_h);
     ImGui::Render();
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     imgui_gl_render(ImGui::GetDrawData());
-    if (ses.ended() && !o.window_png.empty()) {
-      // The whole window as the user sees it (frame and controls), for docs and tests.
-      Image img;
-      img.width = fb_w;
-      img.height = fb_h;
-      img.rgba.resize(static_cast<std::size_t>(fb_w) * fb_h * 4);
-      gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-      gl.ReadPixels(0, 0, fb_w, fb_h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-      std::vector<std::uint8_t> flipped(img.rgba.size());
-      const std::size_t stride = static_cast<std::size_t>(fb_w) * 4;
-      for (int y = 0; y < fb_h; ++y)
-        std::copy_n(img.rgba.data() + (fb_h - 1 - y) * stride, stride, flipped.data() + y * stride);
-      img.rgba = std::move(flipped);
-      write_png(img, o.window_png);
-    }
+    if (ses.ended() && !o.window_png.empty()) save_window_png(fit, o.window_png);
     glfwSwapBuffers(glfw.window);
-    ++frames, ++fps_frames;
-    if (wall() - fps_mark >= 0.5) {
-      fps_shown = static_cast<float>(fps_frames / (wall() - fps_mark));
-      fps_mark = wall();
-      fps_frames = 0;
-    }
+    fps.frame(pacer.wall());
   }
-  const double wall_s = wall();
+  const double wall_s = pacer.wall();
   if (!ses.ended()) ses.end(sim::EndCause::Quit);  // the window was closed
   if (log.open() && !log.quit_logged()) log.add(action(sim::ActionKind::Quit), sim.state().t_s);
   live.record_stop();
   if (o.print_fps)
-    std::printf("animat view: %ld frames in %.2f s: %.1f fps (%dx%d)\n", frames, wall_s, wall_s > 0 ? frames / wall_s : 0.0, W, H);
+    std::printf("animat view: %ld frames in %.2f s: %.1f fps (%dx%d)\n", fps.frames(), wall_s, wall_s > 0 ? fps.frames() / wall_s : 0.0, W, H);
   return ses.summary(wall_s);
 }
 
