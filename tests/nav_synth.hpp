@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "animat/perception.hpp"
+#include "core/angles.hpp"
 
 namespace animat::synth {
 
-constexpr double kPi = std::numbers::pi;
+using animat::kPi;  // core/angles.hpp: one pi for the code and its tests
 
 struct Seg {
   double x0, y0, x1, y1, gray;

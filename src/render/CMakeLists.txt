@@ -17,9 +17,12 @@ add_custom_command(
 
 # Dear ImGui's OpenGL3 backend from the sources Debian ships (see imgui_gl.hpp for why the
 # prebuilt one in libimgui.a cannot be used). Not our code: compiled without our warnings.
-set(ANIMAT_IMGUI_GL3 /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_opengl3.cpp)
-if(NOT EXISTS ${ANIMAT_IMGUI_GL3})
-  message(FATAL_ERROR "missing ${ANIMAT_IMGUI_GL3} (package libimgui-dev)")
+# Looked for under imgui's pkg-config prefix (Debian: share/doc/libimgui-dev/examples/backends);
+# set ANIMAT_IMGUI_GL3 to use another copy. No package exports it, so no find module serves.
+find_file(ANIMAT_IMGUI_GL3 imgui_impl_opengl3.cpp
+  HINTS ${ANIMAT_GFX_imgui_PREFIX}/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+if(NOT ANIMAT_IMGUI_GL3)
+  message(FATAL_ERROR "missing imgui_impl_opengl3.cpp under ${ANIMAT_GFX_imgui_PREFIX}/share/doc/libimgui-dev (package libimgui-dev); or set ANIMAT_IMGUI_GL3")
 endif()
 set_source_files_properties(${ANIMAT_IMGUI_GL3} PROPERTIES
   COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
@@ -29,6 +32,6 @@ add_library(animat_render STATIC
   draw_list.cpp draw_world.cpp draw_panels.cpp draw_overlay.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp shaders.cpp live.cpp live_view.cpp
   image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp caption_track.cpp pacing.cpp
   ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
-target_include_directories(animat_render PRIVATE /usr/include/imgui/backends)
+target_include_directories(animat_render PRIVATE ${ANIMAT_GFX_imgui_INCLUDEDIR}/backends)  # imgui_impl_glfw.h
 target_link_libraries(animat_render PUBLIC animat_bg animat_world animat_sim nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::ANIMAT_GFX PkgConfig::ANIMAT_AV PkgConfig::ANIMAT_GLFW)
