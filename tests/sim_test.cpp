@@ -1,11 +1,13 @@
 // Tests of src/sim: Simulation::tick and the runner on small inline scenes and on exp1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 #include "render/sim_frame.hpp"
 #include "sim/experiment.hpp"
+#include "sim/paper.hpp"
 #include "sim/runner.hpp"
 #include "sim/simulation.hpp"
 #include "test_util.hpp"
@@ -228,6 +230,17 @@ TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
     EXPECT_NE(k1.mappings[i].seed, own.mappings[i].seed);
   }
   EXPECT_NE(k1.runs[0].params.seed, own.runs[0].params.seed);
+}
+
+TEST(Experiment, EveryRowOfThePapersTableIsARowOfItsPlan) {
+  // The paper's counts are keyed by our row labels (sim::row), which the plan builds from the
+  // scenes' protocol rows: a renamed row in a scene would silently lose its paper column.
+  const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+  const auto d = test::scratch_dir("paper_rows");
+  for (const PaperChoice& c : paper_results().choices) {
+    const ExperimentPlan p = plan_experiment(c.experiment, scenes, 1, 1.0, d.string());
+    EXPECT_NE(std::find(p.row_labels.begin(), p.row_labels.end(), c.row), p.row_labels.end()) << c.experiment << ": " << c.row;
+  }
 }
 
 TEST(Experiment, UnknownExperimentIsAnInputError) {

@@ -1,5 +1,7 @@
 #include "report/criteria.hpp"
 
+#include "sim/paper.hpp"
+
 namespace animat::report {
 namespace {
 
@@ -48,15 +50,15 @@ std::vector<Criterion> make() {
                  if (!r.contains("A")) return std::nullopt;
                  return r["A"]["median_s"].get<double>() >= 10000;
                }});
-  c.push_back({"exp2_new", "E_P1 the majority at W_plan 0.65", [](const Json& r) { return majority(r, "W_plan 0.65", "Ep1"); }});
-  c.push_back({"exp2_new", "E_P2 the majority at W_plan 0.45", [](const Json& r) { return majority(r, "W_plan 0.45", "Ep2"); }});
+  c.push_back({"exp2_new", "E_P1 the majority at W_plan 0.65", [](const Json& r) { return majority(r, sim::row::kWPlan065, "Ep1"); }});
+  c.push_back({"exp2_new", "E_P2 the majority at W_plan 0.45", [](const Json& r) { return majority(r, sim::row::kWPlan045, "Ep2"); }});
   c.push_back({"exp2_new", "E_P1 count not rising as W_plan falls", [](const Json& r) -> std::optional<bool> {
-                 auto a = count(r, "W_plan 0.65", "Ep1"), b = count(r, "W_plan 0.55", "Ep1"), d = count(r, "W_plan 0.45", "Ep1");
+                 auto a = count(r, sim::row::kWPlan065, "Ep1"), b = count(r, sim::row::kWPlan055, "Ep1"), d = count(r, sim::row::kWPlan045, "Ep1");
                  if (!a || !b || !d) return std::nullopt;
                  return *a >= *b && *b >= *d;
                }});
   c.push_back({"exp2_new", "control >= 9/10 E_P1", [](const Json& r) -> std::optional<bool> {
-                 auto s = share(r, "control, no E_P2");
+                 auto s = share(r, sim::row::kNoEp2);
                  if (!s) return std::nullopt;
                  return *s >= 0.9 - 1e-9;
                }});
@@ -70,20 +72,20 @@ std::vector<Criterion> make() {
                  return m >= 60 && m <= 300;
                }});
   c.push_back({"exp3_danger", "Fisher p < 0.01 with the E_P1 share higher at E_P 0.1 than at 0.5", [](const Json& r) -> std::optional<bool> {
-                 auto lo = share(r, "DA, E_P 0.1"), hi = share(r, "DA, E_P 0.5");
+                 auto lo = share(r, sim::row::kDangerEp01), hi = share(r, sim::row::kDangerEp05);
                  if (!lo || !hi || !r.contains("fisher")) return std::nullopt;
                  return r["fisher"]["p_two_sided"].get<double>() < 0.01 && *lo > *hi;
                }});
-  c.push_back({"exp3_danger", "E_P2 the majority at E_P 0.5", [](const Json& r) { return majority(r, "DA, E_P 0.5", "Ep2"); }});
+  c.push_back({"exp3_danger", "E_P2 the majority at E_P 0.5", [](const Json& r) { return majority(r, sim::row::kDangerEp05, "Ep2"); }});
   c.push_back({"exp3_danger", "no-DA controls >= 90 % E_P1", [](const Json& r) -> std::optional<bool> {
-                 auto a = share(r, "no DA, E_P 0.5"), b = share(r, "no DA, E_P 0.1");
+                 auto a = share(r, sim::row::kNoDangerEp05), b = share(r, sim::row::kNoDangerEp01);
                  if (!a || !b) return std::nullopt;
                  return *a >= 0.9 - 1e-9 && *b >= 0.9 - 1e-9;
                }});
   c.push_back({"exp3_tmaze", "right the majority at ratio 1 and 1.5",
-               [](const Json& r) { return both(majority(r, "exp3_tmaze_1", "Ep2"), majority(r, "exp3_tmaze_1.5", "Ep2")); }});
+               [](const Json& r) { return both(majority(r, sim::row::kTmaze1, "Ep2"), majority(r, sim::row::kTmaze15, "Ep2")); }});
   c.push_back({"exp3_tmaze", "fewer rights at ratio 2 than at 1", [](const Json& r) -> std::optional<bool> {
-                 auto one = count(r, "exp3_tmaze_1", "Ep2"), two = count(r, "exp3_tmaze_2", "Ep2");
+                 auto one = count(r, sim::row::kTmaze1, "Ep2"), two = count(r, sim::row::kTmaze2, "Ep2");
                  if (!one || !two) return std::nullopt;
                  return *two < *one;
                }});

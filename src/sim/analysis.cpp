@@ -166,12 +166,13 @@ ChoiceText choice_text(const std::string& name) {
 void add_fisher_between_rows(Analysis& a, const std::vector<ChoiceRow>& rows) {
   const ChoiceRow *r01 = nullptr, *r05 = nullptr;
   for (const auto& r : rows) {
-    if (r.label == "DA, E_P 0.1") r01 = &r;
-    if (r.label == "DA, E_P 0.5") r05 = &r;
+    if (r.label == row::kDangerEp01) r01 = &r;
+    if (r.label == row::kDangerEp05) r05 = &r;
   }
   if (!r01 || !r05) return;
   const double p = fisher_exact_two_sided(r01->first, r01->second, r05->first, r05->second);
-  const double paper_p = fisher_exact_two_sided(13, 7, 2, 18);
+  const PaperChoice &q01 = *paper_choice("exp3_danger", row::kDangerEp01), &q05 = *paper_choice("exp3_danger", row::kDangerEp05);
+  const double paper_p = fisher_exact_two_sided(q01.first, q01.second, q05.first, q05.second);  // Table 3: 13/7 and 2/18
   a.results["fisher"] = {{"table", {{r01->first, r01->second}, {r05->first, r05->second}}}, {"p_two_sided", p}, {"paper_table_p", paper_p}};
   a.doc.text("The paper's test on our data: Fisher's exact test (two-sided) on E_P1/E_P2 at E_P = 0.1 versus 0.5: ours p = " + fmt_p(p) +
              "; on the paper's counts p = " + fmt_p(paper_p) + " (the paper prints p " + paper_results().exp3_fisher_p + ").");

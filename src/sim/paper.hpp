@@ -10,6 +10,24 @@
 
 namespace animat::sim {
 
+// Our row labels of the choice experiments, named once: plan_experiment builds them from the
+// scenes' protocol rows (exp3_danger's prefixed "DA, " / "no DA, "; the T-maze's are the scene
+// names), the table below keys the paper's counts by them, the analysis and the report's
+// criteria pick rows by them. sim_test checks that every row of the table is a row of its plan.
+namespace row {
+inline constexpr const char* kWPlan065 = "W_plan 0.65";
+inline constexpr const char* kWPlan055 = "W_plan 0.55";
+inline constexpr const char* kWPlan045 = "W_plan 0.45";
+inline constexpr const char* kNoEp2 = "control, no E_P2";
+inline constexpr const char* kDangerEp01 = "DA, E_P 0.1";
+inline constexpr const char* kDangerEp05 = "DA, E_P 0.5";
+inline constexpr const char* kNoDangerEp05 = "no DA, E_P 0.5";
+inline constexpr const char* kNoDangerEp01 = "no DA, E_P 0.1";
+inline constexpr const char* kTmaze1 = "exp3_tmaze_1";
+inline constexpr const char* kTmaze15 = "exp3_tmaze_1.5";
+inline constexpr const char* kTmaze2 = "exp3_tmaze_2";
+}  // namespace row
+
 struct PaperChoice {
   std::string experiment;  // exp2_new, exp3_danger, exp3_tmaze
   std::string row;         // our row label (sim::plan_experiment)
