@@ -96,7 +96,14 @@ TEST(Inputs, RunsSeedsAndSizeLimits) {
   // with `run --seed`); a scene's own seed is 0 .. 2^63 - 1.
   expect_clean_error(run_animat("run " + q(kExp1) + " --seed -1 --out " + q(d / "o"), d), "--seed");
   expect_clean_error(run_animat("run " + q(kExp1) + " --seed 18446744073709551616 --out " + q(d / "o"), d), "--seed");
-  EXPECT_EQ(run_animat("run " + q(kExp1) + " --seed 18446744073709551615 --duration 1s --out " + q(d / "o"), d).exit_code, 0);
+  expect_clean_error(run_animat("run " + q(kExp1) + " --seed 12x --out " + q(d / "o"), d), "--seed");
+  expect_clean_error(run_animat("render " + q(kExp1) + " --seed -1 --out " + q(d / "o.png"), d), "--seed");
+  expect_clean_error(run_animat("sense " + q(kExp1) + " --pose 1.5,4.5,0 --seed -1", d), "--seed");
+  const RunResult max_seed = run_animat("run " + q(kExp1) + " --seed 18446744073709551615 --duration 1s --out " + q(d / "o"), d);
+  EXPECT_EQ(max_seed.exit_code, 0) << max_seed.err;
+  EXPECT_NE(max_seed.out.find("seed 18446744073709551615"), std::string::npos) << max_seed.out;
+  const RunResult sense = run_animat("sense " + q(kExp1) + " --pose 1.5,4.5,0 --seed 18446744073709551615", d);
+  EXPECT_NE(sense.out.find("\"seed\": 18446744073709551615"), std::string::npos) << sense.out << sense.err;
   j = exp1();
   j["seed"] = -1;
   write_file(d / "seed.json", j.dump());

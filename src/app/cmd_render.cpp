@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/run_options.hpp"
 #include "control/motivations.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -33,7 +34,7 @@ namespace {
 void add_render_command(CLI::App& app, Action& run) {
   struct Args {
     std::string scene, out, at = "0", size = "1280x720", gl = "osmesa", layers = "all", phase = "test", condition = "A", map_in;
-    std::string seed;  // digits only (CLI11 would wrap "-1" into an unsigned)
+    std::string seed;  // parse_seed (app/run_options.hpp)
     bool protocol_map = false;
   };
   auto a = std::make_shared<Args>();
@@ -70,11 +71,7 @@ void add_render_command(CLI::App& app, Action& run) {
     sp.phase = a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
     sp.condition = a->condition == "A" ? sim::Condition::A : sim::Condition::B;
     sp.seed = scene.seed;
-    if (!a->seed.empty()) {
-      if (a->seed.size() > 19 || a->seed.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError("--seed", "expected a non-negative integer, got '" + a->seed + "'");
-      sp.seed = std::stoull(a->seed);
-    }
+    if (!a->seed.empty()) sp.seed = parse_seed(a->seed);
     sp.map_in = a->map_in;
     // The experiment's own mapping run (sim::run_mapping), into a temporary map file.
     struct TempMap {

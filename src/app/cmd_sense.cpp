@@ -11,6 +11,7 @@
 
 #include "animat/senses.hpp"
 #include "app/commands.hpp"
+#include "app/run_options.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "world/free_space.hpp"
@@ -46,7 +47,7 @@ void array_out(std::string& o, const double* v, int n) {
 void add_sense_command(CLI::App& app, Action& run) {
   struct Args {
     std::string scene, pose, noise = "on", phase = "test";
-    long long seed = -1;
+    std::string seed;  // parse_seed (app/run_options.hpp); empty: the scene's
   };
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand("sense", "Print as JSON what the animat perceives at a pose");
@@ -61,7 +62,6 @@ void add_sense_command(CLI::App& app, Action& run) {
       if (a->noise != "on" && a->noise != "off") throw InputError("--noise", "expected on or off, got \"" + a->noise + "\"");
       if (a->phase != "test" && a->phase != "mapping")
         throw InputError("--phase", "expected test or mapping, got \"" + a->phase + "\"");
-      if (a->seed < -1) throw InputError("--seed", "expected an integer >= 0");
       const world::Scene s = world::load_scene(a->scene);
       const world::Pose pose = parse_pose(a->pose);
       world::check_pose(s, pose, "--pose");
@@ -74,7 +74,7 @@ void add_sense_command(CLI::App& app, Action& run) {
       }
       world::World w(s, a->phase == "test" ? world::Phase::Test : world::Phase::Mapping);
       w.set_pose(pose);
-      const std::uint64_t seed = a->seed >= 0 ? static_cast<std::uint64_t>(a->seed) : s.seed;
+      const std::uint64_t seed = a->seed.empty() ? s.seed : parse_seed(a->seed);
       Senses senses(s, seed);
       senses.set_noise(a->noise == "on");
       senses.reset_odometry(w);

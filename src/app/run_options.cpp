@@ -1,5 +1,7 @@
 #include "app/run_options.hpp"
 
+#include <charconv>
+
 #include <cmath>
 #include <limits>
 
@@ -8,6 +10,15 @@
 #include "core/units.hpp"
 
 namespace animat::app {
+
+std::uint64_t parse_seed(const std::string& text, const std::string& option) {
+  std::uint64_t v = 0;
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || ec != std::errc() || p != end)
+    throw InputError(option, "expected an integer in 0 .. 18446744073709551615, got '" + text + "'");
+  return v;
+}
 
 void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_option("SCENE", a.scene, "scene file (scenes/*.json)")->required();
@@ -48,7 +59,7 @@ RunSetup make_run_setup(const RunArgs& a) {
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
   r.scene = world::load_scene(a.scene);
   r.params.condition = a.condition == "A" ? sim::Condition::A : sim::Condition::B;
-  r.params.seed = a.seed.value_or(r.scene.seed);
+  r.params.seed = a.seed.empty() ? r.scene.seed : parse_seed(a.seed);
   r.params.phase = a.phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
   r.params.map_in = a.map_in;
   r.params.overrides = a.overrides;

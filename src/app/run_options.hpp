@@ -13,7 +13,7 @@ namespace animat::app {
 struct RunArgs {
   std::string scene;
   std::string condition = "A";
-  std::optional<std::uint64_t> seed;
+  std::string seed;  // empty: the scene's; parse_seed (CLI11 would wrap "-1" into an unsigned)
   std::string duration;  // empty: the scene protocol's max_duration_s
   std::string tick = "0.05s";
   std::string phase = "test";
@@ -31,6 +31,10 @@ struct RunArgs {
 };
 
 void add_run_options(CLI::App* sub, RunArgs& a);
+
+// The one rule for a run's --seed (run, view, render, sense): any 64-bit number, so every seed
+// an experiment derives (runs.csv) replays. Digits only; InputError naming `option` otherwise.
+std::uint64_t parse_seed(const std::string& text, const std::string& option = "--seed");
 
 struct RunSetup {
   world::Scene scene;
