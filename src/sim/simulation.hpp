@@ -59,7 +59,6 @@ inline nav::NavParams simulation_nav_params() {
   p.plan_visibility_from_target = true;  // the aim does not turn with the body
   p.plan_start_keep_m = 0.5;      // no flip between two routes of nearly equal length
   p.expl_local_keep_min = 0.05;   // no flip between local novelty and a frontier
-  p.plan_decay_m = 12.0;          // a resource across the arena still drives the animat (README)
   p.lost_after_s = 10.0;          // a stale estimate beyond a thin wall is dropped
   return p;
 }
