@@ -739,10 +739,12 @@ TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
               covered, points, worst, median(ee), median(en), median(eo), median(ee_late), median(eo_late), counts[600],
               n20, counts[3600], counts[5400], run.out().node_count, run.out().closures);
   EXPECT_EQ(covered, points);
-  EXPECT_LT(median(ee), 0.4);    // measured 0.21 m (odometry alone: 0.36 m)
+  // Measured (printed above; src/nav/README.md): estimate 0.25 m at 10-20 min (dead reckoning
+  // alone 0.19 m), most probable node 0.36 m; 0.13 m at 100-120 min (dead reckoning 0.66 m).
+  EXPECT_LT(median(ee), 0.4);
   EXPECT_LT(median(en), 0.6);    // + the node spacing
-  EXPECT_LT(median(ee_late), 0.4);  // bounded (measured 0.2-0.3 m from 10 min to 2 h)...
-  EXPECT_LT(median(ee_late), median(eo_late));  // ...while odometry drifts (0.65 m at 2 h)
+  EXPECT_LT(median(ee_late), 0.4);  // bounded...
+  EXPECT_LT(median(ee_late), median(eo_late));  // ...while odometry drifts
   EXPECT_LE(run.out().node_count - counts[5400], 5);  // the last 30 min add (almost) nothing
 }
 
