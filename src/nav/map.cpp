@@ -5,9 +5,9 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 
+#include "core/angles.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/json_error.hpp"
@@ -15,7 +15,6 @@
 namespace animat::nav {
 
 namespace {
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kSonarStepRad = kTwoPi / kSonars;
 constexpr const char* kFormatName = "animat-navmap";
 }  // namespace

@@ -7,23 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <queue>
 #include <tuple>
+
+#include "core/angles.hpp"
 
 namespace animat::nav {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kSectorRad = kTwoPi / kCameraSectors;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double wrap_pi(double a) {
-  a = std::fmod(a + kPi, kTwoPi);
-  if (a < 0) a += kTwoPi;
-  return a - kPi;
-}
 
 // Current sonar range interpolated at allocentric direction dir (sonar k at heading + k 45 deg).
 double sonar_at(const Perception& in, double dir_rad) { return SonarView{in.sonar_m, in.compass_heading_rad}.at(dir_rad); }
@@ -424,7 +417,7 @@ double Navigation::goal_direction(int goal, const std::vector<double>&, const st
 void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
   const double inv2s2 = 0.5 / (params_.plan_bump_sigma_rad * params_.plan_bump_sigma_rad);
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
-    const double dth = wrap_pi(static_cast<double>(k) * kSectorRad - dir_rad);
+    const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
     v[k] = std::max(v[k], height * std::exp(-dth * dth * inv2s2));
   }
 }
@@ -645,14 +638,14 @@ double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m
 
 void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out) {
   std::normal_distribution<double> step(0.0, params_.random_walk_sigma_rad_per_sqrt_s * std::sqrt(dt_s));
-  rw_heading_rad_ = wrap_pi(rw_heading_rad_ + step(rng_));
+  rw_heading_rad_ = wrap_neg_pi(rw_heading_rad_ + step(rng_));
   if (sonar_at(in, rw_heading_rad_) < params_.random_walk_blocked_m) {
     std::vector<double> free_dirs;
     for (int k = 0; k < kCameraSectors; ++k)
       if (sonar_at(in, k * kSectorRad) >= 2.0 * params_.random_walk_blocked_m) free_dirs.push_back(k * kSectorRad);
     if (!free_dirs.empty()) {
       std::uniform_int_distribution<std::size_t> pick(0, free_dirs.size() - 1);
-      rw_heading_rad_ = wrap_pi(free_dirs[pick(rng_)]);
+      rw_heading_rad_ = wrap_neg_pi(free_dirs[pick(rng_)]);
     }
   }
   out.fill(0.0);
@@ -740,7 +733,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     for (int k = 0; k < kCameraSectors && !keep; ++k) {
       const double v = raw[static_cast<std::size_t>(k)];
       if (v < 0.5 * raw_max) continue;
-      const double turn = std::abs(wrap_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
+      const double turn = std::abs(wrap_neg_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
       const double score = v - params_.expl_focus_turn_cost * turn;
       if (score > best_score) best_score = score, best_k = k;
     }

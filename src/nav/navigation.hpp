@@ -19,12 +19,16 @@
 //   distance (map.hpp). The outlier term keeps a poor match near the prediction ahead of a
 //   good one far from it: re-localisation happens within the prediction's support.
 // - When the most probable node changes from i to j, the residual r = pos_i + offset - pos_j
-//   becomes the new offset, shrunk by anchor_pull: offset = (1 - pull) r. This is a
-//   complementary filter: odometry is kept for the short term and the map pulls the estimate
-//   against drift at every change of node, so that one noisy match moves it by little. If |r|
-//   exceeds closure_residual_m the change is a perceptual re-localisation: accepted only when
-//   post_j >= closure_min_prob and post_j >= closure_ratio post_i, it adds a loop-closure link
-//   i -> j carrying the odometric displacement, which the relaxation spreads over the map.
+//   becomes the new offset, and the estimate is pulled by anchor_pull of its distance toward
+//   the midpoint of i and j, along their axis: the change says the animat is crossing the
+//   perceptual boundary between the two (pulling toward j itself would push the estimate
+//   forward at every change: a bias). This is a complementary filter: odometry is kept for the
+//   short term and the map pulls the estimate against drift at every change of node, so that
+//   one noisy match moves it by little. If |r| exceeds closure_residual_m the change is a
+//   perceptual re-localisation: accepted only when post_j >= closure_min_prob and
+//   post_j >= closure_ratio post_i, it shrinks the offset to (1 - pull) r and adds a
+//   loop-closure link i -> j carrying the odometric displacement (only under the dense-link
+//   test with closure_link_checked), which the relaxation spreads over the map.
 // - A node is created at x when no node is nearer than node_spacing_m and no node within
 //   match_radius_m matches the perception (q <= match_q_max). It is linked to the anchor and to
 //   every node within link_radius_m whose direction both nodes' sonars see free; it becomes the

@@ -30,9 +30,9 @@ struct NavParams {
   double node_spacing_m = 0.5;        // create a node when no node is nearer than this to the estimate...
   double match_radius_m = 1.0;        // ...and no node within this radius matches the perception
   double link_radius_m = 1.5;         // a new node is linked to every node within this radius...
-  double link_switch_max_m = 0.8;     // a change of best node between nodes this close links them
   double link_free_margin_m = 0.2;    // ...whose direction both nodes' sonars see free this far
                                       // beyond it (no link through a wall)
+  double link_switch_max_m = 0.8;     // a change of best node between nodes this close links them
   double anchor_pull = 0.05;          // fraction of the residual to the new best node removed
                                       // at each change of node (the map's pull against drift)
   double closure_residual_m = 1.0;    // a change of node this far from the odometric estimate
@@ -111,11 +111,12 @@ struct NavParams {
   double plan_here_radius_m = 1.0;    // the path starts at a node this close (seen by the sonars)
   double plan_lookahead_m = 3.0;      // string pulling: aim at most this far along the path, at
                                       // the farthest path node whose straight line from the
+  double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
   bool plan_sonar_min = false;        // string pulling sees free the lesser of the two nearest
                                       // sonars (interpolating them saw past wall ends: exp1)
-  double plan_corridor_m = 0.6;       // animat stays within this of some node and is sonar-free
   bool plan_visibility_from_target = false;  // the sonar test of string pulling from the target
                                              // node's stored sonars (static), not the current
+                                             // ones (they turn with the body)
   double plan_arrive_m = 0.0;         // > 0: the last metre belongs to the taxon: a place's bump
                                       // fades linearly to 0 as the estimate comes within this of
                                       // the place's nearest goal node, while the resource is
