@@ -76,7 +76,7 @@ struct NavParams {
   double expl_novel_min_m = 0.5;      // a point this close to a node is mapped (novelty 0)...
   double expl_novel_full_m = 1.0;     // ...this far from every node is unmapped (novelty 1)
   int expl_spread_channels = 3;       // bump half-width (channels) of the direction profile
-  // Focus (navigation.cpp): Expl as one bump of height 1 toward the chosen novel direction
+  // Focus (vectors.cpp): Expl as one bump of height 1 toward the chosen novel direction
   // instead of the spread novelty profile. Off here (the navigation tests drive with the
   // profile); the simulation turns it on (sim/simulation.hpp), since the ventral GPR cannot
   // select a broad profile.

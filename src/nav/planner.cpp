@@ -1,0 +1,270 @@
+// Topological navigation, planning: Dijkstra over the map, goal places, P(res) by string pulling
+// (design note in navigation.hpp, "Planning").
+#include "nav/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "nav/internal.hpp"
+
+namespace animat::nav {
+
+using namespace detail;
+
+// ---- Planning ---------------------------------------------------------------------------------
+
+void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const {
+  const auto n = static_cast<std::size_t>(map_.size());
+  dist.assign(n, kInf);
+  prev.assign(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  dist[static_cast<std::size_t>(source)] = 0.0;
+  q.push({0.0, source});
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (d > dist[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, l] : map_.adjacent(u)) {
+      const double nd = d + link_len_[static_cast<std::size_t>(l)];
+      if (nd < dist[static_cast<std::size_t>(v)]) {
+        dist[static_cast<std::size_t>(v)] = nd;
+        prev[static_cast<std::size_t>(v)] = u;
+        q.push({nd, v});
+      }
+    }
+  }
+}
+
+double Navigation::goal_direction(int goal, const std::vector<double>&, const std::vector<int>& prev, double x_m,
+                                  double y_m, const SonarView& sonar, bool& ok) const {
+  path_.clear();
+  for (int cur = goal; cur >= 0; cur = prev[static_cast<std::size_t>(cur)]) path_.push_back(cur);
+  std::reverse(path_.begin(), path_.end());  // source .. goal
+  const double dir = pull_string(path_, x_m, y_m, sonar);
+  ok = !std::isnan(dir);
+  return dir;
+}
+
+void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
+  const double inv2s2 = 0.5 / (params_.plan_bump_sigma_rad * params_.plan_bump_sigma_rad);
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
+    v[k] = std::max(v[k], height * std::exp(-dth * dth * inv2s2));
+  }
+}
+
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m) const {
+  if (node < 0 || node >= map_.size()) return {};
+  const Node& n = map_.nodes()[static_cast<std::size_t>(node)];
+  return planner_from(node, x_m, y_m, SonarView{n.sonar_m, n.sonar_heading_rad});
+}
+
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar) const {
+  return planner_from(node, x_m, y_m, sonar, PlanContext{});
+}
+
+void Navigation::ensure_plan_cache() const {
+  if (cache_version_ == version_) return;
+  refresh_link_lengths();
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+    // Goal places: the associated nodes grouped by single linkage within plan_place_radius_m
+    // (one place per resource of the type, as far as the map tells them apart); one goal field
+    // per place, so P(res) has a bump toward every known place, not only the nearest one.
+    const auto n = static_cast<std::size_t>(map_.size());
+    std::vector<int> place(n, -1);
+    int places = 0;
+    auto goal = [&](std::size_t i) { return map_.nodes()[i].assoc[r] >= params_.plan_min_weight; };
+    auto near = [&](std::size_t a, std::size_t b) {
+      const Node& u = map_.nodes()[a];
+      const Node& v = map_.nodes()[b];
+      return !params_.plan_per_place || std::hypot(v.x_m - u.x_m, v.y_m - u.y_m) <= params_.plan_place_radius_m;
+    };
+    for (std::size_t g = 0; g < n; ++g) {
+      if (!goal(g) || place[g] >= 0) continue;
+      const int id = places++;
+      std::vector<std::size_t> stack{g};
+      place[g] = id;
+      while (!stack.empty()) {
+        const std::size_t u = stack.back();
+        stack.pop_back();
+        for (std::size_t v = 0; v < n; ++v)
+          if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
+      }
+    }
+    fields_c_[r].assign(static_cast<std::size_t>(places), {});
+    for (int c = 0; c < places; ++c) goal_field(r, place, c, fields_c_[r][static_cast<std::size_t>(c)]);
+  }
+  cache_version_ = version_;
+  anchor_field_node_ = -1;
+}
+
+void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const {
+  std::vector<double>& phi = f.phi;
+  std::vector<int>& next = f.next;
+  f.goals.clear();
+  // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
+  // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay); next_j is the neighbour of j on
+  // its best path toward a goal.
+  const auto n = static_cast<std::size_t>(map_.size());
+  phi.assign(n, kInf);
+  next.assign(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  for (std::size_t g = 0; g < n; ++g) {
+    const double w = map_.nodes()[g].assoc[r];
+    if (w < params_.plan_min_weight || place[g] != which) continue;
+    f.goals.push_back(static_cast<int>(g));
+    phi[g] = -params_.plan_decay_m * std::log(w);
+    q.push({phi[g], static_cast<int>(g)});
+  }
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (d > phi[static_cast<std::size_t>(u)]) continue;
+    for (const auto& [v, l] : map_.adjacent(u)) {
+      const double nd = d + link_len_[static_cast<std::size_t>(l)];
+      if (nd < phi[static_cast<std::size_t>(v)]) {
+        phi[static_cast<std::size_t>(v)] = nd;
+        next[static_cast<std::size_t>(v)] = u;
+        q.push({nd, v});
+      }
+    }
+  }
+}
+
+double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
+                               int* aim) const {
+  // Aim at the farthest path node (path[0] is the start, at most plan_lookahead_m along the
+  // path) whose straight line from the animat stays in mapped space (every point within
+  // plan_corridor_m of some node: nodes are free places) and which the sonars see free that far
+  // (a thin wall between nodes). The first path node beyond 0.05 m is the fallback.
+  auto pos = [&](int i) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
+    return std::pair{n.x_m, n.y_m};
+  };
+  double along = 0.0;
+  std::size_t last = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const auto [ax, ay] = pos(path[k - 1]);
+    const auto [bx, by] = pos(path[k]);
+    along += std::hypot(bx - ax, by - ay);
+    if (along > params_.plan_lookahead_m) break;
+    last = k;
+  }
+  // The previous aim (with `aim`): the path node aimed at last update. It is kept while it is
+  // on the path within the lookahead, farther than plan_aim_reached_m, in mapped space and free
+  // for the interpolated sonar without margin (a relaxed test), until a node farther along
+  // passes the full test: the aim advances and does not flicker. Without it the sonar test
+  // accepted whichever path node lay near a sonar beam, so the aim turned with the body: the
+  // animat spun on the spot beside the exp1 pillar for 700 s, the bump 80 deg off its heading.
+  std::size_t kept = path.size();
+  if (aim && *aim >= 0)
+    for (std::size_t k = 0; k <= last && k < path.size(); ++k)
+      if (path[k] == *aim) kept = k;
+  auto in_mapped_space = [&](double lx, double ly, double len) {
+    for (double r = 0.25; r < len; r += 0.25)
+      if (!map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m)) return false;
+    return true;
+  };
+  // With `aim`, nodes within plan_aim_reached_m are reached: aiming at the node the animat
+  // stands on gives a direction that turns as it moves (the orbit of the issue).
+  const double reached_m = aim ? std::max(0.05, params_.plan_aim_reached_m) : 0.05;
+  for (std::size_t k = last + 1; k-- > 0;) {
+    const auto [tx, ty] = pos(path[k]);
+    const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
+    if (len < reached_m) continue;
+    const double dir = std::atan2(ly, lx);
+    // Free for the target node's own stored sonars looking back at the animat (static: the
+    // current sonars turn with the body, and the aim then turned with it), or for the current
+    // sonars (the lesser of the two nearest with plan_sonar_min).
+    const double free_m = params_.plan_visibility_from_target ? map_.node_sonar(path[k]).min_at(dir + kPi)
+                          : params_.plan_sonar_min            ? sonar.min_at(dir)
+                                                              : sonar.at(dir);
+    bool ok = (free_m >= len + params_.link_free_margin_m || k == 0) && in_mapped_space(lx, ly, len);
+    if (!ok && k == kept) ok = free_m >= len && in_mapped_space(lx, ly, len);  // relaxed
+    if (ok || (k == 0 && !aim)) {
+      if (aim) *aim = path[k];
+      return std::atan2(ly, lx);
+    }
+  }
+  // With `aim`, no node passed: the first path node beyond reach (the way the path leaves).
+  for (std::size_t k = 0; aim && k < path.size(); ++k) {
+    const auto [tx, ty] = pos(path[k]);
+    if (std::hypot(tx - x_m, ty - y_m) < reached_m) continue;
+    *aim = path[k];
+    return std::atan2(ty - y_m, tx - x_m);
+  }
+  // Every path node is on top of the animat: head along the path's last segment.
+  if (path.size() >= 2) {
+    const auto [ax, ay] = pos(path[path.size() - 2]);
+    const auto [bx, by] = pos(path.back());
+    return std::atan2(by - ay, bx - ax);
+  }
+  return std::nan("");
+}
+
+std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar,
+                                                           const PlanContext& ctx) const {
+  std::array<Vec36, kResourceTypes> p{};
+  if (node < 0 || node >= map_.size()) return p;
+  ensure_plan_cache();
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+  if (ctx.starts) (*ctx.starts)[r].resize(fields_c_[r].size(), -1);
+  if (ctx.aims) (*ctx.aims)[r].resize(fields_c_[r].size(), -1);
+  for (std::size_t c = 0; c < fields_c_[r].size(); ++c) {
+    const GoalField& field = fields_c_[r][c];
+    const std::vector<double>& phi_ = field.phi;
+    const std::vector<int>& next_ = field.next;
+    // Start: the node near the animat (seen by the sonars) with the shortest way to a goal.
+    int start = -1, kept = -1;
+    double here = kInf, kept_cost = kInf;
+    const int prev_start = ctx.starts ? (*ctx.starts)[r][c] : -1;
+    map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
+      const double f = phi_[static_cast<std::size_t>(j)];
+      if (f == kInf) return;
+      const double d = std::sqrt(d2);
+      const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+      if (d > 0.05 && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+      if (j == prev_start) kept = j, kept_cost = d + f;
+      if (d + f < here) here = d + f, start = j;
+    });
+    // Two starts of nearly equal cost on two routes (around a pillar, either side of a node)
+    // made the planned direction flip between them at every update under the sonar noise
+    // (exp1: 160 and 290 deg on alternate ticks, the animat turning on the spot for 500 s).
+    if (kept >= 0 && kept_cost <= here + params_.plan_start_keep_m) start = kept, here = kept_cost;
+    if (ctx.starts) (*ctx.starts)[r][c] = start;
+    if (start < 0) {
+      if (phi_[static_cast<std::size_t>(node)] == kInf) continue;  // no goal of this type reachable
+      start = node;
+      const Node& a = map_.nodes()[static_cast<std::size_t>(node)];
+      here = phi_[static_cast<std::size_t>(node)] + std::hypot(a.x_m - x_m, a.y_m - y_m);
+    }
+    path_.clear();
+    for (int cur = start; cur >= 0 && path_.size() < static_cast<std::size_t>(map_.size()); cur = next_[static_cast<std::size_t>(cur)])
+      path_.push_back(cur);
+    int* aim = ctx.aims ? &(*ctx.aims)[r][c] : nullptr;
+    const double dir = pull_string(path_, x_m, y_m, sonar, aim);
+    if (std::isnan(dir)) continue;
+    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox));
+  }
+  }
+  return p;
+}
+
+double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
+                                  const std::array<double, kResourceTypes>* seen_mprox) const {
+  // The last metre belongs to the taxon (Prox terms of the saliences): near its goal nodes a
+  // planned bump points at a node the animat stands on, and under the turning law such a target
+  // was circled for half an hour (exp1). So, while the resource is seen, the bump fades.
+  if (!seen_mprox || params_.plan_arrive_m <= 0.0 || (*seen_mprox)[r] < params_.plan_arrive_mprox_min) return 1.0;
+  double d = kInf;
+  for (int g : field.goals) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
+    d = std::min(d, std::hypot(n.x_m - x_m, n.y_m - y_m));
+  }
+  return std::clamp(d / params_.plan_arrive_m, 0.0, 1.0);
+}
+
+}  // namespace animat::nav

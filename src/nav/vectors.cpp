@@ -1,0 +1,165 @@
+// Topological navigation, vectors: Expl (local novelty, frontiers, random walk), BKA, and the
+// fusion of the P(res) vectors into Plan (MODEL.md §3; design note in navigation.hpp).
+#include "nav/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nav/internal.hpp"
+
+namespace animat::nav {
+
+using namespace detail;
+
+// ---- Navigation vectors -----------------------------------------------------------------------
+
+void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out) {
+  std::normal_distribution<double> step(0.0, params_.random_walk_sigma_rad_per_sqrt_s * std::sqrt(dt_s));
+  rw_heading_rad_ = wrap_neg_pi(rw_heading_rad_ + step(rng_));
+  if (sonar_at(in, rw_heading_rad_) < params_.random_walk_blocked_m) {
+    std::vector<double> free_dirs;
+    for (int k = 0; k < kCameraSectors; ++k)
+      if (sonar_at(in, k * kSectorRad) >= 2.0 * params_.random_walk_blocked_m) free_dirs.push_back(k * kSectorRad);
+    if (!free_dirs.empty()) {
+      std::uniform_int_distribution<std::size_t> pick(0, free_dirs.size() - 1);
+      rw_heading_rad_ = wrap_neg_pi(free_dirs[pick(rng_)]);
+    }
+  }
+  out.fill(0.0);
+  add_bump(out, rw_heading_rad_, params_.expl_random_height);
+}
+
+void Navigation::compute_vectors(const Perception& in, double dt_s) {
+  const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
+  const double x = a.x_m + off_x_, y = a.y_m + off_y_;
+  out_.d = d_;
+  out_.node = anchor_;
+  out_.node_x_m = a.x_m, out_.node_y_m = a.y_m;
+  out_.x_m = x, out_.y_m = y;
+  out_.odo_x_m = odo_x_, out_.odo_y_m = odo_y_;
+  out_.node_count = map_.size();
+  out_.link_count = static_cast<int>(map_.links().size());
+  out_.closures = closures_;
+
+  const SonarView sonar{in.sonar_m, in.compass_heading_rad};
+  out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
+  // Paths from the anchor, for BKA and the frontiers: computed only when one of them needs it.
+  auto paths_from_anchor = [&] {
+    if (anchor_field_node_ != anchor_) {
+      dijkstra(anchor_, dist_, prev_);
+      anchor_field_node_ = anchor_;
+    }
+  };
+
+  // BKA: toward the nearest known node, unless already in a known place.
+  out_.bka.fill(0.0);
+  if (!known(anchor_)) {
+    paths_from_anchor();
+    int best = -1;
+    for (int g = 0; g < map_.size(); ++g)
+      if (known(g) && dist_[static_cast<std::size_t>(g)] < kInf &&
+          (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
+        best = g;
+    bool ok = false;
+    if (best >= 0) {
+      const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
+      if (ok) add_bump(out_.bka, dir, 1.0);
+    }
+  }
+
+  // Expl: local novelty along each direction, up to the obstacle the sonars see.
+  Vec36 raw{};
+  double raw_max = 0.0;
+  const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double dir = static_cast<double>(k) * kSectorRad;
+    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m);
+    const double c = std::cos(dir), s = std::sin(dir);
+    double best = 0.0;
+    for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
+      if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
+      const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
+      best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
+    }
+    raw[k] = best;
+    raw_max = std::max(raw_max, best);
+  }
+  out_.expl.fill(0.0);
+  // Hysteresis of the focus: a kept direction stays while its novelty is at least
+  // expl_local_keep_min (below expl_local_min): the sonar-capped reach changes as the body turns,
+  // and with one threshold the drive flipped between the local direction and a frontier behind
+  // the animat every few seconds (exp1: 110 and -56 deg, the animat turning on the spot).
+  const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
+  const bool keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_ &&
+                    raw[static_cast<std::size_t>(prev_k)] >= std::min(params_.expl_local_min, params_.expl_local_keep_min);
+  if (params_.expl_focus && (keep || raw_max >= params_.expl_local_min)) {
+    // One direction, not a novelty landscape: the ventral GPR cannot select a broad, flat
+    // profile (README, "Saturation of the ventral loop": a flat salience of 0.25 leaves every
+    // EP/SNr output above the readout threshold). Among the directions at least half as novel
+    // as the most novel one, the one nearest the previous exploration direction (turning costs
+    // expl_focus_turn_cost per pi radians of novelty), so the animat commits to a way. The bump
+    // has height 1: Expl enters the salience as 0.25 Expl, and anything much lower cannot
+    // disinhibit a ventral channel at all.
+    // Commitment (params_.expl_focus_keep): the previous direction is kept while it is still
+    // novel. Re-choosing at every update let the choice flip between two novel directions while
+    // the animat turned in place (the sonar-capped reach of each direction changes as the body
+    // rotates), and at 10 deg/s it then turned back and forth for ever (measured in exp1).
+    int best_k = -1;
+    if (keep) best_k = prev_k;
+    double best_score = -1e300;
+    for (int k = 0; k < kCameraSectors && !keep; ++k) {
+      const double v = raw[static_cast<std::size_t>(k)];
+      if (v < 0.5 * raw_max) continue;
+      const double turn = std::abs(wrap_neg_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
+      const double score = v - params_.expl_focus_turn_cost * turn;
+      if (score > best_score) best_score = score, best_k = k;
+    }
+    expl_dir_rad_ = best_k * kSectorRad;
+    expl_dir_valid_ = true;
+    add_bump(out_.expl, expl_dir_rad_, 1.0);  // a direction to take: full height (see above)
+    return;
+  }
+  if (raw_max >= params_.expl_local_min) {
+    const int w = params_.expl_spread_channels;
+    for (int k = 0; k < kCameraSectors; ++k)
+      for (int j = -w; j <= w; ++j) {
+        const int src = ((k + j) % kCameraSectors + kCameraSectors) % kCameraSectors;
+        const double v = raw[static_cast<std::size_t>(src)] * (1.0 - std::abs(j) / static_cast<double>(w + 1));
+        out_.expl[static_cast<std::size_t>(k)] = std::max(out_.expl[static_cast<std::size_t>(k)], v);
+      }
+    return;
+  }
+  // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
+  expl_dir_valid_ = false;  // a new local focus is chosen afresh
+  map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
+  paths_from_anchor();
+  int best = -1;
+  for (int g = 0; g < map_.size(); ++g)
+    if (map_.nodes()[static_cast<std::size_t>(g)].frontier && dist_[static_cast<std::size_t>(g)] < kInf &&
+        (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
+      best = g;
+  if (best >= 0) {
+    bool ok = false;
+    const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
+    if (ok) {
+      add_bump(out_.expl, dir, params_.expl_frontier_height);
+      return;
+    }
+  }
+  random_walk(in, dt_s, out_.expl);
+}
+
+// ---- Plan fusion (MODEL.md §3) ----------------------------------------------------------------
+
+Vec36 fuse_plan(const std::array<Vec36, kResourceTypes>& p, const PlanMotivations& m) {
+  Vec36 out{};
+  const auto e = static_cast<std::size_t>(ResourceType::E), ep = static_cast<std::size_t>(ResourceType::Ep),
+             da = static_cast<std::size_t>(ResourceType::DA);
+  for (std::size_t k = 0; k < kCameraSectors; ++k) {
+    const double v = 1.0 - (1.0 - m.m_e * p[e][k]) * (1.0 - m.m_ep * p[ep][k]) - m.m_da * p[da][k];
+    out[k] = std::clamp(v, 0.0, 1.0);
+  }
+  return out;
+}
+
+}  // namespace animat::nav
