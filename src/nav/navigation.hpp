@@ -119,12 +119,14 @@ class Navigation {
   const TopoMap& map() const { return map_; }
   const std::vector<double>& probabilities() const { return post_; }  // one per node
 
-  // The planning vectors P(res) as seen from `node` with the animat at (x_m, y_m): a pure
-  // function of the map (the update uses it with the anchor and the estimate).
+  // The planning vectors P(res) as seen from `node` with the animat at (x_m, y_m): a function
+  // of the map alone (the update uses it with the anchor and the estimate). Not pure in the
+  // C++ sense: it refreshes mutable caches (the goal fields and link lengths, rebuilt when the
+  // map's version changes, and scratch path buffers), which change no result. Not thread-safe.
   // Obstacle ranges seen from there (for the string pulling) are the node's stored sonars, or
   // the given ones (update() passes the current readings).
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m) const;
-  // What the update adds to the pure planner: the current mProx per type (with plan_arrive_m >
+  // What the update adds to the map-only planner: the current mProx per type (with plan_arrive_m >
   // 0, a place's bump fades within plan_arrive_m of its goal nodes while its resource is seen:
   // the taxon's last metre) and the path start chosen per place at the previous update
   // (in/out: kept while within plan_start_keep_m of the best start's cost).
@@ -160,6 +162,8 @@ class Navigation {
   void refresh_frontiers();
   bool novel_direction_from_node(int i) const;
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
+  void shortest_paths(const std::vector<std::pair<double, int>>& seeds, std::vector<double>& dist,
+                      std::vector<int>& prev) const;
   double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
                         double y_m, const SonarView& sonar, bool& ok) const;
   void compute_vectors(const Perception& in, double dt_s);

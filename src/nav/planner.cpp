@@ -15,13 +15,23 @@ using namespace detail;
 // ---- Planning ---------------------------------------------------------------------------------
 
 void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const {
+  shortest_paths({{0.0, source}}, dist, prev);
+}
+
+// Dijkstra over the links' lengths from every seed (cost, node) at once: dist[v] is the least
+// seed cost plus path length, prev[v] v's neighbour on that path (-1 at seeds and at nodes out
+// of reach). Seeds are queued in the order given.
+void Navigation::shortest_paths(const std::vector<std::pair<double, int>>& seeds, std::vector<double>& dist,
+                                std::vector<int>& prev) const {
   const auto n = static_cast<std::size_t>(map_.size());
   dist.assign(n, kInf);
   prev.assign(n, -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  dist[static_cast<std::size_t>(source)] = 0.0;
-  q.push({0.0, source});
+  for (const auto& [cost, node] : seeds) {
+    dist[static_cast<std::size_t>(node)] = cost;
+    q.push({cost, node});
+  }
   while (!q.empty()) {
     const auto [d, u] = q.top();
     q.pop();
@@ -101,37 +111,18 @@ void Navigation::ensure_plan_cache() const {
 }
 
 void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const {
-  std::vector<double>& phi = f.phi;
-  std::vector<int>& next = f.next;
   f.goals.clear();
   // Multi-source Dijkstra from the goal nodes, each starting at -decay ln(w): then
   // exp(-phi_j / decay) = max_g w_g exp(-path(j, g) / decay); next_j is the neighbour of j on
   // its best path toward a goal.
-  const auto n = static_cast<std::size_t>(map_.size());
-  phi.assign(n, kInf);
-  next.assign(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
-  for (std::size_t g = 0; g < n; ++g) {
+  std::vector<std::pair<double, int>> seeds;
+  for (std::size_t g = 0; g < static_cast<std::size_t>(map_.size()); ++g) {
     const double w = map_.nodes()[g].assoc[r];
     if (w < params_.plan_min_weight || place[g] != which) continue;
     f.goals.push_back(static_cast<int>(g));
-    phi[g] = -params_.plan_decay_m * std::log(w);
-    q.push({phi[g], static_cast<int>(g)});
+    seeds.push_back({-params_.plan_decay_m * std::log(w), static_cast<int>(g)});
   }
-  while (!q.empty()) {
-    const auto [d, u] = q.top();
-    q.pop();
-    if (d > phi[static_cast<std::size_t>(u)]) continue;
-    for (const auto& [v, l] : map_.adjacent(u)) {
-      const double nd = d + link_len_[static_cast<std::size_t>(l)];
-      if (nd < phi[static_cast<std::size_t>(v)]) {
-        phi[static_cast<std::size_t>(v)] = nd;
-        next[static_cast<std::size_t>(v)] = u;
-        q.push({nd, v});
-      }
-    }
-  }
+  shortest_paths(seeds, f.phi, f.next);
 }
 
 double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
