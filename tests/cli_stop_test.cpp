@@ -121,12 +121,15 @@ TEST(Stop, RunKilledLeavesTheTraceFlushedToAboutTheLastSecond) {
   }
 }
 
+// The video runs last 600 s, not 4 h: `run --video` first simulates the whole run to pace its
+// captions (render/pacing), and a 4-h run that survives takes longer than the tests' 30-s wait
+// for the video file under the sanitizers.
 TEST(Stop, RunVideoOnSignalFinalisesTheVideo) {
   for (const int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE(sig);
     const auto d = scratch_dir("stop_video");
     const fs::path out = d / "o", video = d / "v.mp4";
-    const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --size 320x180 --out '" + out.string() + "' --video '" +
+    const pid_t pid = spawn("run '" + kExp1 + "' --duration 600s --size 320x180 --out '" + out.string() + "' --video '" +
                             video.string() + "'");
     EXPECT_EQ(stop_after(pid, video.string() + ".partial", 500, sig), 128 + sig);
     EXPECT_FALSE(fs::exists(video.string() + ".partial"));
@@ -140,7 +143,7 @@ TEST(Stop, RunVideoKilledPlaysUpToItsLastFragment) {
   const auto d = scratch_dir("stop_video_kill");
   const fs::path out = d / "o", video = d / "v.mp4", partial = d / "v.mp4.partial";
   // --fps 10: a key frame, hence a fragment, every 20 frames (2 s of video, 20 simulated s).
-  const pid_t pid = spawn("run '" + kExp1 + "' --duration 4h --size 160x96 --fps 10 --out '" + out.string() + "' --video '" +
+  const pid_t pid = spawn("run '" + kExp1 + "' --duration 600s --size 160x96 --fps 10 --out '" + out.string() + "' --video '" +
                           video.string() + "'");
   // ftyp + the empty moov are under 1 KB: wait for the first fragment.
   EXPECT_EQ(stop_after(pid, partial, 1100, SIGKILL, 2048), 128 + SIGKILL);  // the trace has been flushed once
