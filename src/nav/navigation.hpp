@@ -73,6 +73,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -162,7 +163,7 @@ class Navigation {
   void refresh_frontiers();
   bool novel_direction_from_node(int i) const;
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
-  void shortest_paths(const std::vector<std::pair<double, int>>& seeds, std::vector<double>& dist,
+  void shortest_paths(std::span<const std::pair<double, int>> seeds, std::vector<double>& dist,
                       std::vector<int>& prev) const;
   double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
                         double y_m, const SonarView& sonar, bool& ok) const;

@@ -15,13 +15,14 @@ using namespace detail;
 // ---- Planning ---------------------------------------------------------------------------------
 
 void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const {
-  shortest_paths({{0.0, source}}, dist, prev);
+  const std::pair<double, int> seed{0.0, source};
+  shortest_paths({&seed, 1}, dist, prev);  // no allocation: this runs on the tick's paths
 }
 
 // Dijkstra over the links' lengths from every seed (cost, node) at once: dist[v] is the least
 // seed cost plus path length, prev[v] v's neighbour on that path (-1 at seeds and at nodes out
 // of reach). Seeds are queued in the order given.
-void Navigation::shortest_paths(const std::vector<std::pair<double, int>>& seeds, std::vector<double>& dist,
+void Navigation::shortest_paths(std::span<const std::pair<double, int>> seeds, std::vector<double>& dist,
                                 std::vector<int>& prev) const {
   const auto n = static_cast<std::size_t>(map_.size());
   dist.assign(n, kInf);
