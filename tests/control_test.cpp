@@ -91,3 +91,28 @@ TEST(Saliences, PersistenceAddsLoopCortexOutputs) {
 TEST(Saliences, UnknownPresetIsAnInputError) {
   EXPECT_THROW(salience_preset("exp9"), InputError);
 }
+
+TEST(Saliences, VentralTermsSumToTheVentralSalience) {
+  Fixture f;
+  for (const char* preset : {"exp1_2", "exp3_1", "exp3_2"}) {
+    const SalienceWeights w = salience_preset(preset);
+    Eigen::ArrayXd d, v;
+    external_saliences(w, f.in, d, v);
+    const VentralTerms t = ventral_terms(w, f.in);
+    for (int i = 0; i < kVentralChannels; ++i) {
+      double sum = t.term[0][i];
+      for (int k = 1; k < VentralTerms::kCount; ++k) sum += t.term[k][i];
+      EXPECT_EQ(sum, v[i]) << preset << " channel " << i;  // bit for bit: the same sum
+    }
+  }
+  // Each term where the fixture puts its input (exp1_2): plan at 3, taxon E at 3, taxon E_P and
+  // BKA at 7, Expl at 20; danger weighs 0 in exp1_2.
+  const VentralTerms t = ventral_terms(salience_preset("exp1_2"), f.in);
+  EXPECT_NEAR(t.term[0][3], 0.65 * 0.9, 1e-12);
+  EXPECT_NEAR(t.term[1][3], 0.55 * 0.5 * 0.4, 1e-12);
+  EXPECT_NEAR(t.term[2][7], 0.55 * 0.8 * 0.5, 1e-12);
+  EXPECT_NEAR(t.term[4][7], 0.4 * 0.3, 1e-12);
+  EXPECT_GT(t.term[5][20], 0.1);
+  EXPECT_EQ(t.term[3][0], 0.0);
+  EXPECT_STREQ(VentralTerms::kNames[5], "expl");
+}

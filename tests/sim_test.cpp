@@ -5,6 +5,9 @@
 #include <cmath>
 #include <functional>
 
+#include <nlohmann/json.hpp>
+
+#include "render/frame_json.hpp"
 #include "render/sim_frame.hpp"
 #include "sim/experiment.hpp"
 #include "sim/paper.hpp"
@@ -147,6 +150,27 @@ TEST(Simulation, StandRuleDecidesWhetherAnActExecutedAwayFromItsResourceStopsThe
   EXPECT_GT(executed, 0);
   EXPECT_EQ(moved, 0);
   EXPECT_FALSE(reached);
+}
+
+// A frame splits the ventral drive into the salience equation's terms, which sum to it, and its
+// JSON carries them by name.
+TEST(Simulation, FrameSplitsTheVentralDriveIntoTerms) {
+  Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]})", 1.0, 0.1), SimParams{});
+  render::SimFrameBuilder frames;
+  for (int i = 0; i < 40; ++i) sim.tick(), frames.observe(sim);
+  const render::FrameState f = frames.frame(sim, 1.0);
+  ASSERT_EQ(f.ventral.terms.size(), 6u);
+  double taxon_ep = 0.0;
+  for (int k = 0; k < 36; ++k) {
+    double sum = 0.0;
+    for (const auto& [name, v] : f.ventral.terms) sum += v[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(sum, f.ventral.drive[static_cast<std::size_t>(k)], 1e-12) << k;
+    taxon_ep = std::max(taxon_ep, f.ventral.terms[2].second[static_cast<std::size_t>(k)]);
+  }
+  EXPECT_EQ(f.ventral.terms[2].first, "taxon_Ep");
+  EXPECT_GT(taxon_ep, 0.05);  // the E_P in view drives its direction
+  const auto j = nlohmann::json::parse(render::frame_json(f, 0, sim.state().t_s, 0));
+  EXPECT_EQ(j["ventral"]["terms"]["expl"].size(), 36u);
 }
 
 // The overlay says why the animat stands: here it reloads E_P in reach (the stand rule).

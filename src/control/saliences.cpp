@@ -40,27 +40,43 @@ void external_saliences(const SalienceWeights& w, const SalienceInputs& in, Eige
   assert(in.perception && in.plan && in.expl && in.bka);
   const Perception& p = *in.perception;
   const Motivations& m = in.m;
-  constexpr int E = static_cast<int>(ResourceType::E), EP = static_cast<int>(ResourceType::Ep),
-                DA = static_cast<int>(ResourceType::DA);
+  constexpr int E = static_cast<int>(ResourceType::E), EP = static_cast<int>(ResourceType::Ep);
   const double a_e = p.usable[E] ? 1.0 : 0.0, a_ep = p.usable[EP] ? 1.0 : 0.0;
 
   dorsal.resize(kDorsalChannels);
   dorsal[kReloadE] = w.dorsal.usable_e * a_e * m.e + w.dorsal.prox_e * p.mprox[E] * m.e;
   dorsal[kReloadEp] = w.dorsal.usable_ep * a_ep * m.ep + w.dorsal.prox_ep * p.mprox[EP] * m.ep;
 
+  const VentralTerms t = ventral_terms(w, in);
+  ventral.resize(kVentralChannels);
+  for (int i = 0; i < kVentralChannels; ++i) {
+    double sum = t.term[0][i];
+    for (int k = 1; k < VentralTerms::kCount; ++k) sum += t.term[k][i];
+    ventral[i] = sum;
+  }
+}
+
+VentralTerms ventral_terms(const SalienceWeights& w, const SalienceInputs& in) {
+  assert(in.perception && in.plan && in.expl && in.bka);
+  const Perception& p = *in.perception;
+  const Motivations& m = in.m;
+  constexpr int E = static_cast<int>(ResourceType::E), EP = static_cast<int>(ResourceType::Ep),
+                DA = static_cast<int>(ResourceType::DA);
   const VentralSalienceWeights& v = w.ventral;
   const double plan_gain =
       v.plan * (v.plan_gated ? (1.0 - p.mprox[E]) * (1.0 - p.mprox[EP]) : 1.0);
   const double expl_gain = v.expl_base + v.expl_need_ep * (1.0 - p.mprox[EP]) * m.ep +
                            v.expl_need_e * (1.0 - p.mprox[E]) * m.e;
-  ventral.resize(kVentralChannels);
-  for (int i = 0; i < kVentralChannels; ++i) {
-    ventral[i] = plan_gain * std::sqrt(std::max(0.0, (*in.plan)[i])) +
-                 v.taxon_e * std::sqrt(p.prox[E][i]) * m.e +
-                 v.taxon_ep * std::sqrt(p.prox[EP][i]) * m.ep +
-                 v.danger * (1.0 - p.prox[DA][i]) * m.da + v.bka * (*in.bka)[i] * m.bka +
-                 (*in.expl)[i] * expl_gain;
+  VentralTerms t;
+  for (std::size_t i = 0; i < kVentralChannels; ++i) {
+    t.term[0][i] = plan_gain * std::sqrt(std::max(0.0, (*in.plan)[i]));
+    t.term[1][i] = v.taxon_e * std::sqrt(p.prox[E][i]) * m.e;
+    t.term[2][i] = v.taxon_ep * std::sqrt(p.prox[EP][i]) * m.ep;
+    t.term[3][i] = v.danger * (1.0 - p.prox[DA][i]) * m.da;
+    t.term[4][i] = v.bka * (*in.bka)[i] * m.bka;
+    t.term[5][i] = (*in.expl)[i] * expl_gain;
   }
+  return t;
 }
 
 void add_persistence(const SalienceWeights& w, const Eigen::ArrayXd& dorsal_external,

@@ -73,6 +73,16 @@ struct SalienceInputs {
   Motivations m;
 };
 
+// The ventral external salience split into the appendix's terms, per direction (their sum, in
+// this order, is the ventral part of external_saliences, bit for bit): what a frame shows of
+// why a direction is driven.
+struct VentralTerms {
+  static constexpr int kCount = 6;
+  static constexpr std::array<const char*, kCount> kNames{"plan", "taxon_E", "taxon_Ep", "danger", "bka", "expl"};
+  std::array<Vec36, kCount> term{};
+};
+VentralTerms ventral_terms(const SalienceWeights& w, const SalienceInputs& in);
+
 // Everything except the persistence terms, which change every BG step while the rest change
 // once per sensor read: S = external + persistence * y_P (see add_persistence).
 void external_saliences(const SalienceWeights& w, const SalienceInputs& in, Eigen::ArrayXd& dorsal,

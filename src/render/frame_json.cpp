@@ -85,6 +85,11 @@ std::string frame_json(const FrameState& s, long frame, double t_s, long step) {
     for (double y : s.ventral.ep()) dis.push_back(std::max(0.0, s.ventral.threshold - y));
     v["disinhibition"] = dis;
     v["heading_deg"] = deg_or_null(s.ventral.heading_rad);
+    if (!s.ventral.terms.empty()) {
+      nlohmann::json t = nlohmann::json::object();
+      for (const auto& [name, values] : s.ventral.terms) t[name] = values;
+      v["terms"] = std::move(t);
+    }
     j["ventral"] = std::move(v);
   }
   return j.dump(1) + "\n";

@@ -15,7 +15,9 @@
 //                "ep": [...], "vl": [...], "trn": [...], "p": [...], "threshold": 0.005,
 //                "selected": 0},
 //    "ventral": {"channels": 36, "channel0_deg": 0, ..., "threshold": 0.26,
-//                "disinhibition": [...], "heading_deg": 95.0 | null}}
+//                "disinhibition": [...], "heading_deg": 95.0 | null,
+//                "terms": {"plan": [...], "taxon_E": [...], "taxon_Ep": [...], "danger": [...],
+//                          "bka": [...], "expl": [...]} (the drive's terms, summing to "drive")}}
 // Parts a frame does not have are left out (a loop without channels; state, pose and headings
 // without an animat; drive and persistence when the drive is unknown).
 //

@@ -107,6 +107,9 @@ struct VentralView : LoopView {
   // Channel k is the allocentric direction channel0_rad + k * 2 pi / N.
   double channel0_rad = 0;
   std::optional<double> heading_rad;  // chosen direction; nullopt: the animat does not translate
+  // The drive split into the salience equation's terms (name, one value per channel; they sum
+  // to `drive`); empty when unknown.
+  std::vector<std::pair<std::string, std::vector<double>>> terms;
 };
 
 struct OverlayValues {

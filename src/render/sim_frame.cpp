@@ -84,6 +84,9 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   f.ventral = ventral_view(s.bg.ventral, s.ventral_salience, s.ventral_threshold);
   f.dorsal.drive.assign(s.dorsal_external.data(), s.dorsal_external.data() + s.dorsal_external.size());
   f.ventral.drive.assign(s.ventral_external.data(), s.ventral_external.data() + s.ventral_external.size());
+  const control::VentralTerms terms = sim.ventral_terms();
+  for (int k = 0; k < control::VentralTerms::kCount; ++k)
+    f.ventral.terms.push_back({control::VentralTerms::kNames[k], {terms.term[k].begin(), terms.term[k].end()}});
   f.timeline.span_s = timeline_s_;
   f.timeline.sample_s = timeline_sample_s_;
   f.timeline.dorsal_channels = dorsal_channels_;

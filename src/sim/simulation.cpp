@@ -177,14 +177,20 @@ void Simulation::begin_tick() {
   s.plan = params_.condition == Condition::A
                ? nav_->plan({s.motivations.e, s.motivations.ep, s.motivations.da})
                : control::Vec36{};
+  control::external_saliences(weights_, salience_inputs(s), s.dorsal_external, s.ventral_external);
+}
+
+control::SalienceInputs Simulation::salience_inputs(const SimState& s) {
   control::SalienceInputs in;
   in.perception = &s.perception;
   in.plan = &s.plan;
   in.expl = &s.nav.expl;
   in.bka = &s.nav.bka;
   in.m = s.motivations;
-  control::external_saliences(weights_, in, s.dorsal_external, s.ventral_external);
+  return in;
 }
+
+control::VentralTerms Simulation::ventral_terms() const { return control::ventral_terms(weights_, salience_inputs(state_)); }
 
 // Stage 6: one BG step at the loops' own dt, with the tick's external saliences held.
 void Simulation::bg_substep() {

@@ -167,6 +167,8 @@ class Simulation {
   const SimParams& params() const { return params_; }
   const bg::BgPreset& bg_preset() const { return bg_preset_; }  // readout: the one in use
   const control::SalienceWeights& salience_weights() const { return weights_; }
+  // This tick's ventral external salience split into the appendix's terms (frames show it).
+  control::VentralTerms ventral_terms() const;
 
   // Live changes (the live window, scripts): parameters apart from state, applied between ticks.
   void set_salience_weights(const control::SalienceWeights& w) { weights_ = w; }
@@ -180,6 +182,7 @@ class Simulation {
   void save_map(const std::string& path) const { nav_->save_map(path); }
 
  private:
+  static control::SalienceInputs salience_inputs(const SimState& s);
   world::Scene scene_;
   SimParams params_;
   bg::BgPreset bg_preset_;
