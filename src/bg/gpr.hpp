@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string_view>
+#include <vector>
 
 namespace animat::bg {
 
@@ -90,6 +91,10 @@ class LoopModel {
   double k() const { return k_; }  // dt / tau
   // Dense lateral weight matrix w_ij (zero diagonal), for inspection and tests.
   Eigen::MatrixXd lateral_weights() const;
+  // Circular shape, even N: d(0, j) for j < N, and the weight of one unit of distance,
+  // w_lateral / (N/2) (the step's O(N) lateral sum, gpr.cpp). Empty and 0 otherwise.
+  const std::vector<double>& circle_distance() const { return circle_distance_; }
+  double lateral_scale() const { return lateral_scale_; }
 
  private:
   GprParams params_;
@@ -97,6 +102,8 @@ class LoopModel {
   int channels_;
   double dt_s_;
   double k_;
+  std::vector<double> circle_distance_;
+  double lateral_scale_ = 0.0;
 };
 
 // What changes: activations and outputs of the eight nuclei, plus step workspace.
