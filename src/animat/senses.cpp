@@ -37,6 +37,28 @@ void sectors_from_rays(const std::vector<world::VisualSegment>& segs, int n, con
   }
 }
 
+// atan2 to within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded to the four
+// quadrants): the camera's candidate rays only (they are 0.022 rad apart), never a result.
+double coarse_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double lo = std::min(ax, ay), hi = std::max(ax, ay);
+  if (hi == 0.0) return 0.0;
+  const double q = lo / hi, q2 = q * q;
+  double a = q * (0.9998660 + q2 * (-0.3302995 + q2 * (0.1801410 + q2 * (-0.0851330 + q2 * 0.0208351))));
+  if (ay > ax) a = 0.5 * world::kPi - a;
+  if (x < 0) a = world::kPi - a;
+  return y < 0 ? -a : a;
+}
+
+// An angle in (-4 pi, 4 pi) into [0, 2 pi) (the candidates' angles; no fmod).
+double wrap_2pi_near(double a) {
+  if (a < 0) a += world::kTwoPi;
+  if (a < 0) a += world::kTwoPi;
+  if (a >= world::kTwoPi) a -= world::kTwoPi;
+  if (a >= world::kTwoPi) a -= world::kTwoPi;
+  return a;
+}
+
 }  // namespace
 
 Camera::Camera(int rays_per_sector)
@@ -66,19 +88,24 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     const auto s = static_cast<std::size_t>(si);
     const Vec2 da = segs[s].a - p, db = segs[s].b - p;
     const double c = world::cross(da, db);
-    const double pa = std::atan2(da.y, da.x), pb = std::atan2(db.y, db.x);
+    const double pa = coarse_atan2(da.y, da.x), pb = coarse_atan2(db.y, db.x);
     // The arc the segment spans, counter-clockwise from `start`, is less than pi wide.
     const double start = c > 0 ? pa : pb;
-    const double sweep = world::wrap_2pi(c > 0 ? pb - pa : pa - pb);
-    const double s0 = world::wrap_2pi(start - a0);
-    // Candidate rays, widened by one on each side; the exact test below decides.
-    const int first = static_cast<int>(std::ceil(s0 / dr)) - 1;
-    const int last = static_cast<int>(std::floor((s0 + sweep) / dr)) + 1;
+    const double sweep = wrap_2pi_near(c > 0 ? pb - pa : pa - pb);
+    const double s0 = wrap_2pi_near(start - a0);
+    // Candidate rays, widened by two on each side (one for the angles' error, far below a ray's
+    // spacing, one for rounding); the exact test below decides, so any superset of the rays
+    // that hit gives the same image. s0 / dr >= 0, so the casts are floor.
+    const double f = s0 / dr, l = (s0 + sweep) / dr;
+    const int first = static_cast<int>(f) + (static_cast<int>(f) < f) - 2;  // ceil - 2
+    const int last = static_cast<int>(l) + 2;                               // floor + 2
     // No computed hit on this segment is below `bound` (1 um under its nearest point: far
     // more than the rounding of either distance in an arena of metres).
     const double bound = dist - 1e-6;
-    for (int i = first; i <= last; ++i) {
-      const auto r = static_cast<std::size_t>(((i % R) + R) % R);
+    // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
+    const int count = std::min(last - first + 1, R);
+    std::size_t r = static_cast<std::size_t>(first < 0 ? first + R : first >= R ? first - R : first);
+    for (int k = 0; k < count; ++k, r = r + 1 == t_.size() ? 0 : r + 1) {
       if (t_[r] < bound) continue;
       const double t = world::ray_segment(p, dirs_[r], segs[s].a, segs[s].b);
       if (t >= 0.0 && (t < t_[r] || (t == t_[r] && si < seg_[r]))) {

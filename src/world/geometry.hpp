@@ -26,13 +26,6 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
 inline Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 
-// Angle wrapped into [0, 2 pi).
-inline double wrap_2pi(double a) {
-  a = std::fmod(a, kTwoPi);
-  if (a < 0) a += kTwoPi;
-  return a >= kTwoPi ? 0.0 : a;
-}
-
 // Distance from point p to segment [a, b].
 inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
