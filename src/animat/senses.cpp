@@ -84,9 +84,12 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     order_.push_back({world::point_segment_distance(p, segs[s].a, segs[s].b), static_cast<int>(s)});
   }
   std::sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  double* t = t_.data();  // (local pointers: the stores below do not make them reload)
+  int* seg = seg_.data();
+  const Vec2* dirs = dirs_.data();
   for (const auto& [dist, si] : order_) {
-    const auto s = static_cast<std::size_t>(si);
-    const Vec2 da = segs[s].a - p, db = segs[s].b - p;
+    const Vec2 a = segs[static_cast<std::size_t>(si)].a, b = segs[static_cast<std::size_t>(si)].b;
+    const Vec2 da = a - p, db = b - p;
     const double c = world::cross(da, db);
     const double pa = coarse_atan2(da.y, da.x), pb = coarse_atan2(db.y, db.x);
     // The arc the segment spans, counter-clockwise from `start`, is less than pi wide.
@@ -104,13 +107,13 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     const double bound = dist - 1e-6;
     // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
     const int count = std::min(last - first + 1, R);
-    std::size_t r = static_cast<std::size_t>(first < 0 ? first + R : first >= R ? first - R : first);
-    for (int k = 0; k < count; ++k, r = r + 1 == t_.size() ? 0 : r + 1) {
-      if (t_[r] < bound) continue;
-      const double t = world::ray_segment(p, dirs_[r], segs[s].a, segs[s].b);
-      if (t >= 0.0 && (t < t_[r] || (t == t_[r] && si < seg_[r]))) {
-        t_[r] = t;
-        seg_[r] = si;
+    int r = first < 0 ? first + R : first >= R ? first - R : first;
+    for (int k = 0; k < count; ++k, r = r + 1 == R ? 0 : r + 1) {
+      if (t[r] < bound) continue;
+      const double h = world::ray_segment(p, dirs[r], a, b);
+      if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) {
+        t[r] = h;
+        seg[r] = si;
       }
     }
   }
