@@ -107,10 +107,11 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     const double bound = dist - 1e-6;
     // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
     const int count = std::min(last - first + 1, R);
+    const world::RayFan fan(p, a, b);
     int r = first < 0 ? first + R : first >= R ? first - R : first;
     for (int k = 0; k < count; ++k, r = r + 1 == R ? 0 : r + 1) {
       if (t[r] < bound) continue;
-      const double h = world::ray_segment(p, dirs[r], a, b);
+      const double h = fan.hit(dirs[r]);
       if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) {
         t[r] = h;
         seg[r] = si;

@@ -35,19 +35,27 @@ inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - (a + t * ab));
 }
 
-// Distance t >= 0 along the ray o + t d (d a unit vector) to segment [a, b], or a negative
-// value when the ray misses it. A ray that grazes an endpoint hits; a ray parallel to the
-// segment misses (zero-thickness segments are invisible edge-on).
-inline double ray_segment(Vec2 o, Vec2 d, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double den = cross(d, e);
-  if (den == 0.0) return -1.0;
-  const Vec2 ao = a - o;
-  const double t = cross(ao, e) / den;
-  const double u = cross(ao, d) / den;
-  if (t < 0.0 || u < 0.0 || u > 1.0) return -1.0;
-  return t;
-}
+// Rays from one origin o to one segment [a, b]: hit(d) is the distance t >= 0 along the ray
+// o + t d (d a unit vector) to the segment, or a negative value when the ray misses it. A ray
+// that grazes an endpoint hits; a ray parallel to the segment misses (zero-thickness segments
+// are invisible edge-on). The terms without d are computed once (the camera casts many rays
+// at each segment); the same operations as computing them per ray, so the same values.
+struct RayFan {
+  Vec2 e, ao;
+  double te;  // cross(a - o, b - a)
+  RayFan(Vec2 o, Vec2 a, Vec2 b) : e(b - a), ao(a - o), te(cross(ao, e)) {}
+  double hit(Vec2 d) const {
+    const double den = cross(d, e);
+    if (den == 0.0) return -1.0;
+    const double t = te / den;
+    const double u = cross(ao, d) / den;
+    if (t < 0.0 || u < 0.0 || u > 1.0) return -1.0;
+    return t;
+  }
+};
+
+// One ray: RayFan(o, a, b).hit(d).
+inline double ray_segment(Vec2 o, Vec2 d, Vec2 a, Vec2 b) { return RayFan(o, a, b).hit(d); }
 
 // Whether the open segments [p, q] and [a, b] intersect (proper or touching).
 inline bool segments_intersect(Vec2 p, Vec2 q, Vec2 a, Vec2 b) {
