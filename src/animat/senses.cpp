@@ -108,15 +108,22 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
     const int count = std::min(last - first + 1, R);
     const world::RayFan fan(p, a, b);
+    auto keep = [&](int r, double h) {
+      if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) t[r] = h, seg[r] = si;
+    };
+    auto next = [R](int r) { return r + 1 == R ? 0 : r + 1; };
     int r = first < 0 ? first + R : first >= R ? first - R : first;
-    for (int k = 0; k < count; ++k, r = r + 1 == R ? 0 : r + 1) {
-      if (t[r] < bound) continue;
-      const double h = fan.hit(dirs[r]);
-      if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) {
-        t[r] = h;
-        seg[r] = si;
-      }
+    int k = 0;
+    for (; k + 1 < count; k += 2, r = next(next(r))) {  // two rays at a time (RayFan::hit2)
+      const int r2 = next(r);
+      const bool skip1 = t[r] < bound, skip2 = t[r2] < bound;
+      if (skip1 && skip2) continue;
+      double h1, h2;
+      fan.hit2(dirs[r], dirs[r2], h1, h2);
+      if (!skip1) keep(r, h1);
+      if (!skip2) keep(r2, h2);
     }
+    if (k < count && !(t[r] < bound)) keep(r, fan.hit(dirs[r]));
   }
   sectors_from_rays(segs, n_, t_, seg_, out);
 }

@@ -40,6 +40,8 @@ inline double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 // that grazes an endpoint hits; a ray parallel to the segment misses (zero-thickness segments
 // are invisible edge-on). The terms without d are computed once (the camera casts many rays
 // at each segment); the same operations as computing them per ray, so the same values.
+// hit2 casts two rays at once, one in each lane of an SSE2 register: each lane does hit()'s
+// arithmetic (the divisions, most of a ray's time, go two at a time).
 struct RayFan {
   Vec2 e, ao;
   double te;  // cross(a - o, b - a)
@@ -47,11 +49,19 @@ struct RayFan {
   double hit(Vec2 d) const {
     const double den = cross(d, e);
     if (den == 0.0) return -1.0;
-    const double t = te / den;
-    const double u = cross(ao, d) / den;
-    if (t < 0.0 || u < 0.0 || u > 1.0) return -1.0;
-    return t;
+    return result(den, te / den, cross(ao, d) / den);
   }
+  void hit2(Vec2 d1, Vec2 d2, double& h1, double& h2) const {
+    typedef double v2d __attribute__((vector_size(16)));
+    const v2d dx = {d1.x, d2.x}, dy = {d1.y, d2.y};
+    const v2d den = dx * e.y - dy * e.x;  // cross(d, e)
+    const v2d t = te / den, u = (ao.x * dy - ao.y * dx) / den;  // u: cross(ao, d) / den
+    h1 = den[0] == 0.0 ? -1.0 : result(den[0], t[0], u[0]);
+    h2 = den[1] == 0.0 ? -1.0 : result(den[1], t[1], u[1]);
+  }
+
+ private:
+  static double result(double, double t, double u) { return t < 0.0 || u < 0.0 || u > 1.0 ? -1.0 : t; }
 };
 
 // One ray: RayFan(o, a, b).hit(d).
