@@ -133,7 +133,7 @@ void Navigation::localise(const Perception& in) {
   scratch_.assign(n, 0.0);
   const double off = std::hypot(off_x_, off_y_);
   if (lost_) {
-    std::fill(scratch_.begin(), scratch_.end(), 1.0 / static_cast<double>(n));
+    lost_prior();
   } else {
     const double s = params_.predict_sigma_base_m + params_.predict_sigma_per_m * off;
     const double inv2s2 = 0.5 / (s * s);
@@ -227,6 +227,26 @@ void Navigation::localise(const Perception& in) {
   }
   anchor_ = best;
   rebuild_p0();
+}
+
+// The prediction once lost: uniform over the nodes within lost_radius_m of the estimate (all
+// nodes with 0, or when none is that near). A global search re-localised a T-maze animat standing
+// at the end of one branch onto the other branch's end (two dead ends look alike), 5.7 m away
+// after 460 s of a well-localised mapping run; the map it then built was a mirror image.
+void Navigation::lost_prior() {
+  const auto n = static_cast<std::size_t>(map_.size());
+  std::fill(scratch_.begin(), scratch_.end(), 0.0);
+  int near = 0;
+  if (params_.lost_radius_m > 0.0) {
+    const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
+    map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, params_.lost_radius_m, [&](int j, double) {
+      scratch_[static_cast<std::size_t>(j)] = 1.0;
+      ++near;
+    });
+  }
+  if (near == 0) std::fill(scratch_.begin(), scratch_.end(), 1.0);
+  const double total = near == 0 ? static_cast<double>(n) : static_cast<double>(near);
+  for (double& v : scratch_) v /= total;
 }
 
 // A sustained mismatch between the perception and the most probable node means the estimate

@@ -157,6 +157,7 @@ class Navigation {
   void localise(const Perception& in);
   void maybe_create(const Perception& in);
   void check_lost(const Perception& in, double dt_s);
+  void lost_prior();  // the prediction once lost (lost_radius_m)
   double mismatch_s_ = 0.0;  // how long the anchor has not matched the perception (check_lost)
   void update_d(const Perception& in, double dt_s);
   bool update_memory(const Perception& in, double dt_s);  // true if an association changed
@@ -198,6 +199,7 @@ class Navigation {
     std::vector<double> phi;  // path length to the place, from -decay ln w at its nodes
     std::vector<int> next;    // neighbour on the best path toward the place
     std::vector<int> goals;   // the place's goal nodes
+    double cx_m = 0.0, cy_m = 0.0;  // their centre, weighted by the association (plan_goal_centre)
   };
   void goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const;
   double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,

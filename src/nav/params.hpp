@@ -60,7 +60,8 @@ struct NavParams {
   // predicted node ahead of a good match far from the prediction (only the floor's mass).
   double outlier_likelihood = 0.01;
   double lost_after_s = 0.0;              // > 0: after this long with the most probable node's
-  double lost_q_min = 8.0;                // match q above this, re-localise globally (lost)
+  double lost_q_min = 8.0;                // match q above this, re-localise globally (lost)...
+  double lost_radius_m = 0.0;             // ...among the nodes this near the estimate (0: all)
   double prune_relative = 1e-3;           // hypotheses below this fraction of the best are dropped
   int max_hypotheses = 32;                // at most this many anchors propagate
 
@@ -122,6 +123,8 @@ struct NavParams {
                                       // the place's nearest goal node, while the resource is
                                       // seen (mProx >= plan_arrive_mprox_min)
   double plan_arrive_mprox_min = 0.3;
+  bool plan_goal_centre = false;      // arrive at the centre of a place's goal nodes (weighted by
+                                      // the association), not at its nearest node (planner.cpp)
   double plan_aim_reached_m = 0.3;    // a kept string-pulling aim this close is reached: aim further
   double plan_start_keep_m = 0.0;     // > 0: the path keeps the previous update's start node
                                       // while its cost is within this of the best start's

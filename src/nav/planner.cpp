@@ -124,6 +124,13 @@ void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int wh
     seeds.push_back({-params_.plan_decay_m * std::log(w), static_cast<int>(g)});
   }
   shortest_paths(seeds, f.phi, f.next);
+  double w_sum = 0.0;
+  f.cx_m = f.cy_m = 0.0;
+  for (int g : f.goals) {
+    const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
+    f.cx_m += n.assoc[r] * n.x_m, f.cy_m += n.assoc[r] * n.y_m, w_sum += n.assoc[r];
+  }
+  if (w_sum > 0.0) f.cx_m /= w_sum, f.cy_m /= w_sum;
 }
 
 double Navigation::pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
@@ -237,7 +244,14 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     for (int cur = start; cur >= 0 && path_.size() < static_cast<std::size_t>(map_.size()); cur = next_[static_cast<std::size_t>(cur)])
       path_.push_back(cur);
     int* aim = ctx.aims ? &(*ctx.aims)[r][c] : nullptr;
-    const double dir = pull_string(path_, x_m, y_m, sonar, aim);
+    double dir = pull_string(path_, x_m, y_m, sonar, aim);
+    // Standing on the place's last node (every path node within reach): with plan_goal_centre,
+    // toward the centre of the place's nodes, which surround the resource. A goal node can lie
+    // 1.1 m from its resource; on it the plan gave no direction, and exp 3.1's taxon alone
+    // (0.35 sqrt(Prox) m(E_P) < the striatum's 0.2 threshold at E_P = 0.5) selected none: the
+    // animat stood there until the test timed out (9 of 20 tests at seed 2).
+    if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > 0.1)
+      dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
     if (std::isnan(dir)) continue;
     add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox));
   }
@@ -256,6 +270,7 @@ double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m
     const Node& n = map_.nodes()[static_cast<std::size_t>(g)];
     d = std::min(d, std::hypot(n.x_m - x_m, n.y_m - y_m));
   }
+  if (params_.plan_goal_centre) d = std::hypot(field.cx_m - x_m, field.cy_m - y_m);
   return std::clamp(d / params_.plan_arrive_m, 0.0, 1.0);
 }
 
