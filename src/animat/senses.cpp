@@ -37,7 +37,7 @@ void sectors_from_rays(const std::vector<world::VisualSegment>& segs, int n, con
   }
 }
 
-// atan2 to within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded to the four
+// atan2 to within 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded to the four
 // quadrants): the camera's candidate rays only (they are 0.022 rad apart), never a result.
 double coarse_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);

@@ -14,7 +14,7 @@
 // up to d = 22.9 m, so no resource in any of our arenas (diagonals under 12 m) falls between
 // two rays; 5 rays per sector would be the minimum for 12 m (2.39 deg).
 // The rays are cast exactly: each segment is projected to the range of ray indices it spans
-// (two polynomial atan2 to 1e-5 rad, the range widened by two rays: a superset), and only those
+// (two polynomial atan2 to 1.2e-5 rad, the range widened by two rays: a superset), and only those
 // rays are intersected with it, keeping the nearest hit per ray; segments are cast nearest
 // first, and a ray already nearer than a segment skips it.
 // The result is identical, bit for bit, to intersecting every ray with every segment
