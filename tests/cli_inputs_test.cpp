@@ -68,7 +68,7 @@ TEST(Inputs, NoOutputFolderLeftAfterABadOutputPath) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
   EXPECT_FALSE(fs::exists(out));
   // A script's screenshot and record paths are checked before the first tick.
-  for (const std::string line : {"at 1 screenshot " + (d / "missing" / "s.png").string(),
+  for (const std::string& line : {"at 1 screenshot " + (d / "missing" / "s.png").string(),
                                  "at 1 record start " + (d / "missing" / "r.mp4").string()}) {
     write_file(d / "script.txt", line + "\n");
     expect_clean_error(run_animat(run + " --script " + q(d / "script.txt"), d), "script.txt:1");

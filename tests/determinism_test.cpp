@@ -27,7 +27,7 @@ using namespace animat::sim;
 namespace {
 
 constexpr long kTicks = 2000;  // 100 simulated seconds: the map grows, the loops select
-constexpr std::uint64_t kPinned = 0xb4130af3c7ac5812ull;
+constexpr std::uint64_t kPinned = 0x011689fdfb870af8ull;
 
 class Fnv1a {
  public:

@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <numeric>
 
+#include <nlohmann/json.hpp>
+
 #include "core/errors.hpp"
 #include "nav/navigation.hpp"
 #include "nav_synth.hpp"
@@ -540,6 +542,38 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
   const NavOutput& lo = loaded.update(w.sense(0.0));
   EXPECT_LT(std::hypot(lo.node_x_m - nav.output().node_x_m, lo.node_y_m - nav.output().node_y_m), 1.0);
   EXPECT_EQ(lo.d, 0.0);
+}
+
+// A place of three goal nodes in a row; the animat stands on the first one. Its path is that
+// node alone, so string pulling gives no direction and P(E) had no bump: the plan vanished on a
+// goal node 1.1 m from its resource (exp 3.1), where the taxon alone selected nothing. With
+// plan_goal_centre, the bump points at the place's weighted centre.
+TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
+  auto node = [](double x, double w) {
+    nlohmann::json n{{"assoc", {w, 0.0, 0.0}}, {"frontier", false}, {"gray", std::vector<int>(36, 100)},
+                     {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, 5.0)}, {"x_m", x}, {"y_m", 0.0}};
+    return n;
+  };
+  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}};
+  m["nodes"] = {node(0.0, 1.0), node(0.5, 1.0), node(1.0, 0.5)};
+  m["links"] = {{{"a", 0}, {"b", 1}, {"dx_m", 0.5}, {"dy_m", 0.0}}, {{"a", 1}, {"b", 2}, {"dx_m", 0.5}, {"dy_m", 0.0}}};
+  const auto dir = test::scratch_dir("nav_goal_centre");
+  const std::string path = (dir / "map.json").string();
+  test::write_file(path, m.dump());
+  for (const bool centre : {false, true}) {
+    NavParams p;
+    p.plan_goal_centre = centre;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    const Vec36 e = nav.planner_from(0, 0.0, 0.0)[static_cast<std::size_t>(ResourceType::E)];
+    const double peak = *std::max_element(e.begin(), e.end());
+    if (!centre) {
+      EXPECT_EQ(peak, 0.0);  // the trap: no direction at all
+      continue;
+    }
+    EXPECT_NEAR(peak, 1.0, 1e-12);  // on the goal: exp(-0 / decay)
+    EXPECT_NEAR(synth::peak(e), 0.0, 1e-9);  // east, toward the centre (0.4, 0)
+  }
 }
 
 // =================================================================================================

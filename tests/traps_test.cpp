@@ -5,9 +5,12 @@
 // many mapping seeds per scene the crossing test runs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 
+#include "sim/experiment.hpp"
 #include "sim/runner.hpp"
 #include "sim/simulation.hpp"
 #include "sim/traps.hpp"
@@ -118,4 +121,45 @@ TEST(MapLinks, NoLinkCrossesAWallInAnyShippedScene) {
     }
   }
   RecordProperty("links_checked", total);
+}
+
+namespace {
+
+// The largest distance between the navigation's estimate and the truth over a mapping run of
+// the scene at its own mapping seed (as the experiments build their maps).
+double worst_estimate_error(const world::Scene& scene, const nav::NavParams& nav, double duration_s) {
+  SimParams p;
+  p.seed = mapping_seed(scene);
+  p.phase = world::Phase::Mapping;
+  p.overrides.E = 1.0, p.overrides.Ep = 1.0;
+  p.nav = nav;
+  world::Scene sc = scene;
+  sc.saliences.preset = "exp1_2";  // as run_mappings
+  Simulation sim(sc, p);
+  double worst = 0.0;
+  while (sim.state().t_s < duration_s) {
+    sim.tick();
+    const auto& s = sim.state();
+    const double ex = sc.start.x_m + s.nav.x_m - s.pose.x_m, ey = sc.start.y_m + s.nav.y_m - s.pose.y_m;
+    worst = std::max(worst, std::hypot(ex, ey));
+  }
+  return worst;
+}
+
+}  // namespace
+
+// The T-maze's two dead ends look alike: at the scene's own mapping seed, a global search after a
+// sustained mismatch (standing on the right branch's E) re-localised the animat onto the left
+// end, 5.7 m away, at t = 460 s, and the map it then built was a mirror image (E associated on
+// the left). Searching only near the estimate (lost_radius_m, the simulation's 1.5 m) keeps it.
+TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
+  const world::Scene scene = shipped("exp3_tmaze_1.5.json");
+  ASSERT_EQ(scene.seed, 1u);  // the case traced
+  nav::NavParams before = SimParams{}.nav;  // the model when the trap was traced
+  before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
+  EXPECT_GT(worst_estimate_error(scene, before, 500.0), 5.0);  // the trap, reproduced
+  nav::NavParams radius_only = before;
+  radius_only.lost_radius_m = SimParams{}.nav.lost_radius_m;
+  EXPECT_LT(worst_estimate_error(scene, radius_only, 500.0), 1.0);
+  EXPECT_LT(worst_estimate_error(scene, SimParams{}.nav, 900.0), 1.0);  // the model now, the whole mapping run
 }

@@ -204,12 +204,12 @@ TEST(Scene, CaptionErrorsNameTheKeyPathAndWhatWasExpected) {
 
 TEST(Scene, CaptionAtStartInclusiveEndExclusiveLatestStartedWins) {
   const std::vector<Caption> c = {
-      {10, "A", 20},   // [10, 30)
-      {25, "B", 10},   // [25, 35): overlaps A, started later
-      {40, "C", 5},    // [40, 45)
-      {40, "D", 2},    // [40, 42): same start as C, later in the list
-      {50, "E", 100},  // [50, 150)
-      {60, "F", 5},    // [60, 65): inside E
+      {10, "A", 20, ""},   // [10, 30)
+      {25, "B", 10, ""},   // [25, 35): overlaps A, started later
+      {40, "C", 5, ""},    // [40, 45)
+      {40, "D", 2, ""},    // [40, 42): same start as C, later in the list
+      {50, "E", 100, ""},  // [50, 150)
+      {60, "F", 5, ""},    // [60, 65): inside E
   };
   EXPECT_EQ(caption_at(c, 0), "");
   EXPECT_EQ(caption_at(c, 9.999), "");

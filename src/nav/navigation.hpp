@@ -35,6 +35,11 @@
 //   anchor with probability 1. Likelihoods are computed for the nodes the prediction reaches
 //   (the others, holding only the floor's mass, cannot become the best node).
 //
+// - Lost: when the most probable node has not matched the perception for lost_after_s, the next
+//   update re-localises from a uniform prediction over the nodes within lost_radius_m of the
+//   estimate (all nodes with 0): a global search re-localised a T-maze animat onto the look-alike
+//   end of the other branch (navigation.cpp, lost_prior).
+//
 // Disorientation D in [0, 1]: D += (1 - D) d_rise_per_node at each creation; D *= exp(-dt/tau)
 // while the most probable node is "known" (created at least known_age_s ago, or loaded) and
 // matches the perception; unchanged otherwise. So it rises in unmapped regions and only falls
@@ -58,8 +63,11 @@
 // is free for the current sonars. P(res) is a bump of width plan_bump_sigma_rad at that
 // direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
 // proximity of the resource (sector k = allocentric k * 10 deg); P(res) is the maximum of the
-// places' bumps, so two E_P resources in two directions give two bumps. Goal fields are cached and
-// recomputed only when nodes, links, positions or associations change.
+// places' bumps, so two E_P resources in two directions give two bumps. Near a place the bump fades
+// (plan_arrive_m, while the resource is seen), measured to the place's association-weighted
+// centre with plan_goal_centre; standing on its last node (no path node beyond reach) the bump
+// then points at that centre, which lies among the nodes where the resource was usable. Goal
+// fields are cached and recomputed only when nodes, links, positions or associations change.
 // BKA: the same string pulling along the shortest path from the anchor to the nearest known
 // node (height 1), zero while the anchor is known. Expl: local novelty of points along each
 // direction, up to the sonar-measured obstacle (a point is novel when far from every node),
@@ -169,7 +177,7 @@ class Navigation {
   double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
                         double y_m, const SonarView& sonar, bool& ok) const;
   void compute_vectors(const Perception& in, double dt_s);
-  void random_walk(const Perception& in, double dt_s, Vec36& out);
+  void random_walk(const Perception& in, double dt_s, Vec36& out, double height);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   bool known(int i) const;
   void refresh_link_lengths() const;

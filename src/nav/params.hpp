@@ -87,7 +87,8 @@ struct NavParams {
   double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
   double expl_local_keep_min = 0.2;   // a kept focus direction stays while this novel (hysteresis)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
-  double expl_random_height = 0.5;    // height of the random-walk bump (no frontier, or no map)
+  double expl_random_height = 0.5;    // height of the random-walk bump without a map (condition B)
+  double expl_random_height_mapped = 0.5;  // ...and with a map that has no frontier left
   double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk
   double random_walk_blocked_m = 0.6;             // re-draw the walk's heading when the sonar
                                                   // in that direction reads less than this

@@ -13,7 +13,7 @@ using namespace detail;
 
 // ---- Navigation vectors -----------------------------------------------------------------------
 
-void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out) {
+void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out, double height) {
   std::normal_distribution<double> step(0.0, params_.random_walk_sigma_rad_per_sqrt_s * std::sqrt(dt_s));
   rw_heading_rad_ = wrap_neg_pi(rw_heading_rad_ + step(rng_));
   if (sonar_at(in, rw_heading_rad_) < params_.random_walk_blocked_m) {
@@ -26,7 +26,7 @@ void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out) {
     }
   }
   out.fill(0.0);
-  add_bump(out, rw_heading_rad_, params_.expl_random_height);
+  add_bump(out, rw_heading_rad_, height);
 }
 
 void Navigation::compute_vectors(const Perception& in, double dt_s) {
@@ -146,7 +146,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
       return;
     }
   }
-  random_walk(in, dt_s, out_.expl);
+  random_walk(in, dt_s, out_.expl, params_.expl_random_height_mapped);
 }
 
 // ---- Plan fusion (MODEL.md §3) ----------------------------------------------------------------

@@ -50,6 +50,7 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_focus = true;
   p.expl_frontier_height = 1.0;
   p.expl_random_height = 1.0;
+  p.expl_random_height_mapped = 1.0;
   p.closure_link_checked = true;  // no planned path through a wall after a wrong estimate
   p.plan_sonar_min = true;        // no string pulled past a wall end
   p.links_checked = true;         // no link through a wall, whatever made it
@@ -59,7 +60,10 @@ inline nav::NavParams simulation_nav_params() {
   p.plan_visibility_from_target = true;  // the aim does not turn with the body
   p.plan_start_keep_m = 0.5;      // no flip between two routes of nearly equal length
   p.expl_local_keep_min = 0.05;   // no flip between local novelty and a frontier
-  p.lost_after_s = 10.0;          // a stale estimate beyond a thin wall is dropped
+  p.lost_after_s = 10.0;          // a stale estimate beyond a thin wall is dropped...
+  p.lost_radius_m = 1.5;          // ...for a node near it, not a look-alike across the map
+  p.plan_goal_centre = true;      // no plan-less stand on a goal node away from the resource
+  p.hebb_forget_rate_per_s = 0.1; // exp 2.2's forgetting (the paper: "modifying the gain")
   return p;
 }
 
