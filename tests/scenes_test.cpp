@@ -139,7 +139,7 @@ TEST(Scenes, Exp2NewResourceNearTheFirstIntersection) {
     EXPECT_EQ(s->height_m, 6.0);
     EXPECT_DOUBLE_EQ(s->initial.E, 1.0);
     EXPECT_DOUBLE_EQ(s->initial.Ep, 0.5);
-    EXPECT_EQ(s->protocol.stop_on, "reload_Ep");
+    EXPECT_EQ(s->protocol.stop_on, world::StopOn::ReloadEp);
     EXPECT_GT(s->protocol.mapping_duration_s, 0.0);
   }
   // The same world; E_P2 absent while mapping in one, removed in the tests in the other.

@@ -355,7 +355,7 @@ TEST(World, StepIsDeterministic) {
 TEST(World, RejectsNonFiniteCommands) {
   World w(parse_scene(kBox, "box"));
   EXPECT_THROW(w.step(0.1, {true, std::nan("")}), std::runtime_error);
-  EXPECT_THROW(w.step(0.0, {true, 0.0}), std::runtime_error);
+  EXPECT_THROW(w.step(0.0, {true, 0.0}), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- resources

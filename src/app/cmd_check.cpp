@@ -61,7 +61,7 @@ void add_check_command(CLI::App& app, Action& run) {
                 s.noise.enabled ? "on" : "off");
     if (!s.protocol.experiment.empty())
       std::printf("  protocol %s: %d runs, stop on %s, cap %g s, mapping %g s, %zu rows\n", s.protocol.experiment.c_str(),
-                  s.protocol.runs, s.protocol.stop_on.c_str(), s.protocol.max_duration_s, s.protocol.mapping_duration_s,
+                  s.protocol.runs, world::stop_on_name(s.protocol.stop_on), s.protocol.max_duration_s, s.protocol.mapping_duration_s,
                   s.protocol.rows.size());
     if (!s.captions.empty()) {
       double first = s.captions[0].t_s, last = 0;

@@ -81,7 +81,7 @@ void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& out_dir,
       rs.params.absent = r.absent;
       rs.params.overrides = r.overrides;
       rs.rule.max_duration_s = s.protocol.max_duration_s;
-      rs.rule.stop_on_reload_ep = s.protocol.stop_on == "reload_Ep";
+      rs.rule.stop_on_reload_ep = s.protocol.stop_on == world::StopOn::ReloadEp;
       p.runs.push_back(rs);
     }
   }

@@ -324,7 +324,9 @@ void read_protocol(const Ctx& c, const json& j, Scene& s) {
   p.experiment = one_of(c, o.req("experiment"), o.at("experiment"),
                         {"exp1", "exp2_new", "exp2_exhausted", "exp3_danger", "exp3_tmaze", "none"});
   optional_into(o, "runs", p.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
-  optional_into(o, "stop_on", p.stop_on, [&](const json& v, const std::string& at) { return one_of(c, v, at, {"death", "reload_Ep"}); });
+  optional_into(o, "stop_on", p.stop_on, [&](const json& v, const std::string& at) {
+    return one_of(c, v, at, {kStopOnNames[0], kStopOnNames[1]}) == kStopOnNames[0] ? StopOn::Death : StopOn::ReloadEp;
+  });
   optional_into(o, "max_duration_s", p.max_duration_s, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1e9, true); });
   optional_into(o, "mapping_duration_s", p.mapping_duration_s, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 1e9); });
   if (const json* rows = o.opt("rows")) {

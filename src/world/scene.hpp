@@ -138,10 +138,15 @@ struct ProtocolRow {  // one condition of an experiment (a row of the paper's ta
   std::vector<std::string> absent;  // resource labels removed in this row (control runs)
 };
 
+// What ends a protocol's test: death (or the cap) only, or also the first ReloadE_P.
+enum class StopOn { Death, ReloadEp };
+inline constexpr const char* kStopOnNames[] = {"death", "reload_Ep"};  // the scene file's words
+inline const char* stop_on_name(StopOn s) { return kStopOnNames[static_cast<int>(s)]; }
+
 struct Protocol {
   std::string experiment;       // exp1 | exp2_new | exp2_exhausted | exp3_danger | exp3_tmaze | none
   int runs = 1;
-  std::string stop_on = "death";  // death | reload_Ep
+  StopOn stop_on = StopOn::Death;
   double max_duration_s = 14400;  // paper: four hours
   double mapping_duration_s = 0;  // 0: no mapping phase before the tests
   std::vector<ProtocolRow> rows;

@@ -56,7 +56,7 @@ World::World(const Scene& scene, Phase phase, const std::vector<std::string>& ab
 World::~World() = default;
 
 void World::step(double dt_s, const MotorCommand& cmd) {
-  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::runtime_error("world: step needs a finite dt > 0");
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("world: step needs a finite dt > 0");
   if (!std::isfinite(cmd.heading_rad))
     throw NonFiniteState("world: non-finite motor command heading at t = " + std::to_string(t_s_) + " s");
   // Turn first (at most turn_rate * dt), then drive at the speed the remaining error allows.
