@@ -12,6 +12,16 @@ namespace animat::nav::detail {
 
 inline constexpr double kSectorRad = kTwoPi / kCameraSectors;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+// Gaussian position kernels (prediction, seeding at a pose) are cut at this many sigmas.
+inline constexpr double kKernelCutSigmas = 3.0;
+// A node nearer than this to the animat is under it: it gives no direction to head for.
+inline constexpr double kUnderfootM = 0.05;
+// Standing this near a place's centre, the bump toward it stops (plan_goal_centre).
+inline constexpr double kCentreReachedM = 0.1;
+// Step of the "in mapped space" test along a string-pulling line.
+inline constexpr double kMappedStepM = 0.25;
+// Directions a new node's stored sonars are tested along for a frontier (every 30 deg).
+inline constexpr int kFrontierDirections = 12;
 
 // Current sonar range interpolated at allocentric direction dir (sonar k at heading + k 45 deg).
 inline double sonar_at(const Perception& in, double dir_rad) {

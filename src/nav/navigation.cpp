@@ -63,7 +63,7 @@ void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {
     const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
     const double d2 = (n.x_m - x_m) * (n.x_m - x_m) + (n.y_m - y_m) * (n.y_m - y_m);
     if (d2 < best2) best2 = d2, best = i;
-    if (d2 <= 9.0 * s2) p0_.push_back({i, std::exp(-0.5 * d2 / s2)});
+    if (d2 <= kKernelCutSigmas * kKernelCutSigmas * s2) p0_.push_back({i, std::exp(-0.5 * d2 / s2)});
   }
   if (p0_.empty()) p0_.push_back({best, 1.0});
   std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
@@ -140,7 +140,7 @@ void Navigation::localise(const Perception& in) {
     double sum = 0.0;
     for (const Hyp& h : p0_) {
       const Node& a = map_.nodes()[static_cast<std::size_t>(h.node)];
-      map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, 3.0 * s, [&](int j, double d2) {
+      map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, kKernelCutSigmas * s, [&](int j, double d2) {
         const double v = h.p * std::exp(-d2 * inv2s2);
         scratch_[static_cast<std::size_t>(j)] += v;
         sum += v;
@@ -366,9 +366,8 @@ bool Navigation::update_memory(const Perception& in, double dt_s) {
 
 bool Navigation::novel_direction_from_node(int i) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
-  constexpr int kDirs = 12;
-  for (int k = 0; k < kDirs; ++k) {
-    const double dir = k * kTwoPi / kDirs;
+  for (int k = 0; k < kFrontierDirections; ++k) {
+    const double dir = k * kTwoPi / kFrontierDirections;
     const double reach = std::min(params_.expl_range_m, map_.node_sonar(i).at(dir) - params_.expl_clearance_m);
     const double c = std::cos(dir), s = std::sin(dir);
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)

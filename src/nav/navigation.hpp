@@ -178,6 +178,12 @@ class Navigation {
                         double y_m, const SonarView& sonar, bool& ok) const;
   void compute_vectors(const Perception& in, double dt_s);
   void random_walk(const Perception& in, double dt_s, Vec36& out, double height);
+  // compute_vectors' stages (vectors.cpp).
+  void paths_from_anchor();
+  void bka_vector(double x, double y, const SonarView& sonar);
+  Vec36 local_novelty(double x, double y, const SonarView& sonar) const;
+  int focus_channel(const Vec36& raw, double raw_max) const;
+  void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   bool known(int i) const;
   void refresh_link_lengths() const;

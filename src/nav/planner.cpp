@@ -138,7 +138,7 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   // Aim at the farthest path node (path[0] is the start, at most plan_lookahead_m along the
   // path) whose straight line from the animat stays in mapped space (every point within
   // plan_corridor_m of some node: nodes are free places) and which the sonars see free that far
-  // (a thin wall between nodes). The first path node beyond 0.05 m is the fallback.
+  // (a thin wall between nodes). The first path node beyond kUnderfootM is the fallback.
   auto pos = [&](int i) {
     const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
     return std::pair{n.x_m, n.y_m};
@@ -163,13 +163,13 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     for (std::size_t k = 0; k <= last && k < path.size(); ++k)
       if (path[k] == *aim) kept = k;
   auto in_mapped_space = [&](double lx, double ly, double len) {
-    for (double r = 0.25; r < len; r += 0.25)
+    for (double r = kMappedStepM; r < len; r += kMappedStepM)
       if (!map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m)) return false;
     return true;
   };
   // With `aim`, nodes within plan_aim_reached_m are reached: aiming at the node the animat
   // stands on gives a direction that turns as it moves (the orbit of the issue).
-  const double reached_m = aim ? std::max(0.05, params_.plan_aim_reached_m) : 0.05;
+  const double reached_m = aim ? std::max(kUnderfootM, params_.plan_aim_reached_m) : kUnderfootM;
   for (std::size_t k = last + 1; k-- > 0;) {
     const auto [tx, ty] = pos(path[k]);
     const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
@@ -225,7 +225,7 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
       if (f == kInf) return;
       const double d = std::sqrt(d2);
       const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-      if (d > 0.05 && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+      if (d > kUnderfootM && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
       if (j == prev_start) kept = j, kept_cost = d + f;
       if (d + f < here) here = d + f, start = j;
     });
@@ -250,7 +250,7 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     // 1.1 m from its resource; on it the plan gave no direction, and exp 3.1's taxon alone
     // (0.35 sqrt(Prox) m(E_P) < the striatum's 0.2 threshold at E_P = 0.5) selected none: the
     // animat stood there until the test timed out (9 of 20 tests at seed 2).
-    if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > 0.1)
+    if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > kCentreReachedM)
       dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
     if (std::isnan(dir)) continue;
     add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox));

@@ -11,6 +11,22 @@ namespace animat::nav {
 
 using namespace detail;
 
+namespace {
+
+// The node with the least finite path length among those `wanted`; -1 if none (the first of
+// equals).
+template <class Wanted>
+int nearest_on_paths(const std::vector<double>& dist, Wanted wanted) {
+  int best = -1;
+  for (int g = 0; g < static_cast<int>(dist.size()); ++g)
+    if (wanted(g) && dist[static_cast<std::size_t>(g)] < kInf &&
+        (best < 0 || dist[static_cast<std::size_t>(g)] < dist[static_cast<std::size_t>(best)]))
+      best = g;
+  return best;
+}
+
+}  // namespace
+
 // ---- Navigation vectors -----------------------------------------------------------------------
 
 void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out, double height) {
@@ -43,33 +59,35 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
 
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
   out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
-  // Paths from the anchor, for BKA and the frontiers: computed only when one of them needs it.
-  auto paths_from_anchor = [&] {
-    if (anchor_field_node_ != anchor_) {
-      dijkstra(anchor_, dist_, prev_);
-      anchor_field_node_ = anchor_;
-    }
-  };
+  bka_vector(x, y, sonar);
+  expl_vector(in, dt_s, x, y, sonar);
+}
 
-  // BKA: toward the nearest known node, unless already in a known place.
-  out_.bka.fill(0.0);
-  if (!known(anchor_)) {
-    paths_from_anchor();
-    int best = -1;
-    for (int g = 0; g < map_.size(); ++g)
-      if (known(g) && dist_[static_cast<std::size_t>(g)] < kInf &&
-          (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
-        best = g;
-    bool ok = false;
-    if (best >= 0) {
-      const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
-      if (ok) add_bump(out_.bka, dir, 1.0);
-    }
+// Paths from the anchor, for BKA and the frontiers: computed only when one of them needs it.
+void Navigation::paths_from_anchor() {
+  if (anchor_field_node_ != anchor_) {
+    dijkstra(anchor_, dist_, prev_);
+    anchor_field_node_ = anchor_;
   }
+}
 
-  // Expl: local novelty along each direction, up to the obstacle the sonars see.
+// BKA: toward the nearest known node, unless already in a known place.
+void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
+  out_.bka.fill(0.0);
+  if (known(anchor_)) return;
+  paths_from_anchor();
+  const int best = nearest_on_paths(dist_, [&](int g) { return known(g); });
+  bool ok = false;
+  if (best >= 0) {
+    const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
+    if (ok) add_bump(out_.bka, dir, 1.0);
+  }
+}
+
+// Local novelty along each direction, up to the obstacle the sonars see: per direction, the
+// most novel sample point (0 within expl_novel_min_m of a node, 1 beyond expl_novel_full_m).
+Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar) const {
   Vec36 raw{};
-  double raw_max = 0.0;
   const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const double dir = static_cast<double>(k) * kSectorRad;
@@ -82,8 +100,30 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
       best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
     }
     raw[k] = best;
-    raw_max = std::max(raw_max, best);
   }
+  return raw;
+}
+
+// Among the directions at least half as novel as the most novel one, the best novelty less
+// expl_focus_turn_cost per pi radians away from the previous exploration direction.
+int Navigation::focus_channel(const Vec36& raw, double raw_max) const {
+  int best_k = -1;
+  double best_score = -1e300;
+  for (int k = 0; k < kCameraSectors; ++k) {
+    const double v = raw[static_cast<std::size_t>(k)];
+    if (v < 0.5 * raw_max) continue;
+    const double turn = std::abs(wrap_neg_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
+    const double score = v - params_.expl_focus_turn_cost * turn;
+    if (score > best_score) best_score = score, best_k = k;
+  }
+  return best_k;
+}
+
+// Expl: the local novelty (focused on one direction, or spread); without it, toward the nearest
+// frontier node; without one, a random walk.
+void Navigation::expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar) {
+  const Vec36 raw = local_novelty(x, y, sonar);
+  const double raw_max = *std::max_element(raw.begin(), raw.end());
   out_.expl.fill(0.0);
   // Hysteresis of the focus: a kept direction stays while its novelty is at least
   // expl_local_keep_min (below expl_local_min): the sonar-capped reach changes as the body turns,
@@ -104,16 +144,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
     // novel. Re-choosing at every update let the choice flip between two novel directions while
     // the animat turned in place (the sonar-capped reach of each direction changes as the body
     // rotates), and at 10 deg/s it then turned back and forth for ever (measured in exp1).
-    int best_k = -1;
-    if (keep) best_k = prev_k;
-    double best_score = -1e300;
-    for (int k = 0; k < kCameraSectors && !keep; ++k) {
-      const double v = raw[static_cast<std::size_t>(k)];
-      if (v < 0.5 * raw_max) continue;
-      const double turn = std::abs(wrap_neg_pi(k * kSectorRad - expl_dir_rad_)) / kPi;
-      const double score = v - params_.expl_focus_turn_cost * turn;
-      if (score > best_score) best_score = score, best_k = k;
-    }
+    const int best_k = keep ? prev_k : focus_channel(raw, raw_max);
     expl_dir_rad_ = best_k * kSectorRad;
     expl_dir_valid_ = true;
     add_bump(out_.expl, expl_dir_rad_, 1.0);  // a direction to take: full height (see above)
@@ -133,11 +164,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   expl_dir_valid_ = false;  // a new local focus is chosen afresh
   map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
   paths_from_anchor();
-  int best = -1;
-  for (int g = 0; g < map_.size(); ++g)
-    if (map_.nodes()[static_cast<std::size_t>(g)].frontier && dist_[static_cast<std::size_t>(g)] < kInf &&
-        (best < 0 || dist_[static_cast<std::size_t>(g)] < dist_[static_cast<std::size_t>(best)]))
-      best = g;
+  const int best = nearest_on_paths(dist_, [&](int g) { return map_.nodes()[static_cast<std::size_t>(g)].frontier; });
   if (best >= 0) {
     bool ok = false;
     const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
