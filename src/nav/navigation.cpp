@@ -129,6 +129,21 @@ void Navigation::update_no_map(const Perception& in, double dt_s) {
 // ---- Localisation -----------------------------------------------------------------------------
 
 void Navigation::localise(const Perception& in) {
+  predict();
+  correct(in);
+  const int best = static_cast<int>(std::max_element(post_.begin(), post_.end()) - post_.begin());
+  if (lost_) {
+    anchor_ = best;
+    off_x_ = off_y_ = 0.0;
+    lost_ = false;
+    rebuild_p0(best);
+    return;
+  }
+  if (best != anchor_) change_anchor(best);
+}
+
+// Prediction (design note): the anchor distribution moved by the offset, into scratch_.
+void Navigation::predict() {
   const auto n = static_cast<std::size_t>(map_.size());
   scratch_.assign(n, 0.0);
   const double off = std::hypot(off_x_, off_y_);
@@ -154,6 +169,11 @@ void Navigation::localise(const Perception& in) {
       std::fill(scratch_.begin(), scratch_.end(), 1.0 / static_cast<double>(n));
     }
   }
+}
+
+// Correction: the prediction times the perception's likelihood, into post_.
+void Navigation::correct(const Perception& in) {
+  const auto n = static_cast<std::size_t>(map_.size());
   post_.resize(n);
   double sum = 0.0;
   // Nodes that only hold the floor's mass cannot become the best one (their posterior is at
@@ -172,25 +192,22 @@ void Navigation::localise(const Perception& in) {
   } else {
     post_ = scratch_;  // the perception fits no node at all: keep the prediction
   }
-  const int best = static_cast<int>(std::max_element(post_.begin(), post_.end()) - post_.begin());
+}
 
-  auto rebuild_p0 = [&] {
-    p0_.clear();
-    const double pmax = post_[static_cast<std::size_t>(best)];
-    for (std::size_t j = 0; j < n; ++j)
-      if (post_[j] >= params_.prune_relative * pmax) p0_.push_back({static_cast<int>(j), post_[j]});
-    std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
-    if (static_cast<int>(p0_.size()) > params_.max_hypotheses) p0_.resize(static_cast<std::size_t>(params_.max_hypotheses));
-  };
+// The anchor distribution p0 from the posterior: pruned relative to the best, at most
+// max_hypotheses, most probable first.
+void Navigation::rebuild_p0(int best) {
+  p0_.clear();
+  const double pmax = post_[static_cast<std::size_t>(best)];
+  for (std::size_t j = 0; j < post_.size(); ++j)
+    if (post_[j] >= params_.prune_relative * pmax) p0_.push_back({static_cast<int>(j), post_[j]});
+  std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
+  if (static_cast<int>(p0_.size()) > params_.max_hypotheses) p0_.resize(static_cast<std::size_t>(params_.max_hypotheses));
+}
 
-  if (lost_) {
-    anchor_ = best;
-    off_x_ = off_y_ = 0.0;
-    lost_ = false;
-    rebuild_p0();
-    return;
-  }
-  if (best == anchor_) return;
+// The most probable node changed to `best`: a loop closure or a pull toward the pair's midpoint
+// (design note), then `best` is the anchor.
+void Navigation::change_anchor(int best) {
   const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
   const Node& b = map_.nodes()[static_cast<std::size_t>(best)];
   const double rx = a.x_m + off_x_ - b.x_m, ry = a.y_m + off_y_ - b.y_m, r = std::hypot(rx, ry);
@@ -226,7 +243,7 @@ void Navigation::localise(const Perception& in) {
     off_x_ = rx + ex, off_y_ = ry + ey;
   }
   anchor_ = best;
-  rebuild_p0();
+  rebuild_p0(best);
 }
 
 // The prediction once lost: uniform over the nodes within lost_radius_m of the estimate (all

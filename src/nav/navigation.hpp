@@ -165,6 +165,10 @@ class Navigation {
   void localise(const Perception& in);
   void maybe_create(const Perception& in);
   void check_lost(const Perception& in, double dt_s);
+  void predict();
+  void correct(const Perception& in);
+  void rebuild_p0(int best);
+  void change_anchor(int best);
   void lost_prior();  // the prediction once lost (lost_radius_m)
   double mismatch_s_ = 0.0;  // how long the anchor has not matched the perception (check_lost)
   void update_d(const Perception& in, double dt_s);
