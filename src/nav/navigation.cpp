@@ -254,7 +254,8 @@ void Navigation::lost_prior() {
   const auto n = static_cast<std::size_t>(map_.size());
   std::fill(scratch_.begin(), scratch_.end(), 0.0);
   int near = 0;
-  if (params_.lost_radius_m > 0.0) {
+  // A loaded map starts lost with no anchor (anchor_ = -1): that search is global.
+  if (params_.lost_radius_m > 0.0 && anchor_ >= 0 && anchor_ < map_.size()) {
     const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
     map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, params_.lost_radius_m, [&](int j, double) {
       scratch_[static_cast<std::size_t>(j)] = 1.0;
