@@ -574,6 +574,18 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
     EXPECT_NEAR(peak, 1.0, 1e-12);  // on the goal: exp(-0 / decay)
     EXPECT_NEAR(synth::peak(e), 0.0, 1e-9);  // east, toward the centre (0.4, 0)
   }
+  // A loaded map starts lost without an anchor: the first update searches every node even with
+  // a lost radius (it once read the anchor -1's position: caught under ASan).
+  NavParams p;
+  p.lost_radius_m = 1.5;
+  Navigation nav(p, 1);
+  nav.load_map(path);
+  Perception in;
+  in.camera_gray.fill(100);
+  in.sonar_m.fill(5.0);
+  const NavOutput& o = nav.update(in);
+  EXPECT_GE(o.node, 0);
+  EXPECT_LT(o.node, 3);
 }
 
 // =================================================================================================
