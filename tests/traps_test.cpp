@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
 
 #include "sim/experiment.hpp"
 #include "sim/runner.hpp"
@@ -27,16 +28,24 @@ world::Scene shipped(const std::string& file) {
   return world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + file);
 }
 
-// Runs a mapping-phase simulation (E = E_P = 1, exploration only, as the experiments' pre-built
-// maps are made) and returns how many links cross a wall, with their count.
-std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
+// A mapping-phase simulation (E = E_P = 1, exploration only), set up as sim::run_mapping makes
+// the experiments' pre-built maps.
+std::unique_ptr<Simulation> mapping_simulation(const world::Scene& scene, std::uint64_t seed,
+                                               const nav::NavParams& nav = SimParams{}.nav) {
   SimParams p;
   p.seed = seed;
   p.phase = world::Phase::Mapping;
   p.overrides.E = 1.0, p.overrides.Ep = 1.0;
+  p.nav = nav;
   world::Scene sc = scene;
-  sc.saliences.preset = "exp1_2";  // as run_mappings
-  Simulation sim(sc, p);
+  sc.saliences.preset = "exp1_2";  // as run_mapping
+  return std::make_unique<Simulation>(sc, p);
+}
+
+// Runs a mapping simulation and returns how many links cross a wall, with their count.
+std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
+  const auto owned = mapping_simulation(scene, seed);
+  Simulation& sim = *owned;
   std::map<int, world::Vec2> born;  // node index -> true position at creation
   while (sim.state().t_s < duration_s) {
     sim.tick();
@@ -127,15 +136,9 @@ namespace {
 
 // The largest distance between the navigation's estimate and the truth over a mapping run of
 // the scene at its own mapping seed (as the experiments build their maps).
-double worst_estimate_error(const world::Scene& scene, const nav::NavParams& nav, double duration_s) {
-  SimParams p;
-  p.seed = mapping_seed(scene);
-  p.phase = world::Phase::Mapping;
-  p.overrides.E = 1.0, p.overrides.Ep = 1.0;
-  p.nav = nav;
-  world::Scene sc = scene;
-  sc.saliences.preset = "exp1_2";  // as run_mappings
-  Simulation sim(sc, p);
+double worst_estimate_error(const world::Scene& sc, const nav::NavParams& nav, double duration_s) {
+  const auto owned = mapping_simulation(sc, mapping_seed(sc), nav);
+  Simulation& sim = *owned;
   double worst = 0.0;
   while (sim.state().t_s < duration_s) {
     sim.tick();
