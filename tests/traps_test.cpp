@@ -28,20 +28,6 @@ world::Scene shipped(const std::string& file) {
   return world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + file);
 }
 
-// A mapping-phase simulation (E = E_P = 1, exploration only), set up as sim::run_mapping makes
-// the experiments' pre-built maps.
-std::unique_ptr<Simulation> mapping_simulation(const world::Scene& scene, std::uint64_t seed,
-                                               const nav::NavParams& nav = SimParams{}.nav) {
-  SimParams p;
-  p.seed = seed;
-  p.phase = world::Phase::Mapping;
-  p.overrides.E = 1.0, p.overrides.Ep = 1.0;
-  p.nav = nav;
-  world::Scene sc = scene;
-  sc.saliences.preset = "exp1_2";  // as run_mapping
-  return std::make_unique<Simulation>(sc, p);
-}
-
 // Runs a mapping simulation and returns how many links cross a wall, with their count.
 std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
   const auto owned = mapping_simulation(scene, seed);

@@ -177,25 +177,30 @@ void parallel_for(int count, int jobs, const std::function<void(int)>& f, const 
 
 }  // namespace
 
-bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_s, const std::string& map_path,
-                 const std::atomic<bool>* interrupt) {
+std::unique_ptr<Simulation> mapping_simulation(const world::Scene& scene, std::uint64_t seed, const nav::NavParams& nav) {
   SimParams p;
   p.seed = seed;
   p.phase = world::Phase::Mapping;
   p.condition = Condition::A;
   p.overrides.E = 1.0;
   p.overrides.Ep = 1.0;
+  p.nav = nav;
   // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
   // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
   // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.
   // The paper only says the map was "previously built".
   world::Scene mapping_scene = scene;
   mapping_scene.saliences.preset = "exp1_2";
-  Simulation sim(mapping_scene, p);
+  return std::make_unique<Simulation>(mapping_scene, p);
+}
+
+bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_s, const std::string& map_path,
+                 const std::atomic<bool>* interrupt) {
+  const std::unique_ptr<Simulation> sim = mapping_simulation(scene, seed);
   StopRule rule;
   rule.max_duration_s = duration_s;
-  if (run_to_end(sim, rule, nullptr, interrupt).cause == EndCause::Interrupted) return false;
-  sim.save_map(map_path);
+  if (run_to_end(*sim, rule, nullptr, interrupt).cause == EndCause::Interrupted) return false;
+  sim->save_map(map_path);
   return true;
 }
 

@@ -20,6 +20,7 @@
 #pragma once
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,10 +83,14 @@ struct RunRow {
 
 using Progress = std::function<void(int done, int total)>;
 
-// One protocol mapping run (Phase::Mapping, condition A, E = E_P = 1, the exp1_2 ventral
-// weights) of `scene` for duration_s, its map saved to map_path unless `interrupt` cut it
-// (returns whether it saved); the seed of a scene's mapping run is mapping_seed(scene).
-// `animat render --protocol-map` uses the same run.
+// The protocol mapping run's simulation, set up in one place: Phase::Mapping, condition A,
+// E = E_P = 1 (nothing but exploration drives it), the exp1_2 ventral weights whatever the
+// scene's preset, from `seed`; `nav` replaces the navigation parameters (the trap tests').
+std::unique_ptr<Simulation> mapping_simulation(const world::Scene& scene, std::uint64_t seed,
+                                               const nav::NavParams& nav = simulation_nav_params());
+// One protocol mapping run (mapping_simulation) of `scene` for duration_s, its map saved to
+// map_path unless `interrupt` cut it (returns whether it saved); the seed of a scene's mapping
+// run is mapping_seed(scene). `animat render --protocol-map` uses the same run.
 bool run_mapping(const world::Scene& scene, std::uint64_t seed, double duration_s, const std::string& map_path,
                  const std::atomic<bool>* interrupt = nullptr);
 std::uint64_t mapping_seed(const world::Scene& scene);
