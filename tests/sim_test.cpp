@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -78,6 +79,34 @@ TEST(Simulation, NonFiniteStateEndsTheRunWithItsTick) {
   EXPECT_EQ(s.cause, EndCause::NonFinite);
   EXPECT_NE(s.error.find("non-finite simulation state at tick 2"), std::string::npos) << s.error;
   EXPECT_THROW(sim.tick(), NonFiniteState);  // the state stays non-finite; the exception is its own type
+}
+
+TEST(Simulation, RefusesWhatTheCommandLineRefuses) {
+  // One check each (world::override_error, step_error) for the command line and the
+  // constructor: an override out of its scene key's range and a step that is no whole number of
+  // BG steps are refused here too, in the same words (cli_sim_test has the command line's).
+  const world::Scene scene = room("", 0.5, 0.5);
+  auto error = [&](const SimParams& p) {
+    try {
+      Simulation sim(scene, p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  SimParams p;
+  p.overrides.fear = 1.5;
+  EXPECT_EQ(error(p), "Simulation: overrides.fear: expected a number in [0, 1], got 1.5");
+  p = SimParams{};
+  p.overrides.E = 0.0;  // death
+  EXPECT_EQ(error(p), "Simulation: overrides.E: expected a number in (0, 1], got 0");
+  p = SimParams{};
+  p.overrides.w_plan = 1.0;
+  p.overrides.fear = 1.0;
+  EXPECT_EQ(error(p), "accepted");
+  p = SimParams{};
+  p.tick_s = 0.0015;
+  EXPECT_NE(error(p).find("expected a whole number of BG steps of 0.001 s"), std::string::npos) << error(p);
 }
 
 TEST(Simulation, ReloadsEpThenEWhenBothAreInReachAndNeeded) {

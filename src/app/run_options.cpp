@@ -48,12 +48,7 @@ RunSetup make_run_setup(const RunArgs& a) {
   if (a.phase != "mapping" && a.phase != "test")
     throw InputError("--phase", "expected mapping or test, got '" + a.phase + "'");
   // The scene's own ranges (world::kOverrideFields), with the value as it was typed.
-  for (const world::OverrideField& f : world::kOverrideFields)
-    if (const std::optional<double>& v = a.overrides.*f.value; v && !world::override_allows(f, *v)) {
-      std::string got;
-      append_double(got, *v);
-      throw InputError(f.option, world::override_range(f) + ", got " + got);
-    }
+  if (const auto e = world::override_error(a.overrides)) throw InputError(e->field->option, e->message);
   r.params.tick_s = parse_duration_s(a.tick, "--tick");
   if (const std::string e = sim::step_error(r.params.tick_s, r.params.bg_dt_s); !e.empty()) throw InputError("--tick", e);
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it

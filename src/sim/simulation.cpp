@@ -87,6 +87,8 @@ Simulation::Simulation(const world::Scene& scene, const SimParams& params)
   if (const std::string e = step_error(params.tick_s, params.bg_dt_s); !e.empty())
     throw std::invalid_argument("Simulation: tick_s " + std::to_string(params.tick_s) + ": " + e);
   if (params.bg_dt_s > bg_preset_.gpr.tau_s) throw std::invalid_argument("Simulation: bg_dt_s must be <= the BG's tau");
+  if (const auto e = world::override_error(params.overrides))
+    throw std::invalid_argument(std::string("Simulation: overrides.") + e->field->key + ": " + e->message);
   bg_substeps_ = static_cast<int>(std::lround(params.tick_s / params.bg_dt_s));
 
   world_ = std::make_unique<world::World>(scene_, params.phase, params.absent);

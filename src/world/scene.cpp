@@ -43,6 +43,16 @@ bool override_allows(const OverrideField& f, double v) {
   return std::isfinite(v) && (f.lo_open ? v > f.lo : v >= f.lo) && v <= f.hi;
 }
 
+std::optional<OverrideError> override_error(const StateOverrides& o) {
+  for (const OverrideField& f : kOverrideFields)
+    if (const std::optional<double>& v = o.*f.value; v && !override_allows(f, *v)) {
+      std::string got = override_range(f) + ", got ";
+      append_double(got, *v);
+      return OverrideError{&f, got};
+    }
+  return std::nullopt;
+}
+
 int Scene::resource_index(const std::string& label) const {
   for (std::size_t i = 0; i < resources.size(); ++i)
     if (resources[i].label == label) return static_cast<int>(i);

@@ -101,6 +101,15 @@ const OverrideField& override_field(const char* key);
 // "expected a number in (0, 1]" for f: the one wording of every range error of an override.
 std::string override_range(const OverrideField& f);
 bool override_allows(const OverrideField& f, double v);
+// The first field of `o` outside its range, with the one wording of the error ("expected a
+// number in [0, 1], got 1.5"), or nullopt: the one check of a set of overrides, which the
+// command line (naming f.option) and sim::Simulation's constructor (naming f.key) share; the
+// scene loader reads each key against the same ranges.
+struct OverrideError {
+  const OverrideField* field;
+  std::string message;
+};
+std::optional<OverrideError> override_error(const StateOverrides& o);
 
 struct SalienceSpec {  // which appendix equations the control layer uses, and their weights
   std::string preset = "exp1_2";         // exp1_2 | exp3_1 | exp3_2
