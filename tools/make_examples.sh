@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Makes the pictures and videos in assets/examples/ (the README shows exp1_60s.png) with the
+# Makes the pictures and videos in assets/examples/ (the README shows exp1_reload.png) with the
 # renderer, from scenes/exp1.json (condition A, its seed 1) and its captions:
 #   exp1_60s.png         `animat render --at 60s`: exploring, the map's first nodes
 #   exp1_600s.png        `animat render --at 600s`: the map of ten minutes of exploration
@@ -14,6 +14,7 @@
 #   coupled_loops.mp4    the whole 4.5 s of assets/bg/coupled_shunt.csv at 0.5 simulated s
 #                        per video second (9 s of video)
 # Deterministic up to the video encoder: the same build writes the same frames.
+# About 70 s of wall time on the development machine (2 cores shared with other work).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -x build/animat ] || bash tools/build.sh release

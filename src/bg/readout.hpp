@@ -35,12 +35,14 @@ struct ReadoutParams {
   double dorsal_threshold = 0.005;
   // Chosen default: the ventral winner's EP/SNr is ~0.20 with the dorsal loop at rest and
   // >= 0.32 under any dorsal drive of 0.3 or more (MODEL.md §2, reproduced in
-  // tests/bg_test.cpp); unselected directions sit at 0.6-0.84. 0.26 lets the rest winner
-  // move the animat and stops it while a dorsal act is driven.
+  // tests/bg_test.cpp); unselected directions sit at 0.6-0.84, so any threshold in
+  // (0.19, 0.31) separates them. 0.30, not lower: the simulation's exploration drive gives a
+  // winner at 0.24-0.27, which 0.26 left standing still (src/bg/README.md, "Ventral readout").
   double ventral_threshold = 0.30;
-  // The simulation's default is LoopMax, margin 0.05 (sim::SimParams; README "ventral readout"): measured
-  // with `animat bg --loop coupled --persistence` (3 s, a 7-channel bump of peak h, dorsal drive
-  // d on one channel), the winner's output and the others' are (winner / others):
+  // The simulation's default is LoopMax, margin 0.05 (sim::simulation_readout; src/sim/README.md,
+  // "Ventral margin"). Measured with `animat bg --loop coupled --persistence` (3 s, a 7-channel
+  // bump of peak h, dorsal drive d on one channel), the winner's output and the others' are
+  // (winner / others):
   //   d \ h   0.2          0.3          0.5          0.8
   //   0      0.256/0.36   0.228/0.44   0.180/0.60   0.124/0.84
   //   0.2    0.337/0.44   0.308/0.52   0.262/0.67   0.206/0.90

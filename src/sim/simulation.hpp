@@ -84,14 +84,14 @@ struct SimParams {
   world::StateOverrides overrides;  // of the scene's initial state and weights (protocol rows, CLI)
   std::string map_in;            // load this map before the first tick (experiments 2 and 3)
   // Navigation parameters; use_map is set from the condition. The simulation's defaults differ
-  // from NavParams' (README, "Exploration drive" and "Ventral readout"): Expl focused on one
+  // from NavParams' (src/sim/README.md, "Choices where the paper is silent"): Expl focused on one
   // direction, and the frontier and random-walk bumps at full height, because Expl enters the
   // ventral salience as 0.25 Expl and a weaker or flat drive disinhibits no channel; closure
   // links checked and conservative string pulling (simulation_nav_params).
   nav::NavParams nav = simulation_nav_params();
   ReflexParams reflex;
   // When the motor command does not translate although the ventral readout gives a heading
-  // (README, "Standing still while reloading"): Never = the paper's model, the
+  // (src/sim/README.md, "Stand rule"): Never = the paper's model, the
   // trans-subthalamic shunt alone stops the animat; Selected = while any dorsal act is executed;
   // Usable = while the executed act's resource is in reach (A(res) = 1, a perception variable),
   // so an act selected metres away (the appendix's mProx terms) does not freeze the animat.
