@@ -9,6 +9,7 @@
 #include "bg/gpr.hpp"
 #include "bg/presets.hpp"
 #include "bg/readout.hpp"
+#include "core/angles.hpp"
 #include "core/errors.hpp"
 
 using namespace animat::bg;
@@ -32,7 +33,7 @@ Eigen::ArrayXd two(double a, double b) {
   return v;
 }
 
-double deg(double rad) { return rad * 180.0 / M_PI; }
+double deg(double rad) { return animat::rad_to_deg(rad); }
 
 }  // namespace
 
@@ -357,8 +358,8 @@ TEST(Readout, RelativeVentralThresholdFollowsTheLoopAndIgnoresAUniformShift) {
   const auto h = ventral_heading_rad(ep, ventral_threshold_now(ep, rel));
   ASSERT_TRUE(h.has_value());
   // Channels 9 (0.13 below T) and 10 (0.03): the sum leans from 90 deg toward 100 deg; 8 is out.
-  const double expect = std::atan2(0.13 * std::sin(M_PI / 2) + 0.03 * std::sin(100 * M_PI / 180),
-                                   0.13 * std::cos(M_PI / 2) + 0.03 * std::cos(100 * M_PI / 180));
+  const double expect = std::atan2(0.13 * std::sin(animat::kPi / 2) + 0.03 * std::sin(animat::deg_to_rad(100)),
+                                   0.13 * std::cos(animat::kPi / 2) + 0.03 * std::cos(animat::deg_to_rad(100)));
   EXPECT_NEAR(*h, expect, 1e-12);
   // A shunt that lifts every output by the same amount changes nothing.
   const Eigen::ArrayXd lifted = ep + 0.2;

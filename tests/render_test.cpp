@@ -15,9 +15,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "bg/presets.hpp"
+#include "core/angles.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "render/bg_frame.hpp"
@@ -33,12 +33,12 @@
 #include "test_util.hpp"
 
 using namespace animat::render;
+using animat::kPi;
 namespace fs = std::filesystem;
 using animat::test::scratch_dir;
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr int kGoldenTolerance = 16;
 constexpr double kGoldenMaxFraction = 0.005;
 

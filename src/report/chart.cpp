@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core/angles.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 
@@ -55,7 +56,7 @@ class Painter {
     set(kInk);
     cairo_save(cr_);
     cairo_translate(cr_, cx - h / 2 + f.ascent, cy + w / 2);
-    cairo_rotate(cr_, -M_PI / 2);
+    cairo_rotate(cr_, -kPi / 2);
     cairo_move_to(cr_, 0, 0);
     cairo_show_text(cr_, s.c_str());
     cairo_restore(cr_);
@@ -221,7 +222,7 @@ void draw_symbol(cairo_t* cr, int symbol, double x, double y, const Rgb& c) {
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     cairo_stroke(cr);
   } else {
-    cairo_arc(cr, x, y, symbol == 1 ? 3.5 : 5.5, 0, 2 * M_PI);
+    cairo_arc(cr, x, y, symbol == 1 ? 3.5 : 5.5, 0, kTwoPi);
     cairo_fill(cr);
   }
   cairo_restore(cr);

@@ -12,8 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
+#include "core/angles.hpp"
 #include "render/capture.hpp"
 #include "render/draw_list.hpp"
 #include "render/gl_context.hpp"
@@ -21,10 +21,9 @@
 #include "render/video.hpp"
 
 using namespace animat::render;
+using animat::kPi;
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 FrameState busy_scene(double t) {
   FrameState s;
