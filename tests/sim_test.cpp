@@ -266,6 +266,40 @@ TEST(Experiment, ResultsDoNotDependOnJobs) {
   EXPECT_EQ(s0.size() + s1.size(), plan.runs.size());
 }
 
+TEST(Experiment, RunsCsvRoundTripsAndNamesTheBadField) {
+  // The header is a file format (a resumed experiment and `merge` read earlier files): pinned
+  // here as written. Every column comes back as written; a bad field names its line and column.
+  RunRow r;
+  r.index = 3, r.row = 1, r.replicate = 2;
+  r.row_label = "W_plan 0.55, again", r.scene = "exp2_new", r.condition = "A", r.end_cause = "reload_Ep";
+  r.choice = "Ep1", r.first_reload = "E1";
+  r.seed = 18446744073709551615ull;
+  r.survival_s = 60.05, r.distance_m = 12.5, r.stuck_s = 0.1, r.reflex_s = 7, r.wall_s = 0.25;
+  const std::string csv = rows_csv({r});
+  const std::string header =
+      "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,stuck_s,"
+      "reflex_s,wall_s\n";
+  EXPECT_EQ(csv, header + "3,1,W_plan 0.55; again,2,exp2_new,18446744073709551615,A,reload_Ep,60.05,Ep1,E1,12.5,0.1,7,0.25\n");
+  const std::vector<RunRow> back = parse_rows_csv(csv, "runs.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(rows_csv(back), csv);
+  EXPECT_EQ(back[0].seed, r.seed);
+  EXPECT_EQ(back[0].survival_s, 60.05);
+  auto error = [&](const std::string& text) {
+    try {
+      parse_rows_csv(text, "runs.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error(header + "3,1,x,2,s,nope,A,death,1,,,1,0,0,0\n").find("runs.csv:2:6"), std::string::npos)
+      << error(header + "3,1,x,2,s,nope,A,death,1,,,1,0,0,0\n");
+  EXPECT_NE(error(header + "3,1,x,2,s,7,A,death,1,,,1,0,zero,0\n").find("runs.csv:2:14"), std::string::npos);
+  EXPECT_NE(error(header + "3,1,x,2,s,7,A,death,1,,,1,0,0\n").find("expected 15 fields, got 14"), std::string::npos);
+  EXPECT_NE(error("index,row\n").find("bad header"), std::string::npos);
+}
+
 TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
   const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
   const auto d = test::scratch_dir("seeds");

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
@@ -274,28 +277,84 @@ std::vector<RunRow> run_experiment(const ExperimentPlan& plan, int jobs, int sha
 }
 
 namespace {
-// runs.csv: one header, its field count derived from it.
-constexpr const char* kRowsHeader =
-    "index,row,row_label,replicate,scene,seed,condition,end_cause,survival_s,choice,first_reload,distance_m,stuck_s,"
-    "reflex_s,wall_s";
-std::size_t rows_fields() { return static_cast<std::size_t>(std::count(kRowsHeader, kRowsHeader + std::char_traits<char>::length(kRowsHeader), ',')) + 1; }
+
+// runs.csv's columns in file order, named once: the header, the writer and the reader all walk
+// this table, so a column is added in one place and the field count follows from it.
+using RowField = std::variant<int RunRow::*, std::uint64_t RunRow::*, double RunRow::*, std::string RunRow::*>;
+struct RowColumn {
+  const char* name;
+  RowField field;
+};
+const RowColumn kRowColumns[] = {
+    {"index", &RunRow::index},          {"row", &RunRow::row},
+    {"row_label", &RunRow::row_label},  {"replicate", &RunRow::replicate},
+    {"scene", &RunRow::scene},          {"seed", &RunRow::seed},
+    {"condition", &RunRow::condition},  {"end_cause", &RunRow::end_cause},
+    {"survival_s", &RunRow::survival_s}, {"choice", &RunRow::choice},
+    {"first_reload", &RunRow::first_reload}, {"distance_m", &RunRow::distance_m},
+    {"stuck_s", &RunRow::stuck_s},      {"reflex_s", &RunRow::reflex_s},
+    {"wall_s", &RunRow::wall_s},
+};
+constexpr std::size_t kRowFields = std::size(kRowColumns);
+
+std::string rows_header() {
+  std::string h;
+  // Built with append(): GCC 12's -Wrestrict misfires on `h += "," + std::string(name)`.
+  for (const RowColumn& c : kRowColumns) h.append(h.empty() ? "" : ",").append(c.name);
+  return h;
+}
+
+void append_field(std::string& out, const RunRow& r, const RowField& field) {
+  std::visit(
+      [&](auto member) {
+        const auto& v = r.*member;
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, double>) {
+          append_double(out, v);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          std::string text = v;  // the analysis takes labels from the plan; keep the CSV flat
+          std::replace(text.begin(), text.end(), ',', ';');
+          out += text;
+        } else {
+          out += std::to_string(v);
+        }
+      },
+      field);
+}
+
+// Field c (0-based) of line n into its column of r; InputError naming the file, line and column.
+void read_field(RunRow& r, const RowField& field, std::string_view text, const std::string& file, long n, int c) {
+  std::visit(
+      [&](auto member) {
+        auto& v = r.*member;
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          v = std::string(text);
+        } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+          try {
+            v = std::stoull(std::string(text));
+          } catch (...) {
+            throw InputError(location(file, n, c + 1), "expected an unsigned seed, got '" + std::string(text) + "'");
+          }
+        } else {
+          const auto x = parse_finite(text);
+          if (!x) throw InputError(location(file, n, c + 1), "expected a number, got '" + std::string(text) + "'");
+          v = static_cast<T>(*x);
+        }
+      },
+      field);
+}
+
 }  // namespace
 
 std::string rows_csv(const std::vector<RunRow>& rows) {
-  std::string out = std::string(kRowsHeader) + '\n';
+  std::string out = rows_header() + '\n';
   for (const auto& r : rows) {
-    std::string label = r.row_label;  // the analysis takes labels from the plan; keep the CSV flat
-    std::replace(label.begin(), label.end(), ',', ';');
-    out += std::to_string(r.index) + ',' + std::to_string(r.row) + ',' + label + ',' + std::to_string(r.replicate) +
-           ',' + r.scene + ',' + std::to_string(r.seed) + ',' + r.condition + ',' + r.end_cause + ',';
-    append_double(out, r.survival_s);
-    out += ',' + r.choice + ',' + r.first_reload + ',';
-    for (double v : {r.distance_m, r.stuck_s, r.reflex_s, r.wall_s}) {
-      append_double(out, v);
+    for (const RowColumn& c : kRowColumns) {
+      append_field(out, r, c.field);
       out += ',';
     }
-    out.pop_back();
-    out += '\n';
+    out.back() = '\n';
   }
   return out;
 }
@@ -305,7 +364,7 @@ std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& f
   std::istringstream in(text);
   std::string line;
   long n = 0;
-  const std::string header = kRowsHeader;
+  const std::string header = rows_header();
   while (std::getline(in, line)) {
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -314,34 +373,11 @@ std::vector<RunRow> parse_rows_csv(const std::string& text, const std::string& f
       continue;
     }
     if (line.empty()) continue;
-    auto f = split_csv_line(line);
-    if (f.size() != rows_fields())
-      throw InputError(location(file, n), "expected " + std::to_string(rows_fields()) + " fields, got " + std::to_string(f.size()));
-    auto num = [&](int c) {
-      auto v = parse_finite(f[c]);
-      if (!v) throw InputError(location(file, n, c + 1), "expected a number, got '" + std::string(f[c]) + "'");
-      return *v;
-    };
+    const auto f = split_csv_line(line);
+    if (f.size() != kRowFields)
+      throw InputError(location(file, n), "expected " + std::to_string(kRowFields) + " fields, got " + std::to_string(f.size()));
     RunRow r;
-    r.index = static_cast<int>(num(0));
-    r.row = static_cast<int>(num(1));
-    r.row_label = f[2];
-    r.replicate = static_cast<int>(num(3));
-    r.scene = f[4];
-    try {
-      r.seed = std::stoull(std::string(f[5]));
-    } catch (...) {
-      throw InputError(location(file, n, 6), "expected an unsigned seed, got '" + std::string(f[5]) + "'");
-    }
-    r.condition = f[6];
-    r.end_cause = f[7];
-    r.survival_s = num(8);
-    r.choice = f[9];
-    r.first_reload = f[10];
-    r.distance_m = num(11);
-    r.stuck_s = num(12);
-    r.reflex_s = num(13);
-    r.wall_s = num(14);
+    for (std::size_t c = 0; c < kRowFields; ++c) read_field(r, kRowColumns[c].field, f[c], file, n, static_cast<int>(c));
     rows.push_back(r);
   }
   if (n == 0) throw InputError(file, "empty file: expected the runs.csv header");
