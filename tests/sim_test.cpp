@@ -330,6 +330,18 @@ TEST(Experiment, EveryRowOfThePapersTableIsARowOfItsPlan) {
   }
 }
 
+TEST(Experiment, EveryChoiceSceneHasBothChoiceResources) {
+  // A test's choice is the label of the E_P it reloaded from; the analysis counts sim::choice's
+  // two labels: a scene that named them otherwise would count every test as "neither".
+  const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+  const auto d = test::scratch_dir("choice_labels");
+  for (const char* e : {"exp2_new", "exp2_exhausted", "exp3_danger", "exp3_tmaze"})
+    for (const world::Scene& sc : plan_experiment(e, scenes, 1, 1.0, d.string()).scenes) {
+      EXPECT_GE(sc.resource_index(choice::kFirst), 0) << e << ": " << sc.name;
+      EXPECT_GE(sc.resource_index(choice::kSecond), 0) << e << ": " << sc.name;
+    }
+}
+
 TEST(Experiment, UnknownExperimentIsAnInputError) {
   EXPECT_THROW(plan_experiment("exp9", std::string(ANIMAT_SOURCE_DIR) + "/scenes", 0, 1.0, "/tmp"), InputError);
 }

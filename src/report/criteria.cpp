@@ -15,7 +15,7 @@ const Json* row(const Json& r, const std::string& label) {
   return nullptr;
 }
 
-// count(row) > half of its runs, for count key "Ep1" or "Ep2".
+// count(row) > half of its runs, for count key sim::choice::kFirst or kSecond.
 std::optional<bool> majority(const Json& r, const std::string& label, const char* key) {
   const Json* x = row(r, label);
   if (!x || (*x)["runs"].get<int>() == 0) return std::nullopt;
@@ -31,7 +31,7 @@ std::optional<int> count(const Json& r, const std::string& label, const char* ke
 std::optional<double> share(const Json& r, const std::string& label) {
   const Json* x = row(r, label);
   if (!x || (*x)["runs"].get<int>() == 0) return std::nullopt;
-  return (*x)["Ep1"].get<double>() / (*x)["runs"].get<int>();
+  return (*x)[sim::choice::kFirst].get<double>() / (*x)["runs"].get<int>();
 }
 
 std::optional<bool> both(std::optional<bool> a, std::optional<bool> b) {
@@ -50,10 +50,10 @@ std::vector<Criterion> make() {
                  if (!r.contains("A")) return std::nullopt;
                  return r["A"]["median_s"].get<double>() >= 10000;
                }});
-  c.push_back({"exp2_new", "E_P1 the majority at W_plan 0.65", [](const Json& r) { return majority(r, sim::row::kWPlan065, "Ep1"); }});
-  c.push_back({"exp2_new", "E_P2 the majority at W_plan 0.45", [](const Json& r) { return majority(r, sim::row::kWPlan045, "Ep2"); }});
+  c.push_back({"exp2_new", "E_P1 the majority at W_plan 0.65", [](const Json& r) { return majority(r, sim::row::kWPlan065, sim::choice::kFirst); }});
+  c.push_back({"exp2_new", "E_P2 the majority at W_plan 0.45", [](const Json& r) { return majority(r, sim::row::kWPlan045, sim::choice::kSecond); }});
   c.push_back({"exp2_new", "E_P1 count not rising as W_plan falls", [](const Json& r) -> std::optional<bool> {
-                 auto a = count(r, sim::row::kWPlan065, "Ep1"), b = count(r, sim::row::kWPlan055, "Ep1"), d = count(r, sim::row::kWPlan045, "Ep1");
+                 auto a = count(r, sim::row::kWPlan065, sim::choice::kFirst), b = count(r, sim::row::kWPlan055, sim::choice::kFirst), d = count(r, sim::row::kWPlan045, sim::choice::kFirst);
                  if (!a || !b || !d) return std::nullopt;
                  return *a >= *b && *b >= *d;
                }});
@@ -76,16 +76,16 @@ std::vector<Criterion> make() {
                  if (!lo || !hi || !r.contains("fisher")) return std::nullopt;
                  return r["fisher"]["p_two_sided"].get<double>() < 0.01 && *lo > *hi;
                }});
-  c.push_back({"exp3_danger", "E_P2 the majority at E_P 0.5", [](const Json& r) { return majority(r, sim::row::kDangerEp05, "Ep2"); }});
+  c.push_back({"exp3_danger", "E_P2 the majority at E_P 0.5", [](const Json& r) { return majority(r, sim::row::kDangerEp05, sim::choice::kSecond); }});
   c.push_back({"exp3_danger", "no-DA controls >= 90 % E_P1", [](const Json& r) -> std::optional<bool> {
                  auto a = share(r, sim::row::kNoDangerEp05), b = share(r, sim::row::kNoDangerEp01);
                  if (!a || !b) return std::nullopt;
                  return *a >= 0.9 - 1e-9 && *b >= 0.9 - 1e-9;
                }});
   c.push_back({"exp3_tmaze", "right the majority at ratio 1 and 1.5",
-               [](const Json& r) { return both(majority(r, sim::row::kTmaze1, "Ep2"), majority(r, sim::row::kTmaze15, "Ep2")); }});
+               [](const Json& r) { return both(majority(r, sim::row::kTmaze1, sim::choice::kSecond), majority(r, sim::row::kTmaze15, sim::choice::kSecond)); }});
   c.push_back({"exp3_tmaze", "fewer rights at ratio 2 than at 1", [](const Json& r) -> std::optional<bool> {
-                 auto one = count(r, sim::row::kTmaze1, "Ep2"), two = count(r, sim::row::kTmaze2, "Ep2");
+                 auto one = count(r, sim::row::kTmaze1, sim::choice::kSecond), two = count(r, sim::row::kTmaze2, sim::choice::kSecond);
                  if (!one || !two) return std::nullopt;
                  return *two < *one;
                }});

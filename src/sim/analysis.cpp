@@ -54,8 +54,8 @@ std::vector<ChoiceRow> choice_rows(const std::vector<RunRow>& rows, const Experi
     if (r.row < 0 || r.row >= static_cast<int>(out.size())) continue;
     ChoiceRow& c = out[r.row];
     ++c.runs;
-    if (r.choice == "Ep1") ++c.first;
-    else if (r.choice == "Ep2") ++c.second;
+    if (r.choice == choice::kFirst) ++c.first;
+    else if (r.choice == choice::kSecond) ++c.second;
     else ++c.other;
   }
   return out;
@@ -191,7 +191,7 @@ Analysis analyse_choices(const std::string& name, const std::vector<RunRow>& row
     const PaperChoice* p = paper_choice(name, c.label);
     auto [said, pv] = compare_row(c, p);
     const Interval ci = wilson_interval(c.first, c.runs);
-    a.results["rows"].push_back({{"row", c.label}, {"runs", c.runs}, {"Ep1", c.first}, {"Ep2", c.second}, {"other", c.other},
+    a.results["rows"].push_back({{"row", c.label}, {"runs", c.runs}, {choice::kFirst, c.first}, {choice::kSecond, c.second}, {"other", c.other},
                                  {"Ep1_share_ci", interval_json(ci)}, {"fisher_vs_paper_p", pv}});
     if (p) a.results["paper"][c.label] = {p->first, p->second};
     t.rows.push_back({c.label, paper_counts(p), std::to_string(c.first) + " / " + std::to_string(c.second), std::to_string(c.other),
@@ -214,7 +214,7 @@ Analysis analyse_choices(const std::string& name, const std::vector<RunRow>& row
 
 // The most direct path start -> E_P2 -> E_P1, driven with the world's own kinematics.
 std::pair<double, double> direct_path(const world::Scene& s) {
-  const int i1 = s.resource_index("Ep1"), i2 = s.resource_index("Ep2");
+  const int i1 = s.resource_index(choice::kFirst), i2 = s.resource_index(choice::kSecond);
   if (i1 < 0 || i2 < 0) return {-1, -1};
   // Clearance: the body radius plus 5 cm, so the driven disc does not scrape the walls.
   const world::FreeSpace space(s, 0.05, s.body.radius_m + 0.05);
@@ -233,7 +233,7 @@ Analysis analyse_exhausted(const std::vector<RunRow>& rows, const ExperimentPlan
   const auto [direct_s, direct_m] = direct_path(plan.scenes.at(0));
   std::vector<double> forget;
   for (const auto& r : rows)
-    if (r.choice == "Ep1") forget.push_back(r.survival_s - direct_s);
+    if (r.choice == choice::kFirst) forget.push_back(r.survival_s - direct_s);
   const int reached = static_cast<int>(forget.size()), runs = static_cast<int>(rows.size());
   const Summary f = summarize(forget);
   const MedianInterval mi = median_interval(forget);

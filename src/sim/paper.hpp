@@ -28,6 +28,15 @@ inline constexpr const char* kTmaze15 = "exp3_tmaze_1.5";
 inline constexpr const char* kTmaze2 = "exp3_tmaze_2";
 }  // namespace row
 
+// The labels the choice experiments' scenes give their two E_P resources (exp 2: E_P1 and E_P2;
+// exp 3.1: the nearer E_P1 and the farther E_P2; the T-maze: Ep1 left, Ep2 right), named once:
+// a test's `choice` in runs.csv is one of them, results.json counts by them, and the report's
+// criteria read those counts. sim_test checks that every such scene has both.
+namespace choice {
+inline constexpr const char* kFirst = "Ep1";
+inline constexpr const char* kSecond = "Ep2";
+}  // namespace choice
+
 struct PaperChoice {
   std::string experiment;  // exp2_new, exp3_danger, exp3_tmaze
   std::string row;         // our row label (sim::plan_experiment)
