@@ -124,7 +124,9 @@ TEST(Script, BadLinesAreOneLineErrorsNamingTheLine) {
   EXPECT_EQ(parse_error("at 1 set W_plan x\n"), "s.txt:1: expected a number, got 'x'");
   EXPECT_EQ(parse_error("at 1 set E 1.5\n"), "s.txt:1: E must be in [0, 1], got 1.5");
   EXPECT_EQ(parse_error("at 1 set Fear -1\n"), "s.txt:1: Fear must be >= 0, got -1");
-  EXPECT_EQ(parse_error("at 1 set W_tax 1\n").substr(0, 35), "s.txt:1: unknown parameter 'W_tax' ");
+  EXPECT_EQ(parse_error("at 1 set W_tax 1\n"), "s.txt:1: unknown parameter 'W_tax' (expected W_plan, W_taxon, Fear, E, Ep or gain)");
+  EXPECT_EQ(parse_error("at 1 jmp\n"), "s.txt:1: unknown action 'jmp' (expected pause, resume, quit, step, speed, jump, set, "
+                                       "screenshot, record, layer, move, remove, restore, add, plot)");
   EXPECT_EQ(parse_error("at 1 speed 0.01\n"), "s.txt:1: expected a speed in [0.1, 1000] or max, got 0.01");
   EXPECT_EQ(parse_error("at 1 step 0\n"), "s.txt:1: expected a whole step count in [1, 10000000], got 0");
   EXPECT_EQ(parse_error("at 1 step 2 frames\n"), "s.txt:1: expected tick or bg, got 'frames'");

@@ -1,14 +1,17 @@
 // Script parser and its checks (see script.hpp for the format).
 #include "sim/script.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "control/saliences.hpp"
 #include "core/csv.hpp"
@@ -17,22 +20,33 @@
 
 namespace animat::sim {
 
+namespace {
+
+// The live parameters' script words, named once: the parser reads them, format_action and the
+// error message list them (E_P is also read as Ep).
+constexpr std::pair<LiveParam, const char*> kLiveParams[] = {
+    {LiveParam::WPlan, "W_plan"}, {LiveParam::WTaxon, "W_taxon"}, {LiveParam::Fear, "Fear"},
+    {LiveParam::E, "E"},          {LiveParam::Ep, "Ep"},          {LiveParam::Gain, "gain"},
+};
+
+// "a, b or c" (or "a, b, c" with `last` ", ") of the names in a table.
+template <typename Table, typename Name>
+std::string listed(const Table& table, Name name, const char* last) {
+  std::string s;
+  const std::size_t n = std::size(table);
+  for (std::size_t i = 0; i < n; ++i) s += (i == 0 ? "" : i + 1 == n ? last : ", ") + std::string(name(table[i]));
+  return s;
+}
+
+}  // namespace
+
 const char* live_param_name(LiveParam p) {
-  switch (p) {
-    case LiveParam::WPlan: return "W_plan";
-    case LiveParam::WTaxon: return "W_taxon";
-    case LiveParam::Fear: return "Fear";
-    case LiveParam::E: return "E";
-    case LiveParam::Ep: return "Ep";
-    case LiveParam::Gain: return "gain";
-  }
+  for (const auto& [param, name] : kLiveParams)
+    if (param == p) return name;
   return "?";
 }
 
 namespace {
-
-constexpr const char* kActions =
-    "pause, resume, quit, step, speed, jump, set, screenshot, record, layer, move, remove, restore, add, plot";
 
 struct LineParser {
   std::string where;
@@ -66,101 +80,147 @@ double parse_value(LineParser& p, LiveParam param) {
   return v;
 }
 
+// One reader per action: the arguments after the action's name, into `a` (kind set).
+struct ActionContext {
+  LineParser& p;
+  ScriptAction& a;
+  const LayerCheck& check_layer;
+};
+
+void read_step(ActionContext& c) {
+  LineParser& p = c.p;
+  if (p.more() && p.tok[p.next] != "tick" && p.tok[p.next] != "bg") {
+    const double n = p.number("a step count");
+    if (!(n >= 1 && n <= 1e7 && n == std::floor(n))) p.fail("expected a whole step count in [1, 10000000], got " + p.tok[p.next - 1]);
+    c.a.count = static_cast<long>(n);
+  }
+  if (p.more()) {
+    const std::string& u = p.word("tick or bg");
+    if (u == "tick") c.a.unit = StepUnit::Tick;
+    else if (u == "bg") c.a.unit = StepUnit::Bg;
+    else p.fail("expected tick or bg, got '" + u + "'");
+  }
+}
+
+void read_speed(ActionContext& c) {
+  LineParser& p = c.p;
+  if (p.more() && p.tok[p.next] == "max") {
+    ++p.next;
+    c.a.value = std::numeric_limits<double>::infinity();
+    return;
+  }
+  c.a.value = p.number("a speed factor or max");
+  if (!(c.a.value >= kMinSpeed && c.a.value <= kMaxSpeed)) p.fail("expected a speed in [0.1, 1000] or max, got " + p.tok[p.next - 1]);
+}
+
+void read_jump(ActionContext& c) {
+  c.a.value = parse_duration_s(c.p.word("a time"), c.p.where);
+  if (c.a.value < c.a.at_s) c.p.fail("jump goes forward only: " + c.p.tok[c.p.next - 1] + " is before the action's time");
+}
+
+void read_set(ActionContext& c) {
+  const std::string& what = c.p.word("a parameter");
+  const auto* found = std::find_if(std::begin(kLiveParams), std::end(kLiveParams), [&](const auto& e) { return what == e.second; });
+  if (found != std::end(kLiveParams)) c.a.param = found->first;
+  else if (what == "E_P") c.a.param = LiveParam::Ep;
+  else c.p.fail("unknown parameter '" + what + "' (expected " + listed(kLiveParams, [](const auto& e) { return e.second; }, " or ") + ")");
+  c.a.value = parse_value(c.p, c.a.param);
+}
+
+void read_screenshot(ActionContext& c) { c.a.text = c.p.word("a PNG file name"); }
+
+void read_record(ActionContext& c) {
+  const std::string& what = c.p.word("start or stop");
+  if (what == "start") {
+    c.a.kind = ActionKind::RecordStart;
+    c.a.text = c.p.word("a video file name");
+  } else if (what == "stop") {
+    c.a.kind = ActionKind::RecordStop;
+  } else {
+    c.p.fail("expected 'record start FILE' or 'record stop', got '" + what + "'");
+  }
+}
+
+void read_layer(ActionContext& c) {
+  c.a.text = c.p.word("a layer name");
+  if (c.check_layer) c.check_layer(c.a.text, c.p.where);
+  const std::string& v = c.p.word("on or off");
+  if (v != "on" && v != "off") c.p.fail("expected on or off, got '" + v + "'");
+  c.a.on = v == "on";
+}
+
+void read_position(ActionContext& c) {
+  c.a.x_m = c.p.number("x in metres");
+  c.a.y_m = c.p.number("y in metres");
+}
+
+void read_label(ActionContext& c) { c.a.text = c.p.word("a resource label"); }
+
+void read_move(ActionContext& c) {
+  read_label(c);
+  read_position(c);
+}
+
+void read_add(ActionContext& c) {
+  const std::string& t = c.p.word("a resource type");
+  int k = 0;
+  while (k < kResourceTypes && t != world::resource_type_name(static_cast<ResourceType>(k))) ++k;
+  if (k == kResourceTypes) c.p.fail("unknown resource type '" + t + "' (expected E, Ep or DA)");
+  c.a.type = static_cast<ResourceType>(k);
+  read_label(c);
+  read_position(c);
+}
+
+void read_plot(ActionContext& c) {
+  ScriptAction& a = c.a;
+  a.text = c.p.word("dorsal or ventral");
+  if (a.text != "dorsal" && a.text != "ventral") c.p.fail("expected dorsal or ventral, got '" + a.text + "'");
+  const int n = a.text == "dorsal" ? control::kDorsalChannels : control::kVentralChannels;
+  const double k = c.p.number("a channel number");
+  if (!(k >= 0 && k < n && k == std::floor(k)))
+    c.p.fail("expected a " + a.text + " channel in 0.." + std::to_string(n - 1) + ", got " + c.p.tok[c.p.next - 1]);
+  a.channel = static_cast<int>(k);
+}
+
+void read_nothing(ActionContext&) {}
+
+// The actions, named once (the parser and its error message): the kind a name gives and the
+// reader of its arguments (`record` picks its kind from its first argument).
+struct ActionSyntax {
+  const char* name;
+  ActionKind kind;
+  void (*read)(ActionContext&);
+};
+constexpr ActionSyntax kActions[] = {
+    {"pause", ActionKind::Pause, read_nothing},
+    {"resume", ActionKind::Resume, read_nothing},
+    {"quit", ActionKind::Quit, read_nothing},
+    {"step", ActionKind::Step, read_step},
+    {"speed", ActionKind::Speed, read_speed},
+    {"jump", ActionKind::Jump, read_jump},
+    {"set", ActionKind::Set, read_set},
+    {"screenshot", ActionKind::Screenshot, read_screenshot},
+    {"record", ActionKind::RecordStart, read_record},
+    {"layer", ActionKind::Layer, read_layer},
+    {"move", ActionKind::Move, read_move},
+    {"remove", ActionKind::Remove, read_label},
+    {"restore", ActionKind::Restore, read_label},
+    {"add", ActionKind::Add, read_add},
+    {"plot", ActionKind::Plot, read_plot},
+};
+
 ScriptAction parse_line(LineParser& p, const LayerCheck& check_layer) {
   ScriptAction a;
   if (p.tok[0] != "at") p.fail("expected 'at TIME ACTION ...', got '" + p.tok[0] + "'");
   p.next = 1;
   a.at_s = parse_duration_s(p.word("a time"), p.where);
   const std::string& name = p.word("an action");
-  if (name == "pause") a.kind = ActionKind::Pause;
-  else if (name == "resume") a.kind = ActionKind::Resume;
-  else if (name == "quit") a.kind = ActionKind::Quit;
-  else if (name == "step") {
-    a.kind = ActionKind::Step;
-    if (p.more() && p.tok[p.next] != "tick" && p.tok[p.next] != "bg") {
-      const double n = p.number("a step count");
-      if (!(n >= 1 && n <= 1e7 && n == std::floor(n))) p.fail("expected a whole step count in [1, 10000000], got " + p.tok[p.next - 1]);
-      a.count = static_cast<long>(n);
-    }
-    if (p.more()) {
-      const std::string& u = p.word("tick or bg");
-      if (u == "tick") a.unit = StepUnit::Tick;
-      else if (u == "bg") a.unit = StepUnit::Bg;
-      else p.fail("expected tick or bg, got '" + u + "'");
-    }
-  } else if (name == "speed") {
-    a.kind = ActionKind::Speed;
-    if (p.more() && p.tok[p.next] == "max") {
-      ++p.next;
-      a.value = std::numeric_limits<double>::infinity();
-    } else {
-      a.value = p.number("a speed factor or max");
-      if (!(a.value >= kMinSpeed && a.value <= kMaxSpeed)) p.fail("expected a speed in [0.1, 1000] or max, got " + p.tok[p.next - 1]);
-    }
-  } else if (name == "jump") {
-    a.kind = ActionKind::Jump;
-    a.value = parse_duration_s(p.word("a time"), p.where);
-    if (a.value < a.at_s) p.fail("jump goes forward only: " + p.tok[p.next - 1] + " is before the action's time");
-  } else if (name == "set") {
-    a.kind = ActionKind::Set;
-    const std::string& what = p.word("a parameter");
-    if (what == "W_plan") a.param = LiveParam::WPlan;
-    else if (what == "W_taxon") a.param = LiveParam::WTaxon;
-    else if (what == "Fear") a.param = LiveParam::Fear;
-    else if (what == "E") a.param = LiveParam::E;
-    else if (what == "Ep" || what == "E_P") a.param = LiveParam::Ep;
-    else if (what == "gain") a.param = LiveParam::Gain;
-    else p.fail("unknown parameter '" + what + "' (expected W_plan, W_taxon, Fear, E, Ep or gain)");
-    a.value = parse_value(p, a.param);
-  } else if (name == "screenshot") {
-    a.kind = ActionKind::Screenshot;
-    a.text = p.word("a PNG file name");
-  } else if (name == "record") {
-    const std::string& what = p.word("start or stop");
-    if (what == "start") {
-      a.kind = ActionKind::RecordStart;
-      a.text = p.word("a video file name");
-    } else if (what == "stop") {
-      a.kind = ActionKind::RecordStop;
-    } else {
-      p.fail("expected 'record start FILE' or 'record stop', got '" + what + "'");
-    }
-  } else if (name == "layer") {
-    a.kind = ActionKind::Layer;
-    a.text = p.word("a layer name");
-    if (check_layer) check_layer(a.text, p.where);
-    const std::string& v = p.word("on or off");
-    if (v != "on" && v != "off") p.fail("expected on or off, got '" + v + "'");
-    a.on = v == "on";
-  } else if (name == "move" || name == "remove" || name == "restore") {
-    a.kind = name == "move" ? ActionKind::Move : name == "remove" ? ActionKind::Remove : ActionKind::Restore;
-    a.text = p.word("a resource label");
-    if (a.kind == ActionKind::Move) {
-      a.x_m = p.number("x in metres");
-      a.y_m = p.number("y in metres");
-    }
-  } else if (name == "add") {
-    a.kind = ActionKind::Add;
-    const std::string& t = p.word("a resource type");
-    if (t == "E") a.type = ResourceType::E;
-    else if (t == "Ep") a.type = ResourceType::Ep;
-    else if (t == "DA") a.type = ResourceType::DA;
-    else p.fail("unknown resource type '" + t + "' (expected E, Ep or DA)");
-    a.text = p.word("a resource label");
-    a.x_m = p.number("x in metres");
-    a.y_m = p.number("y in metres");
-  } else if (name == "plot") {
-    a.kind = ActionKind::Plot;
-    a.text = p.word("dorsal or ventral");
-    if (a.text != "dorsal" && a.text != "ventral") p.fail("expected dorsal or ventral, got '" + a.text + "'");
-    const int n = a.text == "dorsal" ? control::kDorsalChannels : control::kVentralChannels;
-    const double k = p.number("a channel number");
-    if (!(k >= 0 && k < n && k == std::floor(k)))
-      p.fail("expected a " + a.text + " channel in 0.." + std::to_string(n - 1) + ", got " + p.tok[p.next - 1]);
-    a.channel = static_cast<int>(k);
-  } else {
-    p.fail("unknown action '" + name + "' (expected " + kActions + ")");
-  }
+  const auto* syntax = std::find_if(std::begin(kActions), std::end(kActions), [&](const ActionSyntax& s) { return name == s.name; });
+  if (syntax == std::end(kActions))
+    p.fail("unknown action '" + name + "' (expected " + listed(kActions, [](const ActionSyntax& s) { return s.name; }, ", ") + ")");
+  a.kind = syntax->kind;
+  ActionContext c{p, a, check_layer};
+  syntax->read(c);
   p.end();
   return a;
 }
@@ -232,8 +292,7 @@ std::string format_action(const ScriptAction& a, double at_s) {
     case ActionKind::Remove: return line + "remove " + a.text;
     case ActionKind::Restore: return line + "restore " + a.text;
     case ActionKind::Add:
-      return line + "add " + (a.type == ResourceType::E ? "E" : a.type == ResourceType::Ep ? "Ep" : "DA") + " " + a.text + " " + num(a.x_m) +
-             " " + num(a.y_m);
+      return line + "add " + world::resource_type_name(a.type) + " " + a.text + " " + num(a.x_m) + " " + num(a.y_m);
     case ActionKind::Plot: return line + "plot " + a.text + " " + std::to_string(a.channel);
   }
   return line;
