@@ -537,7 +537,7 @@ TEST(SenseCommand, BadArgumentsAreOneLineErrors) {
            {"--pose 9,1,0", "--pose: the animat's disc at (9, 1) is not inside the arena"},
            {"--pose 3.5,4.5,0", "--pose: (3.5,4.5,0) is not in the free space reachable from the scene's start"},
            {"--pose 1,1.5,0 --noise maybe", "--noise: expected on or off"},
-           {"--pose 1,1.5,0 --phase later", "--phase: expected test or mapping"},
+           {"--pose 1,1.5,0 --phase later", "--phase: expected mapping or test, got 'later'"},
        }) {
     const auto r = test::run_animat("sense " + scene + " " + c.args, dir);
     EXPECT_EQ(r.exit_code, 2) << c.args;

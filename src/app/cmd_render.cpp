@@ -58,8 +58,8 @@ void add_render_command(CLI::App& app, Action& run) {
     o.layers = render::parse_layers(a->layers, "--layers");
     const render::GlBackend gl = render::parse_gl_backend(a->gl, "--gl");
     const double at_s = parse_duration_s(a->at, "--at");
-    if (a->phase != "mapping" && a->phase != "test") throw InputError("--phase", "expected mapping or test, got '" + a->phase + "'");
-    if (a->condition != "A" && a->condition != "B") throw InputError("--condition", "expected A or B, got '" + a->condition + "'");
+    const world::Phase phase = parse_phase(a->phase);
+    const sim::Condition condition = parse_condition(a->condition);
     if (!a->map_in.empty() && !std::filesystem::is_regular_file(a->map_in))
       throw InputError(a->map_in, "--map-in: no such map file");
     const world::Scene scene = world::load_scene(a->scene);
@@ -68,8 +68,8 @@ void add_render_command(CLI::App& app, Action& run) {
     // The frame of the simulation at T: the animat has moved, explored and mapped until then,
     // exactly as `animat run` would with the same seed, condition and map.
     sim::SimParams sp;
-    sp.phase = a->phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
-    sp.condition = a->condition == "A" ? sim::Condition::A : sim::Condition::B;
+    sp.phase = phase;
+    sp.condition = condition;
     sp.seed = scene.seed;
     if (!a->seed.empty()) sp.seed = parse_seed(a->seed);
     sp.map_in = a->map_in;

@@ -60,8 +60,7 @@ void add_sense_command(CLI::App& app, Action& run) {
   sub->callback([a, &run] {
     run = [a]() {
       if (a->noise != "on" && a->noise != "off") throw InputError("--noise", "expected on or off, got \"" + a->noise + "\"");
-      if (a->phase != "test" && a->phase != "mapping")
-        throw InputError("--phase", "expected test or mapping, got \"" + a->phase + "\"");
+      const world::Phase phase = parse_phase(a->phase);
       const world::Scene s = world::load_scene(a->scene);
       const world::Pose pose = parse_pose(a->pose);
       world::check_pose(s, pose, "--pose");
@@ -72,7 +71,7 @@ void add_sense_command(CLI::App& app, Action& run) {
           throw InputError("--pose", "(" + a->pose + ") is not in the free space reachable from the scene's start "
                                      "(inside an obstacle?)");
       }
-      world::World w(s, a->phase == "test" ? world::Phase::Test : world::Phase::Mapping);
+      world::World w(s, phase);
       w.set_pose(pose);
       const std::uint64_t seed = a->seed.empty() ? s.seed : parse_seed(a->seed);
       Senses senses(s, seed);

@@ -20,6 +20,18 @@ std::uint64_t parse_seed(const std::string& text, const std::string& option) {
   return v;
 }
 
+sim::Condition parse_condition(const std::string& text) {
+  if (text == "A") return sim::Condition::A;
+  if (text == "B") return sim::Condition::B;
+  throw InputError("--condition", "expected A or B, got '" + text + "'");
+}
+
+world::Phase parse_phase(const std::string& text) {
+  if (text == "mapping") return world::Phase::Mapping;
+  if (text == "test") return world::Phase::Test;
+  throw InputError("--phase", "expected mapping or test, got '" + text + "'");
+}
+
 void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_option("SCENE", a.scene, "scene file (scenes/*.json)")->required();
   sub->add_option("--condition", a.condition, "A: taxon + planning (map); B: taxon only (no map)")->capture_default_str();
@@ -43,19 +55,15 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
 
 RunSetup make_run_setup(const RunArgs& a) {
   RunSetup r;
-  if (a.condition != "A" && a.condition != "B")
-    throw InputError("--condition", "expected A or B, got '" + a.condition + "'");
-  if (a.phase != "mapping" && a.phase != "test")
-    throw InputError("--phase", "expected mapping or test, got '" + a.phase + "'");
+  r.params.condition = parse_condition(a.condition);
+  r.params.phase = parse_phase(a.phase);
   // The scene's own ranges (world::kOverrideFields), with the value as it was typed.
   if (const auto e = world::override_error(a.overrides)) throw InputError(e->field->option, e->message);
   r.params.tick_s = parse_duration_s(a.tick, "--tick");
   if (const std::string e = sim::step_error(r.params.tick_s, r.params.bg_dt_s); !e.empty()) throw InputError("--tick", e);
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
   r.scene = world::load_scene(a.scene);
-  r.params.condition = a.condition == "A" ? sim::Condition::A : sim::Condition::B;
   r.params.seed = a.seed.empty() ? r.scene.seed : parse_seed(a.seed);
-  r.params.phase = a.phase == "mapping" ? world::Phase::Mapping : world::Phase::Test;
   r.params.map_in = a.map_in;
   r.params.overrides = a.overrides;
   r.rule.max_duration_s = a.duration.empty() ? r.scene.protocol.max_duration_s : parse_duration_s(a.duration, "--duration");

@@ -36,6 +36,11 @@ void add_run_options(CLI::App* sub, RunArgs& a);
 // an experiment derives (runs.csv) replays. Digits only; InputError naming `option` otherwise.
 std::uint64_t parse_seed(const std::string& text, const std::string& option = "--seed");
 
+// The words of --condition (A, B) and --phase (mapping, test), read in one place for run, view,
+// render and sense: InputError naming the option otherwise.
+sim::Condition parse_condition(const std::string& text);
+world::Phase parse_phase(const std::string& text);
+
 struct RunSetup {
   world::Scene scene;
   sim::SimParams params;
