@@ -142,9 +142,11 @@ TEST(Stop, RunVideoOnSignalFinalisesTheVideo) {
 TEST(Stop, RunVideoKilledPlaysUpToItsLastFragment) {
   const auto d = scratch_dir("stop_video_kill");
   const fs::path out = d / "o", video = d / "v.mp4", partial = d / "v.mp4.partial";
-  // --fps 10: a key frame, hence a fragment, every 20 frames (2 s of video, 20 simulated s).
-  const pid_t pid = spawn("run '" + kExp1 + "' --duration 600s --size 160x96 --fps 10 --out '" + out.string() + "' --video '" +
-                          video.string() + "'");
+  // --fps 10: a key frame, hence a fragment, every 20 frames (2 s of video). --speed 1: 6,000
+  // frames, ~6 s of wall time in the optimised build, so the run outlasts the wait below (at the
+  // default 10 simulated s per video second it took 1.4 s and sometimes ended before the kill).
+  const pid_t pid = spawn("run '" + kExp1 + "' --duration 600s --size 160x96 --fps 10 --speed 1 --out '" + out.string() +
+                          "' --video '" + video.string() + "'");
   // ftyp + the empty moov are under 1 KB: wait for the first fragment.
   EXPECT_EQ(stop_after(pid, partial, 1100, SIGKILL, 2048), 128 + SIGKILL);  // the trace has been flushed once
   EXPECT_FALSE(fs::exists(video));
@@ -264,6 +266,12 @@ TEST(Stop, ExperimentKilledOrStoppedResumesToTheUninterruptedResults) {
 TEST(Stop, ExperimentStoppedDuringTheMapBuildResumes) {
   const auto d = scratch_dir("stop_exp_map");
   const fs::path sc = short_scenes(d), full = d / "full", part = d / "part";
+  // A map build long enough (1,500 s: ~1.5 s of wall time in the optimised build) that the stop
+  // 100 ms after the start always falls inside it: with 300 s it took 0.3-0.4 s, and on a
+  // loaded machine the map was sometimes complete before the signal.
+  auto e2 = nlohmann::json::parse(read_file(sc / "exp2_new.json"));
+  e2["protocol"]["mapping_duration_s"] = 1500;
+  write_file(sc / "exp2_new.json", e2.dump(1));
   ASSERT_EQ(run_animat(experiment_args("exp2_new", sc, full, 2), d).exit_code, 0);
   const pid_t pid = spawn(experiment_args("exp2_new", sc, part, 1));
   EXPECT_EQ(stop_after(pid, part / "shard.json", 100, SIGTERM), 128 + SIGTERM);

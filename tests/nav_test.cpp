@@ -588,6 +588,41 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
   EXPECT_LT(o.node, 3);
 }
 
+// A kept exploration direction survives the sonars' noise. One node; the only novel point is
+// 1 m east, and the east sonar reads 1.35 or 1.25 m (reach 1.05 or 0.95 m past the 0.3 m
+// clearance). Without a reach margin the point came and went at every read, the focus with it
+// (an exp1 animat turned on the spot between it and a frontier until it died).
+TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
+  nlohmann::json n{{"assoc", {0.0, 0.0, 0.0}}, {"frontier", false}, {"gray", std::vector<int>(36, 100)},
+                   {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, 0.5)}, {"x_m", 0.0}, {"y_m", 0.0}};
+  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {n}}, {"links", nlohmann::json::array()}};
+  const auto dir = test::scratch_dir("nav_expl_keep");
+  const std::string path = (dir / "map.json").string();
+  test::write_file(path, m.dump());
+  for (const double margin : {0.0, 0.25}) {
+    NavParams p;
+    p.expl_focus = true;
+    p.expl_random_height_mapped = 0.0;  // no random walk: Expl is the novelty alone
+    p.expl_keep_reach_margin_m = margin;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    Perception in;
+    in.camera_gray.fill(100);
+    in.sonar_m.fill(0.5);
+    for (int i = 0; i < 4; ++i) {
+      in.sonar_m[0] = i % 2 == 0 ? 1.35 : 1.25;
+      const NavOutput& o = nav.update(in);
+      const double peak = *std::max_element(o.expl.begin(), o.expl.end());
+      if (i % 2 == 0 || margin > 0.0) {
+        EXPECT_NEAR(peak, 1.0, 1e-12) << "read " << i << ", margin " << margin;
+        EXPECT_NEAR(synth::peak(o.expl), 0.0, 1e-12) << "read " << i << ", margin " << margin;  // east
+      } else {
+        EXPECT_EQ(peak, 0.0) << "read " << i;  // the point is out of reach: the focus is lost
+      }
+    }
+  }
+}
+
 // =================================================================================================
 // Scene tests: the shipped exp1.json with the real World, Senses (noise on, seeded) and the
 // avoidance reflex. Ground truth (world pose, FreeSpace shortest paths) stays on the test side.

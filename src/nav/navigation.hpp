@@ -185,7 +185,7 @@ class Navigation {
   // compute_vectors' stages (vectors.cpp).
   void paths_from_anchor();
   void bka_vector(double x, double y, const SonarView& sonar);
-  Vec36 local_novelty(double x, double y, const SonarView& sonar) const;
+  Vec36 local_novelty(double x, double y, const SonarView& sonar, int kept_k = -1) const;
   int focus_channel(const Vec36& raw, double raw_max) const;
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;

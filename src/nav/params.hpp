@@ -86,6 +86,8 @@ struct NavParams {
   double expl_focus_turn_cost = 0.3;  // novelty a half-turn away from the previous choice costs
   double expl_local_min = 0.2;        // below this, local novelty is absent: head for a frontier node
   double expl_local_keep_min = 0.2;   // a kept focus direction stays while this novel (hysteresis)
+  double expl_keep_reach_margin_m = 0.0;  // ...seen this far beyond the sonar-capped reach (the
+                                          // sonar noise must not make it come and go)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
   double expl_random_height = 0.5;    // height of the random-walk bump without a map (condition B)
   double expl_random_height_mapped = 0.5;  // ...and with a map that has no frontier left

@@ -86,12 +86,14 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
 
 // Local novelty along each direction, up to the obstacle the sonars see: per direction, the
 // most novel sample point (0 within expl_novel_min_m of a node, 1 beyond expl_novel_full_m).
-Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar) const {
+// Direction kept_k (the kept focus, or -1) looks expl_keep_reach_margin_m further.
+Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int kept_k) const {
   Vec36 raw{};
   const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const double dir = static_cast<double>(k) * kSectorRad;
-    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m);
+    const double margin = static_cast<int>(k) == kept_k ? params_.expl_keep_reach_margin_m : 0.0;
+    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m + margin);
     const double c = std::cos(dir), s = std::sin(dir);
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
@@ -122,15 +124,20 @@ int Navigation::focus_channel(const Vec36& raw, double raw_max) const {
 // Expl: the local novelty (focused on one direction, or spread); without it, toward the nearest
 // frontier node; without one, a random walk.
 void Navigation::expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar) {
-  const Vec36 raw = local_novelty(x, y, sonar);
+  const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
+  const bool may_keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_;
+  const Vec36 raw = local_novelty(x, y, sonar, may_keep ? prev_k : -1);
   const double raw_max = *std::max_element(raw.begin(), raw.end());
   out_.expl.fill(0.0);
   // Hysteresis of the focus: a kept direction stays while its novelty is at least
   // expl_local_keep_min (below expl_local_min): the sonar-capped reach changes as the body turns,
   // and with one threshold the drive flipped between the local direction and a frontier behind
   // the animat every few seconds (exp1: 110 and -56 deg, the animat turning on the spot).
-  const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
-  const bool keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_ &&
+  // The kept direction also looks expl_keep_reach_margin_m beyond the sonar-capped reach: with
+  // the sonars' +-0.10 m noise a novel point at the edge of the reach came and went at every
+  // read, the drive flipped between it and a frontier on the other side, and an exp1 animat
+  // turned +-0.5 deg per tick on the spot for 1000 s until it died (README, "No trap").
+  const bool keep = may_keep &&
                     raw[static_cast<std::size_t>(prev_k)] >= std::min(params_.expl_local_min, params_.expl_local_keep_min);
   if (params_.expl_focus && (keep || raw_max >= params_.expl_local_min)) {
     // One direction, not a novelty landscape: the ventral GPR cannot select a broad, flat

@@ -64,6 +64,7 @@ inline nav::NavParams simulation_nav_params() {
   p.lost_radius_m = 1.5;          // ...for a node near it, not a look-alike across the map
   p.plan_goal_centre = true;      // no plan-less stand on a goal node away from the resource
   p.hebb_forget_rate_per_s = 0.1; // exp 2.2's forgetting (the paper: "modifying the gain")
+  p.expl_keep_reach_margin_m = 0.25;  // no focus lost to the sonar noise (a turn on the spot)
   return p;
 }
 
