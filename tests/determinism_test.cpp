@@ -75,8 +75,8 @@ std::uint64_t state_hash(const Simulation& sim) {
 std::uint64_t run_exp1() {
   const world::Scene scene = world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json");
   SimParams params;
-  params.condition = Condition::A;
-  params.seed = 4;
+  params.run.condition = Condition::A;
+  params.run.seed = 4;
   Simulation sim(scene, params);
   for (long i = 0; i < kTicks && !sim.state().dead; ++i) sim.tick();
   EXPECT_EQ(sim.state().tick, kTicks) << "the animat died before the pinned tick";

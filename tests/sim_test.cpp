@@ -95,17 +95,17 @@ TEST(Simulation, RefusesWhatTheCommandLineRefuses) {
     return std::string("accepted");
   };
   SimParams p;
-  p.overrides.fear = 1.5;
+  p.run.overrides.fear = 1.5;
   EXPECT_EQ(error(p), "Simulation: overrides.fear: expected a number in [0, 1], got 1.5");
   p = SimParams{};
-  p.overrides.E = 0.0;  // death
+  p.run.overrides.E = 0.0;  // death
   EXPECT_EQ(error(p), "Simulation: overrides.E: expected a number in (0, 1], got 0");
   p = SimParams{};
-  p.overrides.w_plan = 1.0;
-  p.overrides.fear = 1.0;
+  p.run.overrides.w_plan = 1.0;
+  p.run.overrides.fear = 1.0;
   EXPECT_EQ(error(p), "accepted");
   p = SimParams{};
-  p.tick_s = 0.0015;
+  p.run.tick_s = 0.0015;
   EXPECT_NE(error(p).find("expected a whole number of BG steps of 0.001 s"), std::string::npos) << error(p);
 }
 
@@ -151,9 +151,9 @@ TEST(Simulation, StandsStillWhileADorsalActIsExecutedInReachOfItsResource) {
 // E 1.6 m away (seen, not usable): the distance term 0.6 mProx(E) m(E) executes ReloadE before
 // the animat is in reach. `usable` (the default) lets it walk on; `selected` freezes it there.
 TEST(Simulation, StandRuleDecidesWhetherAnActExecutedAwayFromItsResourceStopsTheAnimat) {
-  auto run = [](SimParams::StandRule rule, int& moved_away, int& executed_away, bool& reached) {
+  auto run = [](ModelParams::StandRule rule, int& moved_away, int& executed_away, bool& reached) {
     SimParams p;
-    p.stand = rule;
+    p.model.stand = rule;
     Simulation sim(room(R"({"type": "E", "centre_m": [3.6, 1.5]})", 0.3, 1.0), p);
     moved_away = executed_away = 0;
     reached = false;
@@ -171,11 +171,11 @@ TEST(Simulation, StandRuleDecidesWhetherAnActExecutedAwayFromItsResourceStopsThe
   };
   int moved = 0, executed = 0;
   bool reached = false;
-  run(SimParams::StandRule::Usable, moved, executed, reached);
+  run(ModelParams::StandRule::Usable, moved, executed, reached);
   EXPECT_GT(executed, 0);
   EXPECT_GT(moved, 0);
   EXPECT_TRUE(reached);
-  run(SimParams::StandRule::Selected, moved, executed, reached);
+  run(ModelParams::StandRule::Selected, moved, executed, reached);
   EXPECT_GT(executed, 0);
   EXPECT_EQ(moved, 0);
   EXPECT_FALSE(reached);
@@ -231,7 +231,7 @@ TEST(Simulation, ShortExp1RunIsDeterministic) {
   const world::Scene scene = world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json");
   auto once = [&](const std::string& dir) {
     SimParams p;
-    p.seed = 11;
+    p.run.seed = 11;
     Simulation sim(scene, p);
     Recorder rec(dir, 0.1, true);
     StopRule rule;
@@ -316,7 +316,7 @@ TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
     EXPECT_NE(k1.scenes[i].seed, k2.scenes[i].seed);
     EXPECT_NE(k1.mappings[i].seed, own.mappings[i].seed);
   }
-  EXPECT_NE(k1.runs[0].params.seed, own.runs[0].params.seed);
+  EXPECT_NE(k1.runs[0].params.run.seed, own.runs[0].params.run.seed);
 }
 
 TEST(Experiment, EveryRowOfThePapersTableIsARowOfItsPlan) {

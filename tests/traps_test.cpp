@@ -144,12 +144,12 @@ double worst_estimate_error(const world::Scene& sc, const nav::NavParams& nav, d
 TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   const world::Scene scene = shipped("exp3_tmaze_1.5.json");
   ASSERT_EQ(scene.seed, 1u);  // the case traced
-  nav::NavParams before = SimParams{}.nav;  // the model when the trap was traced
+  nav::NavParams before = ModelParams{}.nav;  // the model when the trap was traced
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0;
   EXPECT_GT(worst_estimate_error(scene, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
-  radius_only.lost_radius_m = SimParams{}.nav.lost_radius_m;
+  radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;
   EXPECT_LT(worst_estimate_error(scene, radius_only, 500.0), 1.0);
-  EXPECT_LT(worst_estimate_error(scene, SimParams{}.nav, 900.0), 1.0);  // the model now, the whole mapping run
+  EXPECT_LT(worst_estimate_error(scene, ModelParams{}.nav, 900.0), 1.0);  // the model now, the whole mapping run
 }

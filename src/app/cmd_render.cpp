@@ -68,11 +68,11 @@ void add_render_command(CLI::App& app, Action& run) {
     // The frame of the simulation at T: the animat has moved, explored and mapped until then,
     // exactly as `animat run` would with the same seed, condition and map.
     sim::SimParams sp;
-    sp.phase = phase;
-    sp.condition = condition;
-    sp.seed = scene.seed;
-    if (!a->seed.empty()) sp.seed = parse_seed(a->seed);
-    sp.map_in = a->map_in;
+    sp.run.phase = phase;
+    sp.run.condition = condition;
+    sp.run.seed = scene.seed;
+    if (!a->seed.empty()) sp.run.seed = parse_seed(a->seed);
+    sp.run.map_in = a->map_in;
     // The experiment's own mapping run (sim::run_mapping), into a temporary map file.
     struct TempMap {
       std::string path;
@@ -84,7 +84,7 @@ void add_render_command(CLI::App& app, Action& run) {
     if (a->protocol_map) {
       temp_map.path = (std::filesystem::temp_directory_path() / ("animat_render_" + std::to_string(::getpid()) + ".map.json")).string();
       sim::run_mapping(scene, sim::mapping_seed(scene), scene.protocol.mapping_duration_s, temp_map.path);
-      sp.map_in = temp_map.path;
+      sp.run.map_in = temp_map.path;
     }
     sim::Simulation simulation(scene, sp);
     render::SimFrameBuilder frames;

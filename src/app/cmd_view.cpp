@@ -42,8 +42,8 @@ void add_view_command(CLI::App& app, Action& run) {
     sim::Script s;
     if (!script->empty()) {
       s = sim::load_script(*script, check_layer_name);
-      const int substeps = static_cast<int>(std::lround(setup.params.tick_s / setup.params.bg_dt_s));
-      sim::check_script(s, setup.scene, setup.params.tick_s, substeps, /*headless=*/false);
+      const int substeps = static_cast<int>(std::lround(setup.params.run.tick_s / setup.params.run.bg_dt_s));
+      sim::check_script(s, setup.scene, setup.params.run.tick_s, substeps, /*headless=*/false);
     }
     render::ViewOptions vo;
     vo.render = live.render;

@@ -44,8 +44,8 @@ int run_scripted(const RunArgs& a, const CaptureCli& cap, const std::string& scr
     co.progress_end_s = setup.rule.max_duration_s;
   }
   sim::Script script = sim::load_script(script_path, check_layer_name);
-  const int substeps = static_cast<int>(std::lround(setup.params.tick_s / setup.params.bg_dt_s));
-  sim::check_script(script, setup.scene, setup.params.tick_s, substeps, /*headless=*/true);
+  const int substeps = static_cast<int>(std::lround(setup.params.run.tick_s / setup.params.run.bg_dt_s));
+  sim::check_script(script, setup.scene, setup.params.run.tick_s, substeps, /*headless=*/true);
 
   sim::Recorder rec(a.out, sample_s, a.channels);
   sim::Simulation simulation(setup.scene, setup.params);

@@ -55,23 +55,23 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
 
 RunSetup make_run_setup(const RunArgs& a) {
   RunSetup r;
-  r.params.condition = parse_condition(a.condition);
-  r.params.phase = parse_phase(a.phase);
+  r.params.run.condition = parse_condition(a.condition);
+  r.params.run.phase = parse_phase(a.phase);
   // The scene's own ranges (world::kOverrideFields), with the value as it was typed.
   if (const auto e = world::override_error(a.overrides)) throw InputError(e->field->option, e->message);
-  r.params.tick_s = parse_duration_s(a.tick, "--tick");
-  if (const std::string e = sim::step_error(r.params.tick_s, r.params.bg_dt_s); !e.empty()) throw InputError("--tick", e);
+  r.params.run.tick_s = parse_duration_s(a.tick, "--tick");
+  if (const std::string e = sim::step_error(r.params.run.tick_s, r.params.run.bg_dt_s); !e.empty()) throw InputError("--tick", e);
   if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
   r.scene = world::load_scene(a.scene);
-  r.params.seed = a.seed.empty() ? r.scene.seed : parse_seed(a.seed);
-  r.params.map_in = a.map_in;
-  r.params.overrides = a.overrides;
+  r.params.run.seed = a.seed.empty() ? r.scene.seed : parse_seed(a.seed);
+  r.params.run.map_in = a.map_in;
+  r.params.run.overrides = a.overrides;
   r.rule.max_duration_s = a.duration.empty() ? r.scene.protocol.max_duration_s : parse_duration_s(a.duration, "--duration");
   if (!(r.rule.max_duration_s > 0)) throw InputError("--duration", "expected a positive duration");
   r.rule.stop_on_reload_ep = a.stop_on_reload_ep;
-  if (a.stand == "never") r.params.stand = sim::SimParams::StandRule::Never;
-  else if (a.stand == "selected") r.params.stand = sim::SimParams::StandRule::Selected;
-  else if (a.stand == "usable") r.params.stand = sim::SimParams::StandRule::Usable;
+  if (a.stand == "never") r.params.model.stand = sim::ModelParams::StandRule::Never;
+  else if (a.stand == "selected") r.params.model.stand = sim::ModelParams::StandRule::Selected;
+  else if (a.stand == "usable") r.params.model.stand = sim::ModelParams::StandRule::Usable;
   else throw InputError("--stand", "expected never, selected or usable, got '" + a.stand + "'");
   bg::ReadoutParams ro = sim::simulation_readout();
   if (a.ventral_readout == "fixed") ro.ventral_reference = bg::ReadoutParams::VentralReference::Fixed;
@@ -83,7 +83,7 @@ RunSetup make_run_setup(const RunArgs& a) {
   if (a.ventral_threshold) ro.ventral_threshold = *a.ventral_threshold;
   if (a.ventral_margin) ro.ventral_margin = *a.ventral_margin;
   if (a.dorsal_threshold) ro.dorsal_threshold = *a.dorsal_threshold;
-  r.params.readout = ro;
+  r.params.model.readout = ro;
   return r;
 }
 

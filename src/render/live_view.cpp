@@ -547,7 +547,7 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   auto on_tick_live = hooks.on_tick;
   hooks.on_tick = [&] {
     on_tick_live();
-    ui.history().observe(sim.state(), sim.params().tick_s);
+    ui.history().observe(sim.state(), sim.params().run.tick_s);
   };
   hooks.screenshot = [&](const std::string& path) {
     const FrameState f = live.frame(session->speed());
@@ -572,7 +572,7 @@ sim::RunSummary run_view(sim::Simulation& sim, sim::Script script, const sim::St
   while (!glfwWindowShouldClose(glfw.window) && !ses.ended() && !stop::requested()) {
     glfwPollEvents();
     ses.fire_due();
-    pacer.advance(ses, sim.params().tick_s);
+    pacer.advance(ses, sim.params().run.tick_s);
     // The frame, into the renderer's FBO, then onto the window.
     const FrameState f = live.frame(ses.speed());
     const DrawList d = build_draw_list(f, live.options());

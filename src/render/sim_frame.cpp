@@ -94,8 +94,8 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   f.timeline.rows.assign(columns_.begin(), columns_.end());
 
   OverlayValues& o = f.overlay;
-  o.title = sim.scene().name + "  seed " + std::to_string(sim.params().seed) + "  condition " +
-            (sim.params().condition == sim::Condition::A ? "A" : "B");
+  o.title = sim.scene().name + "  seed " + std::to_string(sim.params().run.seed) + "  condition " +
+            (sim.params().run.condition == sim::Condition::A ? "A" : "B");
   o.t_s = s.t_s;
   o.E = s.internal.energy;
   o.Ep = s.internal.potential_energy;

@@ -78,11 +78,11 @@ void add_protocol_rows(ExperimentPlan& p, int scene, const std::string& out_dir,
       rs.row_label = label;
       rs.replicate = i;
       rs.scene = scene;
-      rs.params.seed = run_seed(s.seed, p.name, row, i);
-      rs.params.map_in =
+      rs.params.run.seed = run_seed(s.seed, p.name, row, i);
+      rs.params.run.map_in =
           p.map_per_test ? add_mapping(p, scene, out_dir, std::to_string(row) + "/" + std::to_string(i)) : shared_map;
-      rs.params.absent = r.absent;
-      rs.params.overrides = r.overrides;
+      rs.params.run.absent = r.absent;
+      rs.params.run.overrides = r.overrides;
       rs.rule.max_duration_s = s.protocol.max_duration_s;
       rs.rule.stop_on_reload_ep = s.protocol.stop_on == world::StopOn::ReloadEp;
       p.runs.push_back(rs);
@@ -118,8 +118,8 @@ ExperimentPlan plan_experiment(const std::string& name, const std::string& scene
         rs.row_label = p.row_labels.back();
         rs.replicate = i;
         rs.scene = sc;
-        rs.params.condition = c == 0 ? Condition::A : Condition::B;
-        rs.params.seed = run_seed(s.seed, name, row, i);
+        rs.params.run.condition = c == 0 ? Condition::A : Condition::B;
+        rs.params.run.seed = run_seed(s.seed, name, row, i);
         rs.rule.max_duration_s = s.protocol.max_duration_s;
         p.runs.push_back(rs);
       }
@@ -182,12 +182,12 @@ void parallel_for(int count, int jobs, const std::function<void(int)>& f, const 
 
 std::unique_ptr<Simulation> mapping_simulation(const world::Scene& scene, std::uint64_t seed, const nav::NavParams& nav) {
   SimParams p;
-  p.seed = seed;
-  p.phase = world::Phase::Mapping;
-  p.condition = Condition::A;
-  p.overrides.E = 1.0;
-  p.overrides.Ep = 1.0;
-  p.nav = nav;
+  p.run.seed = seed;
+  p.run.phase = world::Phase::Mapping;
+  p.run.condition = Condition::A;
+  p.run.overrides.E = 1.0;
+  p.run.overrides.Ep = 1.0;
+  p.model.nav = nav;
   // The mapping run explores with the exp1_2 ventral weights: exp 3.1's preset weighs
   // Expl by 0.05 (SalComputVentral2), which moves no ventral channel when nothing is
   // needed (E = E_P = 1): its mapping run stood at the start and saved a one-node map.

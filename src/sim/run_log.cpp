@@ -66,14 +66,14 @@ std::string plan_fingerprint(const ExperimentPlan& plan) {
   for (const auto& r : plan.runs) {
     const SimParams& p = r.params;
     f.add_int(r.index), f.add_int(r.row), f.add_int(r.replicate), f.add_int(r.scene), f.add(r.row_label);
-    f.add(std::to_string(p.seed));
-    f.add_int(p.condition == Condition::A ? 0 : 1);
-    f.add(p.tick_s), f.add(p.bg_dt_s);
-    f.add_int(p.phase == world::Phase::Mapping ? 0 : 1);
-    for (const auto& a : p.absent) f.add(a);
-    for (const world::OverrideField& o : world::kOverrideFields) f.add(p.overrides.*o.value);  // E, Ep, fear, w_plan, w_taxon_ep
-    f.add(p.map_in.empty() ? std::string() : fs::path(p.map_in).filename().string());
-    f.add_int(static_cast<int>(p.stand));
+    f.add(std::to_string(p.run.seed));
+    f.add_int(p.run.condition == Condition::A ? 0 : 1);
+    f.add(p.run.tick_s), f.add(p.run.bg_dt_s);
+    f.add_int(p.run.phase == world::Phase::Mapping ? 0 : 1);
+    for (const auto& a : p.run.absent) f.add(a);
+    for (const world::OverrideField& o : world::kOverrideFields) f.add(p.run.overrides.*o.value);  // E, Ep, fear, w_plan, w_taxon_ep
+    f.add(p.run.map_in.empty() ? std::string() : fs::path(p.run.map_in).filename().string());
+    f.add_int(static_cast<int>(p.model.stand));
     f.add(r.rule.max_duration_s);
     f.add_int(r.rule.stop_on_reload_ep), f.add_int(r.rule.stop_needs_usable);
   }
@@ -96,7 +96,7 @@ RunLog::RunLog(const std::string& path, const ExperimentPlan& plan) : path_(path
     const RunRow& r = rows_[i];
     const bool known = r.index >= 0 && r.index < static_cast<int>(plan.runs.size());
     const RunSpec* s = known ? &plan.runs[r.index] : nullptr;
-    if (!s || s->row != r.row || s->replicate != r.replicate || s->params.seed != r.seed)
+    if (!s || s->row != r.row || s->replicate != r.replicate || s->params.run.seed != r.seed)
       throw InputError(location(path, static_cast<long>(i) + 2),
                        "run " + std::to_string(r.index) + " is not a run of this plan (another experiment's runs.csv?)");
   }

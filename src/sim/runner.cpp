@@ -144,10 +144,10 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
                       const std::function<void(const Simulation&)>& on_tick) {
   RunSummary out;
   out.scene = sim.scene().name;
-  out.seed = sim.params().seed;
-  out.condition.assign(1, sim.params().condition == Condition::A ? 'A' : 'B');
+  out.seed = sim.params().run.seed;
+  out.condition.assign(1, sim.params().run.condition == Condition::A ? 'A' : 'B');
   const auto t0 = std::chrono::steady_clock::now();
-  const double tick = sim.params().tick_s;
+  const double tick = sim.params().run.tick_s;
   TrapMeter traps;
   while (true) {
     if (interrupt && interrupt->load(std::memory_order_relaxed)) {

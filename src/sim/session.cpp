@@ -12,7 +12,7 @@ Session::Session(Simulation& sim, Script script, SessionHooks hooks, StopRule ru
 
 bool Session::action_due() const {
   if (ended() || script_done()) return false;
-  return ticks_at_or_after(script_.actions[next_].at_s, sim_.params().tick_s) <= sim_.state().tick;
+  return ticks_at_or_after(script_.actions[next_].at_s, sim_.params().run.tick_s) <= sim_.state().tick;
 }
 
 void Session::fire_due() {
@@ -30,7 +30,7 @@ void Session::after_tick() {
 
 void Session::step_tick() {
   if (ended()) return;
-  if (sim_.state().t_s + 0.5 * sim_.params().tick_s >= rule_.max_duration_s && sim_.bg_step_in_tick() == 0) {
+  if (sim_.state().t_s + 0.5 * sim_.params().run.tick_s >= rule_.max_duration_s && sim_.bg_step_in_tick() == 0) {
     end(EndCause::MaxDuration);
     return;
   }
@@ -46,7 +46,7 @@ void Session::step_tick() {
 
 void Session::step_bg() {
   if (ended()) return;
-  if (sim_.state().t_s + 0.5 * sim_.params().tick_s >= rule_.max_duration_s && sim_.bg_step_in_tick() == 0) {
+  if (sim_.state().t_s + 0.5 * sim_.params().run.tick_s >= rule_.max_duration_s && sim_.bg_step_in_tick() == 0) {
     end(EndCause::MaxDuration);
     return;
   }
@@ -125,8 +125,8 @@ RunSummary Session::summary(double wall_s) const {
   RunSummary out;
   const SimState& s = sim_.state();
   out.scene = sim_.scene().name;
-  out.seed = sim_.params().seed;
-  out.condition.assign(1, sim_.params().condition == Condition::A ? 'A' : 'B');
+  out.seed = sim_.params().run.seed;
+  out.condition.assign(1, sim_.params().run.condition == Condition::A ? 'A' : 'B');
   out.cause = cause_;
   out.error = error_;
   if (cause_ == EndCause::ReloadEp) {

@@ -50,12 +50,12 @@ bg::CoupledModel make_bg_model(const bg::BgPreset& p, double dt) {
           bg::LoopModel(p.gpr, bg::LateralShape::Circular, control::kVentralChannels, dt)};
 }
 
-control::SalienceWeights make_weights(const world::Scene& s, const SimParams& p) {
+control::SalienceWeights make_weights(const world::Scene& s, const world::StateOverrides& o) {
   control::SalienceWeights w = control::salience_preset(s.saliences.preset);
   if (s.saliences.w_plan) w.ventral.plan = *s.saliences.w_plan;
   if (s.saliences.w_taxon_ep) w.ventral.taxon_ep = *s.saliences.w_taxon_ep;
-  if (p.overrides.w_plan) w.ventral.plan = *p.overrides.w_plan;
-  if (p.overrides.w_taxon_ep) w.ventral.taxon_ep = *p.overrides.w_taxon_ep;
+  if (o.w_plan) w.ventral.plan = *o.w_plan;
+  if (o.w_taxon_ep) w.ventral.taxon_ep = *o.w_taxon_ep;
   return w;
 }
 
@@ -80,26 +80,26 @@ const char* act_name(int act) {
 Simulation::Simulation(const world::Scene& scene, const SimParams& params)
     : scene_(scene),
       params_(params),
-      bg_preset_(with_readout(bg::preset(scene.bg_preset), params.readout)),
-      weights_(make_weights(scene, params)),
-      bg_model_(make_bg_model(bg_preset_, params.bg_dt_s)),
+      bg_preset_(with_readout(bg::preset(scene.bg_preset), params.model.readout)),
+      weights_(make_weights(scene, params.run.overrides)),
+      bg_model_(make_bg_model(bg_preset_, params.run.bg_dt_s)),
       state_(bg_model_) {
-  if (const std::string e = step_error(params.tick_s, params.bg_dt_s); !e.empty())
-    throw std::invalid_argument("Simulation: tick_s " + std::to_string(params.tick_s) + ": " + e);
-  if (params.bg_dt_s > bg_preset_.gpr.tau_s) throw std::invalid_argument("Simulation: bg_dt_s must be <= the BG's tau");
-  if (const auto e = world::override_error(params.overrides))
+  if (const std::string e = step_error(params.run.tick_s, params.run.bg_dt_s); !e.empty())
+    throw std::invalid_argument("Simulation: tick_s " + std::to_string(params.run.tick_s) + ": " + e);
+  if (params.run.bg_dt_s > bg_preset_.gpr.tau_s) throw std::invalid_argument("Simulation: bg_dt_s must be <= the BG's tau");
+  if (const auto e = world::override_error(params.run.overrides))
     throw std::invalid_argument(std::string("Simulation: overrides.") + e->field->key + ": " + e->message);
-  bg_substeps_ = static_cast<int>(std::lround(params.tick_s / params.bg_dt_s));
+  bg_substeps_ = static_cast<int>(std::lround(params.run.tick_s / params.run.bg_dt_s));
 
-  world_ = std::make_unique<world::World>(scene_, params.phase, params.absent);
-  world_->set_turn_commit(params.turn_commit);
-  senses_ = std::make_unique<Senses>(scene_, derive_seed(params.seed, "senses"));
-  nav::NavParams np = params.nav;
-  np.use_map = params.condition == Condition::A;
-  nav_ = std::make_unique<nav::Navigation>(np, derive_seed(params.seed, "navigation"));
-  if (!params.map_in.empty() && np.use_map) nav_->load_map(params.map_in);
+  world_ = std::make_unique<world::World>(scene_, params.run.phase, params.run.absent);
+  world_->set_turn_commit(params.model.turn_commit);
+  senses_ = std::make_unique<Senses>(scene_, derive_seed(params.run.seed, "senses"));
+  nav::NavParams np = params.model.nav;
+  np.use_map = params.run.condition == Condition::A;
+  nav_ = std::make_unique<nav::Navigation>(np, derive_seed(params.run.seed, "navigation"));
+  if (!params.run.map_in.empty() && np.use_map) nav_->load_map(params.run.map_in);
 
-  const world::StateOverrides& o = params.overrides;
+  const world::StateOverrides& o = params.run.overrides;
   state_.internal = {o.E.value_or(scene.initial.E), o.Ep.value_or(scene.initial.Ep), o.fear.value_or(scene.initial.fear), 0.0};
   state_.pose = world_->pose();
   state_.dorsal_external = Eigen::ArrayXd::Zero(control::kDorsalChannels);
@@ -145,7 +145,7 @@ int Simulation::add_resource(const world::ResourceSpec& spec) {
 void Simulation::begin_tick() {
   SimState& s = state_;
   s.events.clear();
-  const double dt = params_.tick_s;
+  const double dt = params_.run.tick_s;
 
   // 1. World: the motor command of the previous tick.
   const world::Pose before = world_->pose();
@@ -176,7 +176,7 @@ void Simulation::begin_tick() {
   s.motivations = control::motivations(s.internal);
 
   // 5. Saliences (external part; persistence is added at every BG step).
-  s.plan = params_.condition == Condition::A
+  s.plan = params_.run.condition == Condition::A
                ? nav_->plan({s.motivations.e, s.motivations.ep, s.motivations.da})
                : control::Vec36{};
   control::external_saliences(weights_, salience_inputs(s), s.dorsal_external, s.ventral_external);
@@ -207,7 +207,7 @@ void Simulation::bg_substep() {
 void Simulation::end_tick() {
   SimState& s = state_;
   s.bg_step = 0;
-  const double dt = params_.tick_s;
+  const double dt = params_.run.tick_s;
   const auto& res = world_->resources();
 
   // 7. Readouts.
@@ -223,8 +223,8 @@ void Simulation::end_tick() {
   // 8-9. Reflex override, motor command.
   world::MotorCommand desired;
   bool stand = false;
-  if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Selected) stand = true;
-  if (s.dorsal_act >= 0 && params_.stand == SimParams::StandRule::Usable)
+  if (s.dorsal_act >= 0 && params_.model.stand == ModelParams::StandRule::Selected) stand = true;
+  if (s.dorsal_act >= 0 && params_.model.stand == ModelParams::StandRule::Usable)
     stand = s.perception.usable[static_cast<int>(s.dorsal_act == control::kReloadE ? ResourceType::E : ResourceType::Ep)];
   // No orbit: the world drives at 0.4 cos(error) m/s while turning at 10 deg/s, so a target
   // about 90 deg off is a stable circle of radius v / omega (0.15 m at 87 deg: an exp1 run
@@ -235,7 +235,7 @@ void Simulation::end_tick() {
   desired.rotate = s.bg_heading_rad.has_value();
   desired.heading_rad = s.bg_heading_rad.value_or(s.pose.heading_rad);
   const ReflexOutput reflex =
-      avoidance_reflex(params_.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, s.reflex_memory);
+      avoidance_reflex(params_.model.reflex, s.perception.sonar_m, s.perception.compass_heading_rad, desired, s.reflex_memory);
   s.reflex_memory = reflex.next;
   s.reflex = reflex.command.has_value();
   // The reflex sees the command as the BG gives it (it slides along a wall by overriding a
@@ -243,7 +243,7 @@ void Simulation::end_tick() {
   // leaves it alone: applied before, it made the command stop translating whenever the reflex had
   // turned the body away, the reflex let go, the body turned back into the wall (50 % reflex).
   if (!s.reflex && desired.translate &&
-      std::abs(world::wrap_pi(desired.heading_rad - s.perception.compass_heading_rad)) > params_.max_drive_error_rad)
+      std::abs(world::wrap_pi(desired.heading_rad - s.perception.compass_heading_rad)) > params_.model.max_drive_error_rad)
     desired.translate = false;
   s.motor = reflex.command.value_or(desired);
 

@@ -74,8 +74,8 @@ struct InternalInit {  // initial internal variables (paper, "The animat")
 };
 
 // Overrides of the scene's initial state and salience weights: a protocol row's (below), the
-// command line's (app/run_options.cpp); sim::SimParams carries one. Every field obeys the range of
-// the scene key it overrides (kOverrideFields), wherever the value comes from.
+// command line's (app/run_options.cpp); a run's settings (sim::RunSettings) carry one. Every field
+// obeys the range of the scene key it overrides (kOverrideFields), wherever the value comes from.
 struct StateOverrides {
   std::optional<double> E, Ep, fear, w_plan, w_taxon_ep;
 };

@@ -113,7 +113,7 @@ class World {
   void set_pose(const Pose& p);
 
   // Turning in place commits to a side (see the kinematics note). Off by default (the reflex
-  // tests' random headings are driven without it); the simulation turns it on (SimParams).
+  // tests' random headings are driven without it); the simulation turns it on (ModelParams).
   void set_turn_commit(bool on) { turn_commit_ = on; }
 
  private:

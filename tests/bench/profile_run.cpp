@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   try {
     const animat::world::Scene scene = animat::world::load_scene(argv[1]);
     animat::sim::SimParams params;
-    params.seed = argc == 4 ? std::stoull(argv[3]) : scene.seed;
+    params.run.seed = argc == 4 ? std::stoull(argv[3]) : scene.seed;
     animat::sim::Simulation sim(scene, params);
     animat::sim::StopRule rule;
     rule.max_duration_s = std::stod(argv[2]);
