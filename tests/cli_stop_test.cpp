@@ -131,7 +131,9 @@ TEST(Stop, RunVideoOnSignalFinalisesTheVideo) {
     const fs::path out = d / "o", video = d / "v.mp4";
     const pid_t pid = spawn("run '" + kExp1 + "' --duration 600s --size 320x180 --out '" + out.string() + "' --video '" +
                             video.string() + "'");
-    EXPECT_EQ(stop_after(pid, video.string() + ".partial", 500, sig), 128 + sig);
+    // Stopped once the first fragment is on disk (ftyp + the empty moov are under 1 KB): 500 ms
+    // after the file appeared was not always a frame under the sanitizers on a loaded machine.
+    EXPECT_EQ(stop_after(pid, video.string() + ".partial", 500, sig, 2048), 128 + sig);
     EXPECT_FALSE(fs::exists(video.string() + ".partial"));
     EXPECT_GT(animat::render::probe_video(video.string()).frames, 0);
     EXPECT_EQ(nlohmann::json::parse(read_file(out / "summary.json"))["end_cause"], "interrupted");
@@ -164,7 +166,9 @@ TEST(Stop, BgOnSignalWritesTheCsvUpToTheStop) {
     EXPECT_FALSE(fs::exists(csv.string() + ".partial"));
     const std::string text = read_file(csv);
     const size_t fields = animat::split_csv_line(text.substr(0, text.find('\n'))).size();
-    EXPECT_GE(whole_rows(text, fields), 2);
+    // Stopped as soon as the file appears (delay 0), the CSV may hold the header alone (seen
+    // under load); 400 ms later it holds rows too.
+    EXPECT_GE(whole_rows(text, fields), c.delay_ms > 0 ? 2 : 1);
   }
 }
 
