@@ -122,8 +122,12 @@ TEST(Script, BadLinesAreOneLineErrorsNamingTheLine) {
   EXPECT_EQ(parse_error("at 2 pause\nat 1 resume\n"), "s.txt:2: times must not decrease: at 1 comes after a later action");
   EXPECT_EQ(parse_error("at 1 set W_plan\n"), "s.txt:1: expected a number after 'W_plan'");
   EXPECT_EQ(parse_error("at 1 set W_plan x\n"), "s.txt:1: expected a number, got 'x'");
-  EXPECT_EQ(parse_error("at 1 set E 1.5\n"), "s.txt:1: E must be in [0, 1], got 1.5");
-  EXPECT_EQ(parse_error("at 1 set Fear -1\n"), "s.txt:1: Fear must be >= 0, got -1");
+  EXPECT_EQ(parse_error("at 1 set E 1.5\n"), "s.txt:1: E: expected a number in (0, 1], got 1.5");
+  EXPECT_EQ(parse_error("at 1 set E 0\n"), "s.txt:1: E: expected a number in (0, 1], got 0");  // death
+  EXPECT_EQ(parse_error("at 1 set Fear 1.5\n"), "s.txt:1: Fear: expected a number in [0, 1], got 1.5");  // the scene's range
+  EXPECT_EQ(parse_error("at 1 set W_plan 11\n"), "s.txt:1: W_plan: expected a number in [0, 10], got 11");
+  EXPECT_EQ(parse_error("at 1 set Fear -1\n"), "s.txt:1: Fear: expected a number in [0, 1], got -1");
+  EXPECT_EQ(parse_error("at 1 set gain -1\n"), "s.txt:1: gain: expected a number >= 0, got -1");
   EXPECT_EQ(parse_error("at 1 set W_tax 1\n"), "s.txt:1: unknown parameter 'W_tax' (expected W_plan, W_taxon, Fear, E, Ep or gain)");
   EXPECT_EQ(parse_error("at 1 jmp\n"), "s.txt:1: unknown action 'jmp' (expected pause, resume, quit, step, speed, jump, set, "
                                        "screenshot, record, layer, move, remove, restore, add, plot)");

@@ -17,6 +17,7 @@
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
+#include "world/scene.hpp"
 
 namespace animat::sim {
 
@@ -72,11 +73,29 @@ struct LineParser {
   }
 };
 
+// The scene key whose range a live parameter obeys (world::kOverrideFields: the scene, the
+// command line and a run's overrides share it), or nullptr (the video gain: any value >= 0).
+const char* override_key(LiveParam param) {
+  switch (param) {
+    case LiveParam::WPlan: return "w_plan";
+    case LiveParam::WTaxon: return "w_taxon_ep";
+    case LiveParam::Fear: return "fear";
+    case LiveParam::E: return "E";
+    case LiveParam::Ep: return "Ep";
+    case LiveParam::Gain: return nullptr;
+  }
+  return nullptr;
+}
+
 double parse_value(LineParser& p, LiveParam param) {
   const double v = p.number("a number");
-  const bool unit = param == LiveParam::E || param == LiveParam::Ep;
-  if (unit && !(v >= 0 && v <= 1)) p.fail(std::string(live_param_name(param)) + " must be in [0, 1], got " + p.tok[p.next - 1]);
-  if (!unit && !(v >= 0)) p.fail(std::string(live_param_name(param)) + " must be >= 0, got " + p.tok[p.next - 1]);
+  const std::string name = live_param_name(param), got = ", got " + p.tok[p.next - 1];
+  if (const char* key = override_key(param)) {
+    const world::OverrideField& f = world::override_field(key);
+    if (!world::override_allows(f, v)) p.fail(name + ": " + world::override_range(f) + got);
+  } else if (!(v >= 0)) {
+    p.fail(name + ": expected a number >= 0" + got);
+  }
   return v;
 }
 
