@@ -112,6 +112,13 @@ std::vector<std::pair<double, double>> reachable_points(const synth::World& w, d
 
 Perception still_perception(synth::World& w) { return w.sense(0.0); }
 
+// One node of a saved map (the map file's format): gray 100 all round, every sonar reading
+// sonar_m, associated with E at weight assoc_e.
+nlohmann::json map_node(double x_m, double y_m, double sonar_m, double assoc_e) {
+  return nlohmann::json{{"assoc", {assoc_e, 0.0, 0.0}}, {"frontier", false}, {"gray", std::vector<int>(36, 100)},
+                        {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, sonar_m)}, {"x_m", x_m}, {"y_m", y_m}};
+}
+
 // Scripted motion along ground-truth shortest paths, one navigation update per 0.1 s read.
 struct Scripted {
   synth::World& w;
@@ -549,11 +556,7 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
 // goal node 1.1 m from its resource (exp 3.1), where the taxon alone selected nothing. With
 // plan_goal_centre, the bump points at the place's weighted centre.
 TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
-  auto node = [](double x, double w) {
-    nlohmann::json n{{"assoc", {w, 0.0, 0.0}}, {"frontier", false}, {"gray", std::vector<int>(36, 100)},
-                     {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, 5.0)}, {"x_m", x}, {"y_m", 0.0}};
-    return n;
-  };
+  auto node = [](double x, double w) { return map_node(x, 0.0, 5.0, w); };
   nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}};
   m["nodes"] = {node(0.0, 1.0), node(0.5, 1.0), node(1.0, 0.5)};
   m["links"] = {{{"a", 0}, {"b", 1}, {"dx_m", 0.5}, {"dy_m", 0.0}}, {{"a", 1}, {"b", 2}, {"dx_m", 0.5}, {"dy_m", 0.0}}};
@@ -593,9 +596,8 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
 // clearance). Without a reach margin the point came and went at every read, the focus with it
 // (an exp1 animat turned on the spot between it and a frontier until it died).
 TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
-  nlohmann::json n{{"assoc", {0.0, 0.0, 0.0}}, {"frontier", false}, {"gray", std::vector<int>(36, 100)},
-                   {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, 0.5)}, {"x_m", 0.0}, {"y_m", 0.0}};
-  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {n}}, {"links", nlohmann::json::array()}};
+  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {map_node(0.0, 0.0, 0.5, 0.0)}},
+                   {"links", nlohmann::json::array()}};
   const auto dir = test::scratch_dir("nav_expl_keep");
   const std::string path = (dir / "map.json").string();
   test::write_file(path, m.dump());
