@@ -24,7 +24,11 @@ int TopoMap::add_node(const Node& n) {
   adj_.emplace_back();
   const int i = size() - 1;
   pending_.push_back(i);
-  if (pending_.size() > 32) rebuild_grid();
+  if (pending_.size() > 32) {
+    rebuild_grid();
+  } else {
+    rebuild_all_grid();
+  }
   relaxed_ = false;
   return i;
 }
@@ -171,34 +175,69 @@ void TopoMap::rebuild_grid() {
   std::vector<int> fill(grid_start_.begin(), grid_start_.end() - 1);
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     grid_items_[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_of[i])]++)] = static_cast<int>(i);
+  rebuild_all_grid();
+}
+
+void TopoMap::rebuild_all_grid() {
+  if (nodes_.empty()) {
+    anx_ = any_ = 0;
+    return;
+  }
+  double x0 = nodes_[0].x_m, x1 = x0, y0 = nodes_[0].y_m, y1 = y0;
+  for (const Node& n : nodes_) {
+    x0 = std::min(x0, n.x_m), x1 = std::max(x1, n.x_m);
+    y0 = std::min(y0, n.y_m), y1 = std::max(y1, n.y_m);
+  }
+  ax0_ = x0, ay0_ = y0;
+  anx_ = static_cast<int>((x1 - x0) / cell_m_) + 1;
+  any_ = static_cast<int>((y1 - y0) / cell_m_) + 1;
+  const std::size_t cells = static_cast<std::size_t>(anx_) * static_cast<std::size_t>(any_);
+  all_start_.assign(cells + 1, 0);
+  auto cell_of = [&](const Node& n) {
+    const int cx = std::min(anx_ - 1, static_cast<int>((n.x_m - ax0_) / cell_m_));
+    const int cy = std::min(any_ - 1, static_cast<int>((n.y_m - ay0_) / cell_m_));
+    return static_cast<std::size_t>(cy * anx_ + cx);
+  };
+  for (const Node& n : nodes_) ++all_start_[cell_of(n) + 1];
+  for (std::size_t c = 0; c < cells; ++c) all_start_[c + 1] += all_start_[c];
+  all_xy_.resize(nodes_.size());
+  std::vector<int> fill(all_start_.begin(), all_start_.end() - 1);
+  for (const Node& n : nodes_) all_xy_[static_cast<std::size_t>(fill[cell_of(n)]++)] = {n.x_m, n.y_m};
+}
+
+template <class F>
+bool TopoMap::scan_all(double x_m, double y_m, double r_m, F&& f) const {
+  // The cell range is widened by 1 um so that a node whose rounded squared distance passes the
+  // test cannot sit just outside it: the answer is the test's alone, not the grid's.
+  const double r = r_m + 1e-6;
+  if (anx_ == 0 || x_m + r < ax0_ || y_m + r < ay0_) return false;
+  const int cx0 = std::max(0, static_cast<int>((x_m - r - ax0_) / cell_m_));
+  const int cy0 = std::max(0, static_cast<int>((y_m - r - ay0_) / cell_m_));
+  const int cx1 = std::min(anx_ - 1, static_cast<int>((x_m + r - ax0_) / cell_m_));
+  const int cy1 = std::min(any_ - 1, static_cast<int>((y_m + r - ay0_) / cell_m_));
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    const auto row = static_cast<std::size_t>(cy * anx_);
+    const auto k0 = static_cast<std::size_t>(all_start_[row + static_cast<std::size_t>(cx0)]);
+    const auto k1 = static_cast<std::size_t>(all_start_[row + static_cast<std::size_t>(cx1) + 1]);
+    for (std::size_t k = k0; k < k1; ++k) {  // the row's cells cx0..cx1 are contiguous
+      const double dx = all_xy_[k][0] - x_m, dy = all_xy_[k][1] - y_m;
+      if (f(dx * dx + dy * dy)) return true;
+    }
+  }
+  return false;
 }
 
 bool TopoMap::any_within(double x_m, double y_m, double r_m) const {
   const double r2 = r_m * r_m;
-  auto near = [&](int i) {
-    const Node& n = nodes_[static_cast<std::size_t>(i)];
-    const double dx = n.x_m - x_m, dy = n.y_m - y_m;
-    return dx * dx + dy * dy <= r2;
-  };
-  for (int i : pending_)
-    if (near(i)) return true;
-  if (gnx_ == 0 || x_m + r_m < gx0_ || y_m + r_m < gy0_) return false;
-  const int cx0 = std::max(0, static_cast<int>((x_m - r_m - gx0_) / cell_m_));
-  const int cy0 = std::max(0, static_cast<int>((y_m - r_m - gy0_) / cell_m_));
-  const int cx1 = std::min(gnx_ - 1, static_cast<int>((x_m + r_m - gx0_) / cell_m_));
-  const int cy1 = std::min(gny_ - 1, static_cast<int>((y_m + r_m - gy0_) / cell_m_));
-  for (int cy = cy0; cy <= cy1; ++cy)
-    for (int cx = cx0; cx <= cx1; ++cx) {
-      const auto c = static_cast<std::size_t>(cy * gnx_ + cx);
-      for (int k = grid_start_[c]; k < grid_start_[c + 1]; ++k)
-        if (near(grid_items_[static_cast<std::size_t>(k)])) return true;
-    }
-  return false;
+  return scan_all(x_m, y_m, r_m, [r2](double d2) { return d2 <= r2; });
 }
 
 double TopoMap::nearest_distance(double x_m, double y_m, double cap_m) const {
   double best2 = cap_m * cap_m;
-  for_each_within(x_m, y_m, cap_m, [&](int, double d2) { best2 = std::min(best2, d2); });
+  scan_all(x_m, y_m, cap_m, [&best2](double d2) {
+    best2 = std::min(best2, d2);
+    return false;
+  });
   return std::sqrt(best2);
 }
 

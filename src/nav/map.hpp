@@ -23,6 +23,10 @@
 //   whose largest move is under 1 um is not applied (converged).
 //   Links made from position differences are already satisfied; only loop closures move nodes.
 // - Spatial queries use a dense grid (cell = node spacing) rebuilt in O(N) when positions move.
+//   for_each_within visits that grid's nodes, then those added since it was built (up to 32, in
+//   order: its callers sum in that order). The order-free queries (any_within,
+//   nearest_distance) read a second grid of every node's position, rebuilt at each add_node,
+//   and so scan no list of new nodes (that scan was most of the navigation update's time).
 //
 // File format (save/load): JSON, {"format": "animat-navmap", "version": 1, "nodes": [...],
 // "links": [...]}; every key required, no unknown key, sizes and ranges checked, indices in
@@ -131,6 +135,17 @@ class TopoMap {
   int gnx_ = 0, gny_ = 0;
   std::vector<int> grid_start_, grid_items_;
   std::vector<int> pending_;  // nodes added since the last rebuild (scanned linearly)
+  // Every node's position, CSR by cell of the same size: cell c holds all_xy_[all_start_[c] ..
+  // all_start_[c + 1]); any_within and nearest_distance (design note).
+  double ax0_ = 0.0, ay0_ = 0.0;
+  int anx_ = 0, any_ = 0;
+  std::vector<int> all_start_;
+  std::vector<std::array<double, 2>> all_xy_;
+  void rebuild_all_grid();
+  // Calls f(squared distance) for the nodes of the cells that hold every node within r_m of
+  // (x, y) (and a few more), until f returns true; returns whether it did.
+  template <class F>
+  bool scan_all(double x_m, double y_m, double r_m, F&& f) const;
   std::vector<double> relax_x_, relax_y_;
   bool relaxed_ = false;
 };
