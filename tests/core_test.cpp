@@ -1,8 +1,12 @@
 // Tests of src/core: strict number parsing, round-trip formatting, durations, atomic files.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <random>
+#include <vector>
 
 #include "core/angles.hpp"
 #include "core/csv.hpp"
@@ -48,6 +52,20 @@ TEST(Angles, TheTwoWrapsKeepTheirIntervals) {
     EXPECT_NEAR(w, v, 1e-12);  // the same angle; the last bits may differ (core/angles.hpp)
   }
   EXPECT_DOUBLE_EQ(rad_to_deg(deg_to_rad(75.0)), 75.0);
+}
+
+TEST(Angles, FmodTwoPiIsStdFmodBitForBit) {
+  // Its fast paths (|a| < 4 pi) and the library call must agree in every bit, sign of 0 included.
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  std::vector<double> as = {0.0, -0.0, kTwoPi, -kTwoPi, 2.0 * kTwoPi, -2.0 * kTwoPi, 1e300, -7e5};
+  for (double edge : {kTwoPi, 2.0 * kTwoPi, kPi})
+    for (double a : {edge, -edge})
+      as.insert(as.end(), {std::nextafter(a, 0.0), std::nextafter(a, 2.0 * a)});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-5.0 * kTwoPi, 5.0 * kTwoPi);
+  for (int i = 0; i < 200000; ++i) as.push_back(u(rng));
+  for (double a : as) ASSERT_EQ(bits(fmod_two_pi(a)), bits(std::fmod(a, kTwoPi))) << a;
+  EXPECT_TRUE(std::isnan(fmod_two_pi(INFINITY)));
 }
 
 TEST(EventKind, EveryKindHasOneNameAndBack) {

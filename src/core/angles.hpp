@@ -2,8 +2,8 @@
 //
 // Two wraps, not one, on purpose. The world, the senses, the control and the simulation wrap to
 // (-pi, pi] with std::remainder, which is exact; the navigation wraps to [-pi, pi) with
-// fmod(a + pi, 2 pi) - pi, which rounds twice, so the two differ in the last bits of many angles
-// and not only at +-pi. Each module's results (and tests/determinism_test.cpp's pinned hash)
+// fmod(a + pi, 2 pi) - pi (fmod_two_pi), which rounds twice, so the two differ in the last bits
+// of many angles and not only at +-pi. Each module's results (and tests/determinism_test.cpp's pinned hash)
 // depend on its own wrap bit for bit, so merging them would be a change of behaviour, to be made
 // on purpose with a re-pin.
 #pragma once
@@ -23,9 +23,19 @@ inline double wrap_pi(double a) {
   return a <= -kPi ? a + kTwoPi : a;
 }
 
+// std::fmod(a, 2 pi), bit for bit, without the library call for |a| < 4 pi: fmod is exact, and
+// there its result is a itself (|a| < 2 pi) or |a| - 2 pi with a's sign, a subtraction that is
+// exact too (Sterbenz: 2 pi <= |a| < 4 pi). The navigation's angles are almost all that small.
+inline double fmod_two_pi(double a) {
+  const double m = std::abs(a);
+  if (m < kTwoPi) return a;
+  if (m < 2.0 * kTwoPi) return std::copysign(m - kTwoPi, a);
+  return std::fmod(a, kTwoPi);
+}
+
 // Into [-pi, pi) (the navigation's convention).
 inline double wrap_neg_pi(double a) {
-  a = std::fmod(a + kPi, kTwoPi);
+  a = fmod_two_pi(a + kPi);
   if (a < 0) a += kTwoPi;
   return a - kPi;
 }

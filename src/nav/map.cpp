@@ -55,7 +55,7 @@ struct SonarPair {
   double r0, r1, w;
 };
 SonarPair sonar_pair(const SonarView& v, double dir_rad) {
-  double f = std::fmod(dir_rad - v.heading_rad, kTwoPi);
+  double f = fmod_two_pi(dir_rad - v.heading_rad);
   if (f < 0) f += kTwoPi;
   f /= kSonarStepRad;  // fractional sonar index in [0, 8)
   const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
@@ -89,7 +89,7 @@ Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCamera
   for (std::size_t k = 0; k < kCameraSectors; ++k) cam += std::abs(gray[k] - n.gray[k]);
   cam /= 255.0 * kCameraSectors;
   // Every current sonar k sits at the same fractional offset f0 + k in the node's sonar ring.
-  double f0 = std::fmod(heading_rad - n.sonar_heading_rad, kTwoPi);
+  double f0 = fmod_two_pi(heading_rad - n.sonar_heading_rad);
   if (f0 < 0) f0 += kTwoPi;
   f0 /= kSonarStepRad;
   const int k0 = static_cast<int>(f0) % kSonars;
