@@ -193,9 +193,10 @@ void TopoMap::rebuild_all_grid() {
   any_ = static_cast<int>((y1 - y0) / cell_m_) + 1;
   const std::size_t cells = static_cast<std::size_t>(anx_) * static_cast<std::size_t>(any_);
   all_start_.assign(cells + 1, 0);
+  const double inv_cell = 1.0 / cell_m_;
   auto cell_of = [&](const Node& n) {
-    const int cx = std::min(anx_ - 1, static_cast<int>((n.x_m - ax0_) / cell_m_));
-    const int cy = std::min(any_ - 1, static_cast<int>((n.y_m - ay0_) / cell_m_));
+    const int cx = std::min(anx_ - 1, static_cast<int>((n.x_m - ax0_) * inv_cell));
+    const int cy = std::min(any_ - 1, static_cast<int>((n.y_m - ay0_) * inv_cell));
     return static_cast<std::size_t>(cy * anx_ + cx);
   };
   for (const Node& n : nodes_) ++all_start_[cell_of(n) + 1];
@@ -208,13 +209,14 @@ void TopoMap::rebuild_all_grid() {
 template <class F>
 bool TopoMap::scan_all(double x_m, double y_m, double r_m, F&& f) const {
   // The cell range is widened by 1 um so that a node whose rounded squared distance passes the
-  // test cannot sit just outside it: the answer is the test's alone, not the grid's.
-  const double r = r_m + 1e-6;
+  // test cannot sit just outside it: the answer is the test's alone, not the grid's. Cells are
+  // found with the same product as in rebuild_all_grid (no division).
+  const double r = r_m + 1e-6, inv_cell = 1.0 / cell_m_;
   if (anx_ == 0 || x_m + r < ax0_ || y_m + r < ay0_) return false;
-  const int cx0 = std::max(0, static_cast<int>((x_m - r - ax0_) / cell_m_));
-  const int cy0 = std::max(0, static_cast<int>((y_m - r - ay0_) / cell_m_));
-  const int cx1 = std::min(anx_ - 1, static_cast<int>((x_m + r - ax0_) / cell_m_));
-  const int cy1 = std::min(any_ - 1, static_cast<int>((y_m + r - ay0_) / cell_m_));
+  const int cx0 = std::max(0, static_cast<int>((x_m - r - ax0_) * inv_cell));
+  const int cy0 = std::max(0, static_cast<int>((y_m - r - ay0_) * inv_cell));
+  const int cx1 = std::min(anx_ - 1, static_cast<int>((x_m + r - ax0_) * inv_cell));
+  const int cy1 = std::min(any_ - 1, static_cast<int>((y_m + r - ay0_) * inv_cell));
   for (int cy = cy0; cy <= cy1; ++cy) {
     const auto row = static_cast<std::size_t>(cy * anx_);
     const auto k0 = static_cast<std::size_t>(all_start_[row + static_cast<std::size_t>(cx0)]);

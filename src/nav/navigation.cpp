@@ -4,6 +4,7 @@
 #include "nav/navigation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "nav/internal.hpp"
@@ -382,12 +383,29 @@ bool Navigation::update_memory(const Perception& in, double dt_s) {
 
 // ---- Frontiers --------------------------------------------------------------------------------
 
+namespace {
+// The frontier test's directions with their cos and sin, computed once by the same calls as per
+// use before (the same bits).
+struct FrontierDirs {
+  std::array<double, kFrontierDirections> dir{}, c{}, s{};
+  FrontierDirs() {
+    for (int k = 0; k < kFrontierDirections; ++k) {
+      const auto j = static_cast<std::size_t>(k);
+      dir[j] = k * kTwoPi / kFrontierDirections;
+      c[j] = std::cos(dir[j]), s[j] = std::sin(dir[j]);
+    }
+  }
+};
+const FrontierDirs kFrontierDirs;
+}  // namespace
+
 bool Navigation::novel_direction_from_node(int i) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
-  for (int k = 0; k < kFrontierDirections; ++k) {
-    const double dir = k * kTwoPi / kFrontierDirections;
-    const double reach = std::min(params_.expl_range_m, map_.node_sonar(i).at(dir) - params_.expl_clearance_m);
-    const double c = std::cos(dir), s = std::sin(dir);
+  const SonarView sonar = map_.node_sonar(i);
+  for (std::size_t k = 0; k < kFrontierDirs.dir.size(); ++k) {
+    const double dir = kFrontierDirs.dir[k];
+    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m);
+    const double c = kFrontierDirs.c[k], s = kFrontierDirs.s[k];
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
       if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
   }

@@ -3,6 +3,7 @@
 #include "nav/navigation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "nav/internal.hpp"
@@ -24,6 +25,19 @@ int nearest_on_paths(const std::vector<double>& dist, Wanted wanted) {
       best = g;
   return best;
 }
+
+// cos and sin of every sector's direction k * kSectorRad, computed once by the same calls as
+// per use before (the same bits).
+struct SectorTrig {
+  std::array<double, kCameraSectors> c{}, s{};
+  SectorTrig() {
+    for (std::size_t k = 0; k < kCameraSectors; ++k) {
+      const double dir = static_cast<double>(k) * kSectorRad;
+      c[k] = std::cos(dir), s[k] = std::sin(dir);
+    }
+  }
+};
+const SectorTrig kSectorTrig;
 
 }  // namespace
 
@@ -94,7 +108,7 @@ Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int 
     const double dir = static_cast<double>(k) * kSectorRad;
     const double margin = static_cast<int>(k) == kept_k ? params_.expl_keep_reach_margin_m : 0.0;
     const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m + margin);
-    const double c = std::cos(dir), s = std::sin(dir);
+    const double c = kSectorTrig.c[k], s = kSectorTrig.s[k];
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
       if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
