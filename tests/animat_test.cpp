@@ -139,6 +139,36 @@ TEST(Camera, AFarResourceIsNotMissedBetweenRays) {
   EXPECT_GT(missed, 0);
 }
 
+TEST(Camera, ProxWindowsWrapAroundTheRing) {
+  // compute_prox against the 7-window's definition (sectors k-3..k+3 modulo 36) on random
+  // patterns, most of them across sector 0.
+  RandomStream rng(11, "prox");
+  const int ep = static_cast<int>(ResourceType::Ep);
+  for (int trial = 0; trial < 500; ++trial) {
+    std::array<double, kCameraSectors> gray{};
+    std::array<bool, kCameraSectors> on{};
+    const int first = trial % 2 == 0 ? 30 + trial % 6 : static_cast<int>(rng.uniform(0.0, 36.0)) % 36;
+    for (int k = 0; k < kCameraSectors; ++k) {
+      const int j = (first + k) % kCameraSectors;
+      on[j] = k < 10 && rng.uniform(0.0, 1.0) < 0.7;
+      gray[j] = on[j] ? resource_gray(ResourceType::Ep) : 50.0;
+    }
+    Perception p;
+    compute_prox(gray, p);
+    double m = 0.0;
+    for (int k = 0; k < kCameraSectors; ++k) {
+      int best = 0, run = 0;
+      for (int w7 = -3; w7 <= 3; ++w7) {
+        run = on[(k + w7 + 36) % 36] ? run + 1 : 0;
+        best = std::max(best, run);
+      }
+      ASSERT_EQ(p.prox[ep][k], best / 7.0) << "trial " << trial << " sector " << k;
+      m = std::max(m, best / 7.0);
+    }
+    EXPECT_EQ(p.mprox[ep], m);
+  }
+}
+
 TEST(Camera, ProxAndUsableAt069And071Metres) {
   json j = box_scene();
   j["resources"] = {{{"type", "Ep"}, {"centre_m", {2.0, 2.0}}}};

@@ -143,19 +143,22 @@ void camera_brute_force(const std::vector<world::VisualSegment>& segs, Vec2 p, i
 void compute_prox(const std::array<double, kCameraSectors>& gray, Perception& out) {
   for (int type = 0; type < kResourceTypes; ++type) {
     const double g = world::resource_gray(static_cast<ResourceType>(type));
-    std::array<bool, kCameraSectors> px{};
+    // px[3 + k] for sector k, with the ring's 3 sectors either side copied around its ends, so
+    // that the window of sector k is px[k .. k + 6] without a modulo.
+    std::array<bool, kCameraSectors + 6> px{};
     bool seen = false;
-    for (int k = 0; k < kCameraSectors; ++k) px[k] = gray[k] == g, seen = seen || px[k];
+    for (int k = 0; k < kCameraSectors; ++k) px[3 + k] = gray[k] == g, seen = seen || px[3 + k];
     if (!seen) {  // the usual case: no sector shows this type, every window is empty
       out.prox[type].fill(0.0);
       out.mprox[type] = 0.0;
       continue;
     }
+    for (int j = 0; j < 3; ++j) px[j] = px[kCameraSectors + j], px[kCameraSectors + 3 + j] = px[3 + j];
     double m = 0.0;
     for (int k = 0; k < kCameraSectors; ++k) {
       int best = 0, run = 0;
-      for (int w = -3; w <= 3; ++w) {
-        run = px[(k + w + kCameraSectors) % kCameraSectors] ? run + 1 : 0;
+      for (int w = 0; w < 7; ++w) {
+        run = px[k + w] ? run + 1 : 0;
         best = std::max(best, run);
       }
       out.prox[type][k] = best / 7.0;
