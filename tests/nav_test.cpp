@@ -625,6 +625,35 @@ TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
   }
 }
 
+// A node is a frontier when its own stored sonars see a free, unmapped point. One node, flagged
+// a frontier, whose stored sonars read 0.6 m all round but 5 m along the 45 deg beam (a wall
+// corner with a gap seen by one beam). Interpolated, the 30 and 60 deg directions reach 3.5 m,
+// past the corner into space no node maps, and the flag stays; the lesser of the two beams
+// (frontier_sonar_min) reaches 0.3 m and clears it. Mapping runs stood for 500 s in a corridor
+// corner, the frontier bump swinging round a node that saw the walled-off block behind it.
+TEST(NavExpl, AFrontierIsNotSeenPastAWallCorner) {
+  nlohmann::json node = map_node(0.0, 0.0, 0.6, 0.0);
+  node["frontier"] = true;
+  node["sonar_m"][1] = 5.0;
+  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {node}}, {"links", nlohmann::json::array()}};
+  const auto dir = test::scratch_dir("nav_frontier_corner");
+  const std::string path = (dir / "map.json").string();
+  test::write_file(path, m.dump());
+  for (const bool sonar_min : {false, true}) {
+    NavParams p;
+    p.expl_focus = true;  // the current sonars see novelty east: Expl keeps the anchor's flag alone
+    p.frontier_sonar_min = sonar_min;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    Perception in;
+    in.camera_gray.fill(100);
+    in.sonar_m.fill(0.5);
+    in.sonar_m[0] = 3.0;
+    nav.update(in);
+    EXPECT_EQ(nav.map().nodes()[0].frontier, !sonar_min) << "frontier_sonar_min " << sonar_min;
+  }
+}
+
 // =================================================================================================
 // Scene tests: the shipped exp1.json with the real World, Senses (noise on, seeded) and the
 // avoidance reflex. Ground truth (world pose, FreeSpace shortest paths) stays on the test side.

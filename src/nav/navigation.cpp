@@ -404,7 +404,8 @@ bool Navigation::novel_direction_from_node(int i) const {
   const SonarView sonar = map_.node_sonar(i);
   for (std::size_t k = 0; k < kFrontierDirs.dir.size(); ++k) {
     const double dir = kFrontierDirs.dir[k];
-    const double reach = std::min(params_.expl_range_m, sonar.at(dir) - params_.expl_clearance_m);
+    const double free_m = params_.frontier_sonar_min ? sonar.min_at(dir) : sonar.at(dir);
+    const double reach = std::min(params_.expl_range_m, free_m - params_.expl_clearance_m);
     const double c = kFrontierDirs.c[k], s = kFrontierDirs.s[k];
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
       if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;

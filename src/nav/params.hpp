@@ -89,6 +89,10 @@ struct NavParams {
   double expl_keep_reach_margin_m = 0.0;  // ...seen this far beyond the sonar-capped reach (the
                                           // sonar noise must not make it come and go)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
+  // A node is a frontier when its own stored sonars see a free, unmapped point (every 30 deg).
+  // false: the two nearest beams interpolated; true: the lesser of the two (a wall corner
+  // between two beams does not open onto the walled-off space behind it).
+  bool frontier_sonar_min = false;
   double expl_random_height = 0.5;    // height of the random-walk bump without a map (condition B)
   double expl_random_height_mapped = 0.5;  // ...and with a map that has no frontier left
   double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk
