@@ -9,6 +9,8 @@
 #include <deque>
 #include <filesystem>
 #include <numeric>
+#include <random>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -188,6 +190,45 @@ TEST(NavMatch, SamePlaceMatchesWhateverTheHeading) {
   w.x = 3.2, w.y = 1.2;  // 1.4 m away: no match
   const Perception d = still_perception(w);
   EXPECT_GT(m.match(p, 0, d.camera_gray, d.sonar_m, d.compass_heading_rad).q, p.match_q_max);
+}
+
+// any_within and nearest_distance read a grid of every node (map.hpp) that is rebuilt at each
+// add_node, while for_each_within's grid lags behind by the nodes added since; all three must
+// agree with a scan of every node, at query points inside, on the edges of and outside the
+// nodes' bounding box (past its last column and row too), after every node added and after a
+// rebuild.
+TEST(NavMap, GridQueriesAgreeWithAScanOfEveryNode) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> pos(-1.0, 6.0), query(-3.0, 8.0), radius(0.05, 2.0);
+  TopoMap m;
+  auto check = [&](int queries) {
+    for (int q = 0; q < queries; ++q) {
+      const double x = query(rng), y = query(rng), r = radius(rng);
+      bool any = false;
+      double best2 = r * r;
+      std::vector<int> within;
+      for (int i = 0; i < m.size(); ++i) {
+        const Node& n = m.nodes()[static_cast<std::size_t>(i)];
+        const double dx = n.x_m - x, dy = n.y_m - y, d2 = dx * dx + dy * dy;
+        if (d2 <= r * r) any = true, best2 = std::min(best2, d2), within.push_back(i);
+      }
+      ASSERT_EQ(m.any_within(x, y, r), any) << m.size() << " nodes, at " << x << ", " << y << " r " << r;
+      ASSERT_EQ(m.nearest_distance(x, y, r), std::sqrt(best2)) << m.size() << " nodes";
+      std::vector<int> seen;
+      m.for_each_within(x, y, r, [&](int i, double) { seen.push_back(i); });
+      std::sort(seen.begin(), seen.end());
+      ASSERT_EQ(seen, within) << m.size() << " nodes";
+    }
+  };
+  check(20);  // no node yet
+  for (int k = 0; k < 80; ++k) {
+    Node n;
+    n.x_m = pos(rng), n.y_m = pos(rng);
+    m.add_node(n);
+    check(50);
+  }
+  m.rebuild_grid();
+  check(2000);
 }
 
 // ---- Plan fusion ------------------------------------------------------------------------------

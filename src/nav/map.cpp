@@ -217,6 +217,7 @@ bool TopoMap::scan_all(double x_m, double y_m, double r_m, F&& f) const {
   const int cy0 = std::max(0, static_cast<int>((y_m - r - ay0_) * inv_cell));
   const int cx1 = std::min(anx_ - 1, static_cast<int>((x_m + r - ax0_) * inv_cell));
   const int cy1 = std::min(any_ - 1, static_cast<int>((y_m + r - ay0_) * inv_cell));
+  if (cx0 > cx1) return false;  // beyond the grid's last column (a row's start would be past it)
   for (int cy = cy0; cy <= cy1; ++cy) {
     const auto row = static_cast<std::size_t>(cy * anx_);
     const auto k0 = static_cast<std::size_t>(all_start_[row + static_cast<std::size_t>(cx0)]);
