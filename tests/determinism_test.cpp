@@ -27,7 +27,7 @@ using namespace animat::sim;
 namespace {
 
 constexpr long kTicks = 2000;  // 100 simulated seconds: the map grows, the loops select
-constexpr std::uint64_t kPinned = 0x668f065b5ec6c9e6ull;
+constexpr std::uint64_t kPinned = 0x97401a0133c21161ull;
 
 class Fnv1a {
  public:

@@ -695,6 +695,67 @@ TEST(NavExpl, AFrontierIsNotSeenPastAWallCorner) {
   }
 }
 
+TEST(VisitedGrid, MarksCellsWithinTheRadiusOnly) {
+  VisitedGrid g;
+  EXPECT_FALSE(g.marked(0.0, 0.0));  // nothing marked before the first visit
+  g.mark(0.0, 0.0, 0.5);
+  EXPECT_TRUE(g.marked(0.0, 0.0));
+  EXPECT_TRUE(g.marked(0.3, -0.3));   // its cell's centre (0.3, -0.3) is 0.42 m away
+  EXPECT_FALSE(g.marked(0.7, 0.0));   // centre 0.7 m away
+  EXPECT_FALSE(g.marked(0.5, 0.5));   // centre 0.71 m away
+  EXPECT_FALSE(g.marked(100.0, 0.0));  // off the grid: never marked
+  g.mark(100.0, 0.0, 0.5);            // marking off the grid is a no-op
+  EXPECT_FALSE(g.marked(100.0, 0.0));
+  g.clear();
+  EXPECT_FALSE(g.marked(0.0, 0.0));
+}
+
+// A place the animat has been is not novel (expl_visited_m). One node; a point 1 m east is novel
+// (the east sonar reaches 1.05 m). The estimate goes there and back by odometry, no node is
+// created on the way (the perception matches the node within 1 m), and the point stays novel
+// without the visited memory: exp1 animats died at 1,980 s turning toward such points along a
+// wall, between nodes 1.2 m apart, for 1,200 s.
+TEST(NavExpl, APlaceVisitedIsNoLongerNovel) {
+  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {map_node(0.0, 0.0, 0.5, 0.0)}},
+                   {"links", nlohmann::json::array()}};
+  m["nodes"][0]["sonar_m"][0] = 1.35;
+  const auto dir = test::scratch_dir("nav_expl_visited");
+  const std::string path = (dir / "map.json").string();
+  test::write_file(path, m.dump());
+  for (const double visited : {0.0, 0.5}) {
+    NavParams p;
+    p.expl_focus = true;
+    p.expl_random_height_mapped = 0.0;  // no random walk: Expl is the novelty alone
+    p.expl_visited_m = visited;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    Perception in;
+    in.camera_gray.fill(100);
+    in.sonar_m.fill(0.5);
+    in.sonar_m[0] = 1.35;
+    const NavOutput& first = nav.update(in);
+    EXPECT_NEAR(*std::max_element(first.expl.begin(), first.expl.end()), 1.0, 1e-12);  // novel east
+    const std::pair<double, double> legs[] = {{1.0, 0.0}, {1.0, kPi}};  // 1 m east, then back
+    for (const auto& [d, heading] : legs) {
+      in.t_s += 2.5;
+      in.odometry_distance_m = d;
+      in.compass_heading_rad = heading;
+      nav.update(in);
+    }
+    in.t_s += 0.05;
+    in.odometry_distance_m = 0.0;
+    in.compass_heading_rad = 0.0;
+    const NavOutput& o = nav.update(in);
+    ASSERT_EQ(o.node_count, 1) << "visited " << visited;
+    EXPECT_NEAR(o.x_m, 0.0, 1e-9);
+    const double peak = *std::max_element(o.expl.begin(), o.expl.end());
+    if (visited > 0.0)
+      EXPECT_EQ(peak, 0.0);  // been there
+    else
+      EXPECT_NEAR(peak, 1.0, 1e-12);
+  }
+}
+
 // =================================================================================================
 // Scene tests: the shipped exp1.json with the real World, Senses (noise on, seeded) and the
 // avoidance reflex. Ground truth (world pose, FreeSpace shortest paths) stays on the test side.

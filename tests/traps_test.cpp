@@ -120,6 +120,48 @@ TEST(MapLinks, NoLinkCrossesAWallInAnyShippedScene) {
 
 namespace {
 
+// The share of a map's nodes that a route joins to node 0 (the start) after a mapping run of the
+// scene at its own mapping seed (as the experiments build their maps).
+double share_joined_to_start(const world::Scene& sc, const nav::NavParams& nav, double duration_s) {
+  const auto owned = mapping_simulation(sc, mapping_seed(sc), nav);
+  Simulation& sim = *owned;
+  while (sim.state().t_s < duration_s) sim.tick();
+  const nav::TopoMap& m = sim.navigation().map();
+  std::vector<std::vector<int>> adj(static_cast<std::size_t>(m.size()));
+  for (const auto& l : m.links()) adj[static_cast<std::size_t>(l.a)].push_back(l.b), adj[static_cast<std::size_t>(l.b)].push_back(l.a);
+  std::vector<char> seen(adj.size(), 0);
+  std::vector<int> todo{0};
+  seen[0] = 1;
+  int joined = 1;
+  while (!todo.empty()) {
+    const int u = todo.back();
+    todo.pop_back();
+    for (int v : adj[static_cast<std::size_t>(u)])
+      if (!seen[static_cast<std::size_t>(v)]) seen[static_cast<std::size_t>(v)] = 1, ++joined, todo.push_back(v);
+  }
+  return static_cast<double>(joined) / m.size();
+}
+
+}  // namespace
+
+// The tests' maps fell apart: a new node whose link to its anchor and dense links all failed the
+// sonar test (a doorway or a wall corner between the beams) was joined to nothing, and of 224
+// maps of the test experiments (scene seeds 101-132) 123 had every goal node on a route from
+// the start. A node no test joins keeps the way the animat came (link_isolated_to_anchor).
+TEST(MapLinks, EveryNodeIsOnARouteFromTheStart) {
+  nav::NavParams before = ModelParams{}.nav;
+  before.link_isolated_to_anchor = false;
+  int apart_before = 0;
+  for (const char* f : {"exp2_exhausted.json", "exp2_new.json", "exp3_danger.json", "exp3_nodanger.json", "exp3_tmaze_1.5.json"}) {
+    const world::Scene scene = shipped(f);
+    EXPECT_EQ(share_joined_to_start(scene, ModelParams{}.nav, 600.0), 1.0) << f;
+    apart_before += share_joined_to_start(scene, before, 600.0) < 1.0;
+  }
+  EXPECT_GT(apart_before, 0);  // the maps in pieces, reproduced
+}
+
+namespace {
+
 // The largest distance between the navigation's estimate and the truth over a mapping run of
 // the scene at its own mapping seed (as the experiments build their maps).
 double worst_estimate_error(const world::Scene& sc, const nav::NavParams& nav, double duration_s) {
@@ -147,6 +189,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   nav::NavParams before = ModelParams{}.nav;  // the model when the trap was traced
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false;
+  before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0;
   EXPECT_GT(worst_estimate_error(scene, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;

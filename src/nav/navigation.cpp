@@ -47,6 +47,7 @@ void Navigation::set_map(TopoMap m) {
   off_x_ = off_y_ = 0.0;
   lost_ = map_.size() > 0;
   d_ = 0.0;
+  visited_.clear();
   frontier_cursor_ = 0;
   expl_dir_valid_ = false;
   ++version_;
@@ -316,13 +317,19 @@ void Navigation::maybe_create(const Perception& in) {
   const int from = anchor_;
   const double ox = off_x_, oy = off_y_;
   const int id = map_.add_node(n);
-  if (!params_.links_checked || reachable_between(from, id)) map_.add_link(from, id, ox, oy);
+  bool linked = !params_.links_checked || reachable_between(from, id);
+  if (linked) map_.add_link(from, id, ox, oy);
   // Dense links: to every node within link_radius_m that both nodes' sonars see as reachable.
   map_.for_each_within(x, y, params_.link_radius_m, [&](int j, double) {
     if (j == id || !reachable_between(j, id)) return;
     const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
     map_.add_link(j, id, x - o.x_m, y - o.y_m);
+    linked = true;
   });
+  // A node no test joined (a doorway or a corner between its beams and the anchor's) keeps the
+  // way the animat came: of 224 maps of the tests (seeds 101-132) only 123 had every goal node
+  // on a route from the start without it (src/sim/README.md, "No trap").
+  if (!linked && params_.link_isolated_to_anchor) map_.add_link(from, id, ox, oy);
   map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
   anchor_ = id;
   off_x_ = off_y_ = 0.0;

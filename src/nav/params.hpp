@@ -45,6 +45,9 @@ struct NavParams {
                                       // the anchor) only under the dense-link test: an exp1 map
                                       // linked a corridor node to a room node across a wall
                                       // while the estimate was 0.55 m off
+  bool link_isolated_to_anchor = false;  // ...except that a new node no checked link joins is
+                                      // linked to its anchor (the way the animat came): the
+                                      // tests' maps fell apart into pieces no route joined
   bool link_sonar_chord = false;      // the dense-link test's free range along the link is the
                                       // chord through the two stored echoes either side of it
                                       // (SonarView::chord_at), not their interpolation
@@ -88,6 +91,8 @@ struct NavParams {
   double expl_local_keep_min = 0.2;   // a kept focus direction stays while this novel (hysteresis)
   double expl_keep_reach_margin_m = 0.0;  // ...seen this far beyond the sonar-capped reach (the
                                           // sonar noise must not make it come and go)
+  double expl_visited_m = 0.0;        // > 0: a point this near a place the estimate has been is
+                                      // mapped for Expl (nav/visited.hpp; 0: nodes alone map)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node
   // A node is a frontier when its own stored sonars see a free, unmapped point (every 30 deg).
   // false: the two nearest beams interpolated; true: the lesser of the two (a wall corner

@@ -74,6 +74,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
   out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
   bka_vector(x, y, sonar);
+  if (params_.expl_visited_m > 0.0) visited_.mark(x, y, params_.expl_visited_m);
   expl_vector(in, dt_s, x, y, sonar);
 }
 
@@ -99,7 +100,8 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
 }
 
 // Local novelty along each direction, up to the obstacle the sonars see: per direction, the
-// most novel sample point (0 within expl_novel_min_m of a node, 1 beyond expl_novel_full_m).
+// most novel sample point (0 within expl_novel_min_m of a node or, with expl_visited_m, where the
+// estimate has been; 1 beyond expl_novel_full_m).
 // Direction kept_k (the kept focus, or -1) looks expl_keep_reach_margin_m further.
 Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int kept_k) const {
   Vec36 raw{};
@@ -112,6 +114,7 @@ Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int 
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
       if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
+      if (params_.expl_visited_m > 0.0 && visited_.marked(x + r * c, y + r * s)) continue;  // been there
       const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
       best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
     }
