@@ -121,6 +121,23 @@ nlohmann::json map_node(double x_m, double y_m, double sonar_m, double assoc_e) 
                         {"sonar_heading_rad", 0.0}, {"sonar_m", std::vector<double>(8, sonar_m)}, {"x_m", x_m}, {"y_m", y_m}};
 }
 
+// A saved map of the given nodes and links (JSON arrays: a one-element braced list would be the
+// element itself) in a scratch folder; returns its path.
+std::string saved_map(const char* folder, const nlohmann::json& nodes, const nlohmann::json& links = nlohmann::json::array()) {
+  const nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", nodes}, {"links", links}};
+  const std::string path = (test::scratch_dir(folder) / "map.json").string();
+  test::write_file(path, m.dump());
+  return path;
+}
+
+// A still perception: gray 100 all round, every sonar reading sonar_m.
+Perception gray_perception(double sonar_m) {
+  Perception in;
+  in.camera_gray.fill(100);
+  in.sonar_m.fill(sonar_m);
+  return in;
+}
+
 // Scripted motion along ground-truth shortest paths, one navigation update per 0.1 s read.
 struct Scripted {
   synth::World& w;
@@ -598,12 +615,9 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
 // plan_goal_centre, the bump points at the place's weighted centre.
 TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
   auto node = [](double x, double w) { return map_node(x, 0.0, 5.0, w); };
-  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}};
-  m["nodes"] = {node(0.0, 1.0), node(0.5, 1.0), node(1.0, 0.5)};
-  m["links"] = {{{"a", 0}, {"b", 1}, {"dx_m", 0.5}, {"dy_m", 0.0}}, {{"a", 1}, {"b", 2}, {"dx_m", 0.5}, {"dy_m", 0.0}}};
-  const auto dir = test::scratch_dir("nav_goal_centre");
-  const std::string path = (dir / "map.json").string();
-  test::write_file(path, m.dump());
+  const std::string path =
+      saved_map("nav_goal_centre", {node(0.0, 1.0), node(0.5, 1.0), node(1.0, 0.5)},
+                {{{"a", 0}, {"b", 1}, {"dx_m", 0.5}, {"dy_m", 0.0}}, {{"a", 1}, {"b", 2}, {"dx_m", 0.5}, {"dy_m", 0.0}}});
   for (const bool centre : {false, true}) {
     NavParams p;
     p.plan_goal_centre = centre;
@@ -637,11 +651,7 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
 // clearance). Without a reach margin the point came and went at every read, the focus with it
 // (an exp1 animat turned on the spot between it and a frontier until it died).
 TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
-  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {map_node(0.0, 0.0, 0.5, 0.0)}},
-                   {"links", nlohmann::json::array()}};
-  const auto dir = test::scratch_dir("nav_expl_keep");
-  const std::string path = (dir / "map.json").string();
-  test::write_file(path, m.dump());
+  const std::string path = saved_map("nav_expl_keep", nlohmann::json::array({map_node(0.0, 0.0, 0.5, 0.0)}));
   for (const double margin : {0.0, 0.25}) {
     NavParams p;
     p.expl_focus = true;
@@ -649,9 +659,7 @@ TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
     p.expl_keep_reach_margin_m = margin;
     Navigation nav(p, 1);
     nav.load_map(path);
-    Perception in;
-    in.camera_gray.fill(100);
-    in.sonar_m.fill(0.5);
+    Perception in = gray_perception(0.5);
     for (int i = 0; i < 4; ++i) {
       in.sonar_m[0] = i % 2 == 0 ? 1.35 : 1.25;
       const NavOutput& o = nav.update(in);
@@ -676,19 +684,14 @@ TEST(NavExpl, AFrontierIsNotSeenPastAWallCorner) {
   nlohmann::json node = map_node(0.0, 0.0, 0.6, 0.0);
   node["frontier"] = true;
   node["sonar_m"][1] = 5.0;
-  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {node}}, {"links", nlohmann::json::array()}};
-  const auto dir = test::scratch_dir("nav_frontier_corner");
-  const std::string path = (dir / "map.json").string();
-  test::write_file(path, m.dump());
+  const std::string path = saved_map("nav_frontier_corner", nlohmann::json::array({node}));
   for (const bool sonar_min : {false, true}) {
     NavParams p;
     p.expl_focus = true;  // the current sonars see novelty east: Expl keeps the anchor's flag alone
     p.frontier_sonar_min = sonar_min;
     Navigation nav(p, 1);
     nav.load_map(path);
-    Perception in;
-    in.camera_gray.fill(100);
-    in.sonar_m.fill(0.5);
+    Perception in = gray_perception(0.5);
     in.sonar_m[0] = 3.0;
     nav.update(in);
     EXPECT_EQ(nav.map().nodes()[0].frontier, !sonar_min) << "frontier_sonar_min " << sonar_min;
@@ -716,12 +719,9 @@ TEST(VisitedGrid, MarksCellsWithinTheRadiusOnly) {
 // without the visited memory: exp1 animats died at 1,980 s turning toward such points along a
 // wall, between nodes 1.2 m apart, for 1,200 s.
 TEST(NavExpl, APlaceVisitedIsNoLongerNovel) {
-  nlohmann::json m{{"format", "animat-navmap"}, {"version", 1}, {"nodes", {map_node(0.0, 0.0, 0.5, 0.0)}},
-                   {"links", nlohmann::json::array()}};
-  m["nodes"][0]["sonar_m"][0] = 1.35;
-  const auto dir = test::scratch_dir("nav_expl_visited");
-  const std::string path = (dir / "map.json").string();
-  test::write_file(path, m.dump());
+  nlohmann::json node = map_node(0.0, 0.0, 0.5, 0.0);
+  node["sonar_m"][0] = 1.35;
+  const std::string path = saved_map("nav_expl_visited", nlohmann::json::array({node}));
   for (const double visited : {0.0, 0.5}) {
     NavParams p;
     p.expl_focus = true;
@@ -729,9 +729,7 @@ TEST(NavExpl, APlaceVisitedIsNoLongerNovel) {
     p.expl_visited_m = visited;
     Navigation nav(p, 1);
     nav.load_map(path);
-    Perception in;
-    in.camera_gray.fill(100);
-    in.sonar_m.fill(0.5);
+    Perception in = gray_perception(0.5);
     in.sonar_m[0] = 1.35;
     const NavOutput& first = nav.update(in);
     EXPECT_NEAR(*std::max_element(first.expl.begin(), first.expl.end()), 1.0, 1e-12);  // novel east
