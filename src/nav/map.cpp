@@ -147,20 +147,30 @@ bool TopoMap::relax(const NavParams& p) {
   return moved;
 }
 
+namespace {
+// The cells over the nodes' bounding box (nodes not empty), shared by the two grids.
+struct GridBox {
+  double x0, y0;
+  int nx, ny;
+};
+GridBox grid_box(const std::vector<Node>& nodes, double cell_m) {
+  double x0 = nodes[0].x_m, x1 = x0, y0 = nodes[0].y_m, y1 = y0;
+  for (const Node& n : nodes) {
+    x0 = std::min(x0, n.x_m), x1 = std::max(x1, n.x_m);
+    y0 = std::min(y0, n.y_m), y1 = std::max(y1, n.y_m);
+  }
+  return {x0, y0, static_cast<int>((x1 - x0) / cell_m) + 1, static_cast<int>((y1 - y0) / cell_m) + 1};
+}
+}  // namespace
+
 void TopoMap::rebuild_grid() {
   pending_.clear();
   if (nodes_.empty()) {
     gnx_ = gny_ = 0;
     return;
   }
-  double x0 = nodes_[0].x_m, x1 = x0, y0 = nodes_[0].y_m, y1 = y0;
-  for (const Node& n : nodes_) {
-    x0 = std::min(x0, n.x_m), x1 = std::max(x1, n.x_m);
-    y0 = std::min(y0, n.y_m), y1 = std::max(y1, n.y_m);
-  }
-  gx0_ = x0, gy0_ = y0;
-  gnx_ = static_cast<int>((x1 - x0) / cell_m_) + 1;
-  gny_ = static_cast<int>((y1 - y0) / cell_m_) + 1;
+  const GridBox b = grid_box(nodes_, cell_m_);
+  gx0_ = b.x0, gy0_ = b.y0, gnx_ = b.nx, gny_ = b.ny;
   const std::size_t cells = static_cast<std::size_t>(gnx_) * static_cast<std::size_t>(gny_);
   grid_start_.assign(cells + 1, 0);
   std::vector<int> cell_of(nodes_.size());
@@ -183,14 +193,8 @@ void TopoMap::rebuild_all_grid() {
     anx_ = any_ = 0;
     return;
   }
-  double x0 = nodes_[0].x_m, x1 = x0, y0 = nodes_[0].y_m, y1 = y0;
-  for (const Node& n : nodes_) {
-    x0 = std::min(x0, n.x_m), x1 = std::max(x1, n.x_m);
-    y0 = std::min(y0, n.y_m), y1 = std::max(y1, n.y_m);
-  }
-  ax0_ = x0, ay0_ = y0;
-  anx_ = static_cast<int>((x1 - x0) / cell_m_) + 1;
-  any_ = static_cast<int>((y1 - y0) / cell_m_) + 1;
+  const GridBox b = grid_box(nodes_, cell_m_);
+  ax0_ = b.x0, ay0_ = b.y0, anx_ = b.nx, any_ = b.ny;
   const std::size_t cells = static_cast<std::size_t>(anx_) * static_cast<std::size_t>(any_);
   all_start_.assign(cells + 1, 0);
   const double inv_cell = 1.0 / cell_m_;

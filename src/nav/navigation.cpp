@@ -327,7 +327,7 @@ void Navigation::maybe_create(const Perception& in) {
     linked = true;
   });
   // A node no test joined (a doorway or a corner between its beams and the anchor's) keeps the
-  // way the animat came: of 224 maps of the tests (seeds 101-132) only 123 had every goal node
+  // way the animat came: of 224 maps of the tests (seeds 101-132) only 118 had every goal node
   // on a route from the start without it (src/sim/README.md, "No trap").
   if (!linked && params_.link_isolated_to_anchor) map_.add_link(from, id, ox, oy);
   map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
