@@ -28,7 +28,8 @@ struct CaptureCli {
   std::string slowmo_on = "select,reload";
 
   bool enabled() const { return !video.empty() || !frames.empty(); }
-  // Validated options (InputError naming the option otherwise).
+  // Validated options (InputError naming the option otherwise). In the render module
+  // (app/gfx/capture_setup.cpp, app/gfx.hpp), as add_pacing is.
   render::CaptureOptions options() const;
 };
 

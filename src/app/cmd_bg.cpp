@@ -11,12 +11,11 @@
 
 #include "app/capture_cli.hpp"
 #include "app/commands.hpp"
+#include "app/gfx.hpp"
 #include "bg/trace.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/stop.hpp"
-#include "render/bg_frame.hpp"
-#include "render/capture.hpp"
 
 namespace animat::app {
 
@@ -60,25 +59,15 @@ void add_bg_command(CLI::App& app, Action& run) {
     opt.persistence = a->persistence;
     const bg::Schedule sched = bg::load_schedule(a->saliences);
     bg::validate(opt, sched);  // before any output exists
-    std::unique_ptr<render::Capture> capture;
-    opt.observer = [](const bg::TraceStep&) { return !stop::requested(); };
+    opt.stop = &stop::flag();
+    // With --video or --frames the render module's capture (app/gfx.hpp) observes every step;
+    // without, nothing does (bg/trace.hpp).
+    std::unique_ptr<gfx::BgCapture> capture;
     if (cap->enabled()) {
-      render::CaptureOptions co = cap->options();
-      co.progress_end_s = opt.duration_s;
-      capture = std::make_unique<render::Capture>(co);
-      const auto& readout = opt.preset.readout;
-      opt.observer = [&capture, &readout, speed = co.speed](const bg::TraceStep& ts) {
-        if (capture->wants(ts.t_s, ts.step)) {
-          render::FrameState fs;
-          if (ts.dorsal) fs.dorsal = render::dorsal_view(*ts.dorsal, *ts.dorsal_salience, readout.dorsal_threshold);
-          if (ts.ventral) fs.ventral = render::ventral_view(*ts.ventral, *ts.ventral_salience, readout.ventral_threshold);
-          fs.overlay.t_s = ts.t_s;
-          fs.overlay.speed_factor = speed;
-          if (ts.dorsal && fs.dorsal.selected >= 0) fs.overlay.selected_act = "channel " + std::to_string(fs.dorsal.selected);
-          fs.overlay.heading_rad = fs.ventral.heading_rad;
-          capture->add(fs, ts.t_s, ts.step);
-        }
-        return !stop::requested();
+      capture = gfx::module().bg_capture(*cap, opt.duration_s, opt.preset.readout);
+      opt.observer = [&capture](const bg::TraceStep& ts) {
+        capture->observe(ts);
+        return true;
       };
     }
     AtomicFile out(a->out);  // removed again if anything below throws

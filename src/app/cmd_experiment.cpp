@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "app/gfx.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/stop.hpp"
@@ -223,6 +224,7 @@ void add_reproduce_command(CLI::App& app, Action& run) {
     run = [a, report_only]() {
       const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
       check_args(*a);
+      const gfx::Module& figures = gfx::module();  // the report's charts (Cairo): loaded before any run
       const std::string out = a->out.empty() ? "out/reproduce" : a->out;
       std::ostringstream cmd;
       cmd << "animat reproduce --runs-scale " << a->runs_scale << " --seeds " << a->seeds;
@@ -238,7 +240,7 @@ void add_reproduce_command(CLI::App& app, Action& run) {
           in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});
         }
       }
-      report::write_report(out, in);
+      figures.write_report(out, in);
       std::printf("animat reproduce: report in %s/report.md and %s/index.html (figures in %s/figures/)\n", out.c_str(), out.c_str(), out.c_str());
       return 0;
     };

@@ -8,8 +8,7 @@
 
 #include "app/capture_cli.hpp"
 #include "app/commands.hpp"
-#include "app/live_run.hpp"
-#include "render/sim_frame.hpp"
+#include "app/gfx.hpp"
 #include "app/run_options.hpp"
 #include "core/errors.hpp"
 #include "core/stop.hpp"
@@ -36,29 +35,19 @@ void add_run_command(CLI::App& app, Action& run) {
   sub->add_option("--script", *script, "replay a script of live-window actions (README, 'animat view'); screenshots render offscreen");
   sub->callback([a, cap, script, &run] { run = [a, cap, script]() {
     const stop::StopScope stop_scope;  // the finalisation below is not cut by a signal either
-    if (!script->empty()) return run_scripted(*a, *cap, *script);
+    // The script's screenshots and the capture draw: the render module (app/gfx.hpp) does.
+    if (!script->empty()) return gfx::module().run_scripted(*a, *cap, *script);
     RunSetup setup = make_run_setup(*a);
     const double sample_s = parse_duration_s(a->sample, "--sample");
     if (!(sample_s > 0)) throw InputError("--sample", "expected a positive duration");
-    std::unique_ptr<render::Capture> capture;
-    render::CaptureOptions co;
-    if (cap->enabled()) {
-      co = cap->options();  // validated before anything is written
-      co.progress_end_s = setup.rule.max_duration_s;
-      add_pacing(co, *cap, setup.scene, setup.params, setup.rule.max_duration_s);
-    }
+    std::unique_ptr<gfx::RunCapture> capture;
+    if (cap->enabled()) capture = gfx::module().run_capture(*cap, setup);  // validated before anything is written
     sim::Recorder rec(a->out, sample_s, a->channels);
     sim::Simulation simulation(setup.scene, setup.params);
     std::function<void(const sim::Simulation&)> on_tick;
-    render::SimFrameBuilder frames;
-    if (cap->enabled()) {
-      capture = std::make_unique<render::Capture>(co);
-      on_tick = [&](const sim::Simulation& sm) {
-        frames.observe(sm);
-        const double t = sm.state().t_s;
-        const long step = sm.state().tick;
-        if (capture->wants(t, step)) capture->add(frames.frame(sm, co.speed), t, step);
-      };
+    if (capture) {
+      capture->start();
+      on_tick = [&](const sim::Simulation& sm) { capture->on_tick(sm); };
     }
     const sim::RunSummary s = sim::run_to_end(simulation, setup.rule, &rec, &stop::flag(), on_tick);
     if (capture) capture->finish();

@@ -89,22 +89,27 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
   auto add = [](const Eigen::ArrayXd& row, double w, const Eigen::ArrayXd& p, Eigen::ArrayXd& out) {
     for (Eigen::Index k = 0; k < out.size(); ++k) out[k] = row[k] + w * p[k];
   };
-  size_t last_row = static_cast<size_t>(-1);
+  // The schedule's row at step i: the last row with t_s <= i dt + 1e-9 (Schedule::row_at), walked
+  // forward since i only grows; the saliences are added again only when it changes (or at every
+  // step with persistence, whose term moves).
+  size_t row = 0, last_row = static_cast<size_t>(-1);
   auto saliences = [&](long i) {
-    const size_t row = sched.row_at(i * opt.dt_s);
+    const double t = i * opt.dt_s;
+    while (row + 1 < sched.t_s.size() && sched.t_s[row + 1] <= t + 1e-9) ++row;
     if (row == last_row && !opt.persistence) return;
     last_row = row;
     if (has_d) add(sched.dorsal[row], wd, ds.y[P], sd);
     if (has_v) add(sched.ventral[row], wv, vs.y[P], sv);
   };
   auto observe = [&](long step) {
-    if (!opt.observer) return true;
+    const bool stop = opt.stop && opt.stop->load(std::memory_order_relaxed);
+    if (!opt.observer) return !stop;
     TraceStep ts;
     ts.step = step;
     ts.t_s = step * opt.dt_s;
     if (has_d) ts.dorsal = &ds, ts.dorsal_salience = &sd;
     if (has_v) ts.ventral = &vs, ts.ventral_salience = &sv;
-    return opt.observer(ts);
+    return opt.observer(ts) && !stop;
   };
   TraceResult result;
   saliences(0);
@@ -113,6 +118,7 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
     sink(out);
     return result;
   }
+  long until_row = opt.every;  // steps until the next row written
   for (long i = 0; i < steps; ++i) {
     saliences(i);
     // Synchronous coupling: the ventral EP/SNr reads the dorsal STN of the previous step.
@@ -124,10 +130,11 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
     result.steps = i + 1;
     const bool go_on = observe(i + 1);
     if (!go_on) result.stopped = true;
-    if ((i + 1) % opt.every != 0) {
+    if (--until_row != 0) {
       if (!go_on) break;
       continue;
     }
+    until_row = opt.every;
     append_double(out, (i + 1) * opt.dt_s);
     if (has_d) values_for(out, ds);
     if (has_v) values_for(out, vs);

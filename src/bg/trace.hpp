@@ -7,6 +7,7 @@
 // (empty when nothing is selected) if the ventral loop is present. t is the time at the end
 // of the step, printed as the shortest text that reads back to the same double.
 #pragma once
+#include <atomic>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -37,13 +38,18 @@ struct TraceOptions {
   long every = 1;             // one output row every `every` steps
   bool persistence = false;   // add the preset's persistence terms w * y_P to the saliences
   BgPreset preset;
-  // Optional; returning false stops the trace after that step (e.g. on Ctrl-C).
+  // Optional; returning false stops the trace after that step. Called at every step (the
+  // capture's), so leave it empty when nothing watches: the trace's own per-step work is the
+  // two loops' steps, the schedule's row and the stop flag below; the rest is done only at
+  // the rows written.
   std::function<bool(const TraceStep&)> observer;
+  // Optional; once true, the trace stops after the current step (e.g. core/stop.hpp's flag).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct TraceResult {
   long steps = 0;        // steps run
-  bool stopped = false;  // the observer stopped the trace early
+  bool stopped = false;  // the observer or the stop flag stopped the trace early
 };
 
 // Checks the options against the schedule: InputError naming the option or the file.

@@ -1,10 +1,12 @@
 # animat_render: draw list (pure), GL backend (OSMesa / EGL), ImGui overlay, PNG, video, capture.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(ANIMAT_GFX REQUIRED IMPORTED_TARGET osmesa egl imgui stb)
+# GLOBAL: app/ links them into animat_gfx.so as well (in this order: libOSMesa before anything
+# of glvnd, gl_api.hpp).
+pkg_check_modules(ANIMAT_GFX REQUIRED IMPORTED_TARGET GLOBAL osmesa egl imgui stb)
 # The live window (live_view.cpp). GLFW dlopens libGL itself at run time: nothing of glvnd is
 # linked, so the OSMesa paths stay as they were (gl_api.hpp).
-pkg_check_modules(ANIMAT_GLFW REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(ANIMAT_AV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+pkg_check_modules(ANIMAT_GLFW REQUIRED IMPORTED_TARGET GLOBAL glfw3)
+pkg_check_modules(ANIMAT_AV REQUIRED IMPORTED_TARGET GLOBAL libavformat libavcodec libswscale libavutil)
 
 # Shaders: shaders/*.glsl embedded into a generated source at build time.
 file(GLOB ANIMAT_SHADERS CONFIGURE_DEPENDS ${ANIMAT_SOURCE_DIR}/shaders/*.glsl)
@@ -32,6 +34,7 @@ add_library(animat_render STATIC
   draw_list.cpp draw_world.cpp draw_panels.cpp draw_overlay.cpp gl_api.cpp gl_context.cpp gl_renderer.cpp imgui_gl.cpp shaders.cpp live.cpp live_view.cpp
   image.cpp frame_json.cpp video.cpp capture.cpp bg_frame.cpp world_frame.cpp sim_frame.cpp caption_track.cpp pacing.cpp
   ${ANIMAT_SHADERS_CPP} ${ANIMAT_IMGUI_GL3})
+set_target_properties(animat_render PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also in animat_gfx.so (app/)
 target_include_directories(animat_render PRIVATE ${ANIMAT_GFX_imgui_INCLUDEDIR}/backends)  # imgui_impl_glfw.h
 target_link_libraries(animat_render PUBLIC animat_bg animat_world animat_sim nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE PkgConfig::ANIMAT_GFX PkgConfig::ANIMAT_AV PkgConfig::ANIMAT_GLFW)

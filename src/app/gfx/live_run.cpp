@@ -1,4 +1,4 @@
-#include "app/live_run.hpp"
+#include "app/gfx/live_run.hpp"
 
 #include <chrono>
 #include <cstdio>
