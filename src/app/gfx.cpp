@@ -18,10 +18,10 @@ const Module& load() {
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = ::dlerror();
-    throw std::runtime_error(path + ": cannot load the render module (" + (why ? why : "unknown reason") + ")");
+    throw std::runtime_error("cannot load the render module: " + (why ? std::string(why) : path + ": unknown reason"));
   }
   const void* table = ::dlsym(handle, "animat_gfx_module");
-  if (!table) throw std::runtime_error(path + ": no animat_gfx_module in the render module");
+  if (!table) throw std::runtime_error(path + ": not the render module (no animat_gfx_module in it)");
   return *static_cast<const Module*>(table);  // never unloaded: its code runs until exit
 }
 

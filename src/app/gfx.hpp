@@ -71,8 +71,8 @@ struct Module {
   void (*write_report)(const std::string& out_dir, const report::ReportInput& in);
 };
 
-// Loads animat_gfx.so (beside /proc/self/exe) on the first call; std::runtime_error naming the
-// file and dlerror()'s line if it cannot.
+// Loads animat_gfx.so (beside /proc/self/exe) on the first call; std::runtime_error with
+// dlerror()'s line (which names the file) if it cannot.
 const Module& module();
 
 }  // namespace animat::app::gfx
