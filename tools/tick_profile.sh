@@ -2,8 +2,9 @@
 # Prints where a tick's instructions go, stage by stage: callgrind instruction counts (they do
 # not move with the machine's load, unlike wall time) of an exp1 condition-A run, seed 4, of
 # SECONDS simulated seconds (600 by default), divided by its ticks. It runs
-# build/animat_profile, the run linked without the render stack (valgrind 3.19 cannot run
-# `animat`: README, "Speed"); valgrind has no AVX-512, so the BG step runs its AVX2 copy here.
+# build/animat_profile, the run without the recorder's files (`animat run` runs under valgrind
+# too, since the render stack is a module it does not load, but writes its trace: README,
+# "Speed"); valgrind has no AVX-512, so the BG step runs its AVX2 copy here.
 # `tools/tick_profile.sh [--seconds S]`; 600 s take about 3 minutes under valgrind.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,7 +1,7 @@
 // `animat_profile SCENE SECONDS [SEED]`: one condition-A run of SCENE for SECONDS of simulated
-// time (or to death), nothing recorded, for profilers. It links the simulation library alone:
-// the `animat` binary also loads the render stack, whose libhwy executes an instruction
-// (rdtscp) that valgrind 3.19 cannot run, so callgrind profiles this instead (README, "Speed").
+// time (or to death), nothing recorded, for profilers (callgrind: README, "Speed"). It links the
+// simulation library alone. (`animat run` no longer loads the render stack, whose libhwy
+// executes rdtscp, which valgrind 3.19 cannot run; but it writes a trace, which this does not.)
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
