@@ -12,6 +12,9 @@
 #include <cassert>
 #include <cmath>
 #include <type_traits>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace animat::bg {
 
@@ -77,6 +80,36 @@ template <class V>
 ANIMAT_INLINE void store(double* p, const V& v) {
   *reinterpret_cast<typename Unaligned<V>::type*>(p) = v;
 }
+// clamp01(y): y = max(0, min(1, y)) with min(a, b) = a < b ? a : b and max(a, b) = a > b ? a : b,
+// b when they are unordered or both zeros: what x86's minsd/minpd and maxsd/maxpd compute
+// (Intel SDM), in every width. GCC does not turn a vector select into them, so the vector
+// widths call the instructions; each carries its instruction set's target attribute and is
+// inlined into the step's copy of that target (or a wider one), where it is called. In place,
+// as load() is: a vector return value would change the baseline ABI.
+ANIMAT_INLINE void clamp01(double& y) {
+  const double m = 1.0 < y ? 1.0 : y;
+  y = 0.0 > m ? 0.0 : m;
+}
+#if defined(__x86_64__)
+ANIMAT_INLINE void clamp01(v2d& y) {
+  y = (v2d)_mm_max_pd(_mm_setzero_pd(), _mm_min_pd(_mm_set1_pd(1.0), (__m128d)y));
+}
+__attribute__((target("avx"))) inline void clamp01(v4d& y) {
+  y = (v4d)_mm256_max_pd(_mm256_setzero_pd(), _mm256_min_pd(_mm256_set1_pd(1.0), (__m256d)y));
+}
+__attribute__((target("avx512f"))) inline void clamp01(v8d& y) {
+  const __m512d zero = _mm512_setzero_pd();  // also the pass-through of the unmasked builtins
+  const __m512d m = __builtin_ia32_minpd512_mask(_mm512_set1_pd(1.0), (__m512d)y, zero, -1, _MM_FROUND_CUR_DIRECTION);
+  y = (v8d)__builtin_ia32_maxpd512_mask(zero, m, zero, -1, _MM_FROUND_CUR_DIRECTION);
+}
+#else
+template <class V>
+ANIMAT_INLINE void clamp01(V& y) {
+  const V zero = V{} * 0.0, one = zero + 1.0;
+  const V m = one < y ? one : y;
+  y = zero > m ? zero : m;
+}
+#endif
 // {p[0], p[1], q[0], q[1]}: two channels of two vectors in one block.
 ANIMAT_INLINE void load_pairs(v4d& v, const double* p, const double* q) {
   v2d a, b;
@@ -175,17 +208,21 @@ struct Pass {
 };
 
 // Euler update of nucleus nu on a block: a += (I - a) k, y = f(a), f a clamp since m > 0.
+// The clamp, y < 0 ? 0 : (y > 1 ? 1 : y), is m = min(1, y) then max(0, m) (clamp01): the same
+// value for every y, since where y < 0, m is y, and a NaN or a -0 passes through both as
+// through the nested select. Two instructions where GCC made the select four (two compares,
+// a blend, an and-not).
 template <class V>
 ANIMAT_INLINE void euler(const Pass& c, int nu, int i, const V& input) {
   const Nucleus& u = c.u[nu];
-  const V zero = V{} * 0.0, one = zero + 1.0;
   store(u.in + i, input);
   V a0;
   load(a0, u.a + i);
   const V ai = a0 + (input - a0) * c.k;
   store(u.a + i, ai);
-  const V yi = u.slope * (ai - u.eps);
-  store(u.y + i, yi < zero ? zero : (yi > one ? one : yi));
+  V yi = u.slope * (ai - u.eps);
+  clamp01(yi);
+  store(u.y + i, yi);
 }
 
 // The three groups of nuclei on one block of channels starting at i (V: double, v2d, v4d or
