@@ -646,6 +646,37 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
   EXPECT_LT(o.node, 3);
 }
 
+// A path whose start the animat has walked past. Five nodes in a row 0.5 m apart, the goal at
+// the east end; the animat stands at x = 0.3, between nodes 0 and 1, and its east sonar reads
+// 0.1 m, so the start (a node near it that the sonars see) is node 0, behind it. Every node
+// ahead fails the visibility test (their stored sonars read 0.3 m looking back west), and the
+// fallback was the path's first node: the bump pointed back west, the way the animat came (the
+// T-maze stem). Node 0 is passed (the animat is nearer node 1 than node 0 is): with
+// plan_skip_passed the fallback is node 1, east.
+TEST(NavPlanning, TheAimIsNeverANodeThePathHasPassed) {
+  nlohmann::json nodes = nlohmann::json::array(), links = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i) {
+    nlohmann::json n = map_node(0.5 * i, 0.0, 5.0, i == 4 ? 1.0 : 0.0);
+    if (i > 0) n["sonar_m"][4] = 0.3;  // the beam at 180 deg (sonar heading 0)
+    nodes.push_back(n);
+    if (i > 0) links.push_back({{"a", i - 1}, {"b", i}, {"dx_m", 0.5}, {"dy_m", 0.0}});
+  }
+  const std::string path = saved_map("nav_skip_passed", nodes, links);
+  SonarView sonar;
+  sonar.range_m.fill(5.0);
+  sonar.range_m[0] = 0.1;  // east
+  for (const bool skip : {false, true}) {
+    NavParams p;
+    p.plan_visibility_from_target = true;
+    p.plan_skip_passed = skip;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    const Vec36 e = nav.planner_from(0, 0.3, 0.0, sonar)[static_cast<std::size_t>(ResourceType::E)];
+    ASSERT_GT(*std::max_element(e.begin(), e.end()), 0.0) << "skip " << skip;
+    EXPECT_NEAR(std::abs(synth::peak(e)), skip ? 0.0 : kPi, 1e-9) << "skip " << skip;
+  }
+}
+
 // A kept exploration direction survives the sonars' noise. One node; the only novel point is
 // 1 m east, and the east sonar reads 1.35 or 1.25 m (reach 1.05 or 0.95 m past the 0.3 m
 // clearance). Without a reach margin the point came and went at every read, the focus with it

@@ -189,7 +189,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   nav::NavParams before = ModelParams{}.nav;  // the model when the trap was traced
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false;
-  before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0;
+  before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
   EXPECT_GT(worst_estimate_error(scene, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;

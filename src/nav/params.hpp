@@ -138,6 +138,9 @@ struct NavParams {
   bool plan_goal_centre = false;      // arrive at the centre of a place's goal nodes (weighted by
                                       // the association), not at its nearest node (planner.cpp)
   double plan_aim_reached_m = 0.3;    // a kept string-pulling aim this close is reached: aim further
+  bool plan_skip_passed = false;      // string pulling never aims at a path node the animat has
+                                      // passed (nearer the next path node than that node is): the
+                                      // fallback aim was a kept start behind the animat
   double plan_start_keep_m = 0.0;     // > 0: the path keeps the previous update's start node
                                       // while its cost is within this of the best start's
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA

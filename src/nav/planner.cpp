@@ -138,7 +138,7 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   // Aim at the farthest path node (path[0] is the start, at most plan_lookahead_m along the
   // path) whose straight line from the animat stays in mapped space (every point within
   // plan_corridor_m of some node: nodes are free places) and which the sonars see free that far
-  // (a thin wall between nodes). The first path node beyond kUnderfootM is the fallback.
+  // (a thin wall between nodes). The first path node not passed (below) is the fallback.
   auto pos = [&](int i) {
     const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
     return std::pair{n.x_m, n.y_m};
@@ -158,9 +158,21 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   // passes the full test: the aim advances and does not flicker. Without it the sonar test
   // accepted whichever path node lay near a sonar beam, so the aim turned with the body: the
   // animat spun on the spot beside the exp1 pillar for 700 s, the bump 80 deg off its heading.
+  // Passed nodes (plan_skip_passed): path[k] is behind once the animat is nearer the next path
+  // node than path[k] is. The aim is never one of them: when every node ahead failed the tests
+  // below, the fallback was path[0], a kept start node the animat had walked past, and the bump
+  // pointed back the way it came (the T-maze: 260 deg for 0.75 s in the stem, long enough for the
+  // other branch's bump to win the ventral loop and its persistence to hold it).
+  std::size_t first = 0;
+  while (params_.plan_skip_passed && first < last) {
+    const auto [ax, ay] = pos(path[first]);
+    const auto [bx, by] = pos(path[first + 1]);
+    if (std::hypot(bx - x_m, by - y_m) >= std::hypot(bx - ax, by - ay)) break;
+    ++first;
+  }
   std::size_t kept = path.size();
   if (aim && *aim >= 0)
-    for (std::size_t k = 0; k <= last && k < path.size(); ++k)
+    for (std::size_t k = first; k <= last && k < path.size(); ++k)
       if (path[k] == *aim) kept = k;
   auto in_mapped_space = [&](double lx, double ly, double len) {
     for (double r = kMappedStepM; r < len; r += kMappedStepM)
@@ -170,7 +182,7 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   // With `aim`, nodes within plan_aim_reached_m are reached: aiming at the node the animat
   // stands on gives a direction that turns as it moves (the orbit of the issue).
   const double reached_m = aim ? std::max(kUnderfootM, params_.plan_aim_reached_m) : kUnderfootM;
-  for (std::size_t k = last + 1; k-- > 0;) {
+  for (std::size_t k = last + 1; k-- > first;) {
     const auto [tx, ty] = pos(path[k]);
     const double lx = tx - x_m, ly = ty - y_m, len = std::hypot(lx, ly);
     if (len < reached_m) continue;
@@ -181,15 +193,15 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     const double free_m = params_.plan_visibility_from_target ? map_.node_sonar(path[k]).min_at(dir + kPi)
                           : params_.plan_sonar_min            ? sonar.min_at(dir)
                                                               : sonar.at(dir);
-    bool ok = (free_m >= len + params_.link_free_margin_m || k == 0) && in_mapped_space(lx, ly, len);
+    bool ok = (free_m >= len + params_.link_free_margin_m || k == first) && in_mapped_space(lx, ly, len);
     if (!ok && k == kept) ok = free_m >= len && in_mapped_space(lx, ly, len);  // relaxed
-    if (ok || (k == 0 && !aim)) {
+    if (ok || (k == first && !aim)) {
       if (aim) *aim = path[k];
       return std::atan2(ly, lx);
     }
   }
   // With `aim`, no node passed: the first path node beyond reach (the way the path leaves).
-  for (std::size_t k = 0; aim && k < path.size(); ++k) {
+  for (std::size_t k = first; aim && k < path.size(); ++k) {
     const auto [tx, ty] = pos(path[k]);
     if (std::hypot(tx - x_m, ty - y_m) < reached_m) continue;
     *aim = path[k];

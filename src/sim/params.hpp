@@ -55,6 +55,7 @@ inline nav::NavParams simulation_nav_params() {
   p.frontier_sonar_min = true;    // no frontier seen past a wall corner (mapping runs stuck on one)
   p.link_isolated_to_anchor = true;  // no map in pieces (routes from the start to every goal)
   p.expl_visited_m = 0.5;         // no novelty where the animat has been (exp1 deaths along a wall)
+  p.plan_skip_passed = true;      // no plan pointing back at a node the animat has passed (T-maze)
   return p;
 }
 
