@@ -60,7 +60,8 @@
 // plan_here_radius_m, seen by the sonars) with the smallest |x - node| + phi; its direction is
 // given by string pulling: the farthest path node at most plan_lookahead_m along the path whose
 // straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
-// is free for the current sonars. P(res) is a bump of width plan_bump_sigma_rad at that
+// is free for the current sonars, never (plan_skip_passed) a path node the animat is already
+// nearer the next one than. P(res) is a bump of width plan_bump_sigma_rad at that
 // direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
 // proximity of the resource (sector k = allocentric k * 10 deg); P(res) is the maximum of the
 // places' bumps, so two E_P resources in two directions give two bumps. Near a place the bump fades
