@@ -10,7 +10,8 @@
 #      within 1.5x).
 # Wall time on a shared machine moves with the load, so the load average is printed before
 # and after, CPU (user) time beside wall time, and the bg command as a ratio to the library
-# step. `tools/speed_table.sh [--hours H]` (H = 4 by default; 24 for the memory check).
+# step. `tools/speed_table.sh [--hours H]` (H = 4 by default; seed 4 dies at 4.3 h, so memory over
+# 24 h is tools/memory_track.sh's, on seed 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hours=4
