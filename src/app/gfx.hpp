@@ -2,7 +2,7 @@
 // EGL, FFmpeg, GLFW, Dear ImGui, PNG) and the report's figures (report/: Cairo) is built into
 // animat_gfx.so beside the `animat` executable, and loaded with dlopen by the commands that
 // draw, on their first need of it. `animat` itself links the model alone: its start-up was
-// mostly the loading of those ~150 shared libraries (0.1 s of CPU and 75 MB of RSS, README
+// mostly the loading of those ~150 shared libraries (0.1 s of CPU and 80 MB of RSS, README
 // "Speed"), more than 300 s of `animat bg` take to compute. The module finds the model's
 // functions in the executable (linked whole and with its symbols exported), so the two share
 // one copy of every function and every global (the stop flag of core/stop.hpp included).

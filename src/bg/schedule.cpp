@@ -24,14 +24,9 @@ std::pair<char, int> column_id(std::string_view name) {
 
 }  // namespace
 
-size_t Schedule::row_at(double t) const {
-  size_t r = 0;
-  // Few rows in practice; callers walk forward, but a binary search keeps it O(log n).
-  size_t lo = 0, hi = t_s.size();
-  while (lo < hi) {
-    size_t mid = (lo + hi) / 2;
-    if (t_s[mid] <= t + 1e-9) { r = mid; lo = mid + 1; } else { hi = mid; }
-  }
+size_t Schedule::row_at(double t, size_t from) const {
+  size_t r = from;
+  while (r + 1 < t_s.size() && t_s[r + 1] <= t + 1e-9) ++r;
   return r;
 }
 

@@ -15,8 +15,9 @@ struct Schedule {
   std::vector<double> t_s;              // row start times, sorted, first is 0
   std::vector<Eigen::ArrayXd> dorsal;   // per row, size dorsal_channels
   std::vector<Eigen::ArrayXd> ventral;  // per row, size ventral_channels
-  // Row in effect at time t (the last row with t_s <= t, within 1e-9 s).
-  size_t row_at(double t) const;
+  // Row in effect at time t (the last row with t_s <= t, within 1e-9 s), walked forward from
+  // row `from`, which must be in effect at or before t (callers step forward in time).
+  size_t row_at(double t, size_t from = 0) const;
 };
 
 Schedule parse_schedule(const std::string& text, const std::string& file);

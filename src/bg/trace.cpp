@@ -89,13 +89,12 @@ TraceResult run_trace(const TraceOptions& opt, const Schedule& sched,
   auto add = [](const Eigen::ArrayXd& row, double w, const Eigen::ArrayXd& p, Eigen::ArrayXd& out) {
     for (Eigen::Index k = 0; k < out.size(); ++k) out[k] = row[k] + w * p[k];
   };
-  // The schedule's row at step i: the last row with t_s <= i dt + 1e-9 (Schedule::row_at), walked
-  // forward since i only grows; the saliences are added again only when it changes (or at every
-  // step with persistence, whose term moves).
+  // The schedule's row at step i, walked forward from the previous step's since i only grows; the
+  // saliences are added again only when it changes (or at every step with persistence, whose
+  // term moves).
   size_t row = 0, last_row = static_cast<size_t>(-1);
   auto saliences = [&](long i) {
-    const double t = i * opt.dt_s;
-    while (row + 1 < sched.t_s.size() && sched.t_s[row + 1] <= t + 1e-9) ++row;
+    row = sched.row_at(i * opt.dt_s, row);
     if (row == last_row && !opt.persistence) return;
     last_row = row;
     if (has_d) add(sched.dorsal[row], wd, ds.y[P], sd);

@@ -200,7 +200,8 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
       return std::atan2(ly, lx);
     }
   }
-  // With `aim`, no node passed: the first path node beyond reach (the way the path leaves).
+  // With `aim`, no node passed the tests: the first path node not passed and beyond reach (the
+  // way the path leaves).
   for (std::size_t k = first; aim && k < path.size(); ++k) {
     const auto [tx, ty] = pos(path[k]);
     if (std::hypot(tx - x_m, ty - y_m) < reached_m) continue;
