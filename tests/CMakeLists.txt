@@ -28,6 +28,17 @@ set(ANIMAT_TEST_LIBS_cli_stop_test animat_render)
 set(ANIMAT_END_TO_END_TESTS animat_test world_test view_test
     cli_bg_test cli_capture_test cli_inputs_test cli_render_test cli_sim_test cli_stop_test)
 
+# One precompiled header for every test binary: the third-party headers most of them parse
+# (GoogleTest, nlohmann/json, Eigen), built once by animat_test_pch with the tests' flags and
+# definitions and reused by each (REUSE_FROM). Box2D stays out: its headers read B2_SHARED,
+# which only the tests linking animat_world define.
+set(ANIMAT_TEST_DEFINITIONS ANIMAT_SOURCE_DIR="${ANIMAT_SOURCE_DIR}" ANIMAT_BINARY="$<TARGET_FILE:animat>")
+add_library(animat_test_pch OBJECT test_pch.cpp)
+target_link_libraries(animat_test_pch PRIVATE animat_core GTest::gtest)
+target_compile_definitions(animat_test_pch PRIVATE ${ANIMAT_TEST_DEFINITIONS})
+target_precompile_headers(animat_test_pch PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core>
+  <algorithm> <cmath> <filesystem> <fstream> <functional> <memory> <optional> <sstream> <string> <vector>)
+
 file(GLOB ANIMAT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${ANIMAT_TESTS})
   get_filename_component(name ${src} NAME_WE)
@@ -36,7 +47,8 @@ foreach(src ${ANIMAT_TESTS})
   endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE ${ANIMAT_TEST_LIBS_${name}} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE ANIMAT_SOURCE_DIR="${ANIMAT_SOURCE_DIR}" ANIMAT_BINARY="$<TARGET_FILE:animat>")
+  target_compile_definitions(${name} PRIVATE ${ANIMAT_TEST_DEFINITIONS})
+  target_precompile_headers(${name} REUSE_FROM animat_test_pch)
   if(name IN_LIST ANIMAT_END_TO_END_TESTS)
     add_dependencies(${name} animat)
   endif()

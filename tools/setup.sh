@@ -5,7 +5,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  cmake g++ make pkg-config git
+  cmake g++ make ninja-build pkg-config git
   libbox2d-dev          # Box2D 2.4.1: the world
   libeigen3-dev         # Eigen 3.4: BG channel arrays
   libosmesa6-dev        # offscreen OpenGL
