@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -51,12 +52,14 @@ Scene shipped(const std::string& n) { return load_scene(std::string(ANIMAT_SOURC
 // Sectors whose rays (8 per sector, at -5 + (j + 0.5) * 1.25 deg) fall inside the angular
 // interval [lo_deg, hi_deg] (allocentric, lo < hi, possibly beyond 360): the independent
 // hand computation of which pixels an unoccluded object covers.
-std::array<bool, 36> sectors_covering(double lo_deg, double hi_deg) {
+// The sectors one of whose `rays` rays (one every 10 / rays deg, the first half a step inside the
+// sector's edge) falls in [lo, hi] deg: 8 for the map's image, 1 (the centre) for Prox's.
+std::array<bool, 36> sectors_covering(double lo_deg, double hi_deg, int rays) {
   std::array<bool, 36> on{};
-  for (int r = 0; r < 288; ++r) {
-    const double a = -5.0 + (r + 0.5) * 1.25;
+  for (int r = 0; r < 36 * rays; ++r) {
+    const double a = -5.0 + (r + 0.5) * 10.0 / rays;
     for (double shift : {0.0, 360.0, -360.0})
-      if (a + shift >= lo_deg && a + shift <= hi_deg) on[r / 8] = true;
+      if (a + shift >= lo_deg && a + shift <= hi_deg) on[r / rays] = true;
   }
   return on;
 }
@@ -95,28 +98,55 @@ TEST(Camera, RasterEqualsBruteForceBitForBitInEveryScene) {
     const Scene s = shipped(n);
     World w(s);
     const FreeSpace fs(s);
-    Camera cam(s.sensors.camera_rays_per_sector);
-    CameraImage a, b;
-    int checked = 0;
-    while (checked < 300) {
-      const Vec2 p{rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
-      if (!fs.free(p)) continue;
-      ++checked;
-      cam.capture(w.visual_segments(), p, a);
-      camera_brute_force(w.visual_segments(), p, s.sensors.camera_rays_per_sector, b);
-      ASSERT_EQ(a.gray, b.gray) << n << " at " << p.x << ", " << p.y;
-      ASSERT_EQ(a.resource, b.resource) << n;
-      ASSERT_EQ(0, std::memcmp(a.distance_m.data(), b.distance_m.data(), sizeof a.distance_m)) << n;
+    for (const int rays : {s.sensors.camera_rays_per_sector, s.sensors.prox_rays_per_sector}) {  // 8 and 1
+      Camera cam(rays);
+      CameraImage a, b;
+      int checked = 0;
+      while (checked < 300) {
+        const Vec2 p{rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
+        if (!fs.free(p)) continue;
+        ++checked;
+        cam.capture(w.visual_segments(), p, a);
+        camera_brute_force(w.visual_segments(), p, rays, b);
+        ASSERT_EQ(a.gray, b.gray) << n << " at " << p.x << ", " << p.y << ", " << rays << " rays";
+        ASSERT_EQ(a.resource, b.resource) << n;
+        ASSERT_EQ(0, std::memcmp(a.distance_m.data(), b.distance_m.data(), sizeof a.distance_m)) << n;
+      }
     }
   }
 }
 
-TEST(Camera, AFarResourceIsNotMissedBetweenRays) {
+TEST(Camera, AResourceAtACorridorsEndIsSeenThoughItsSideWallIsNearerAtTheSectorsEdge) {
+  // The T-maze at ratio 1.5, from the junction (a position an animat passed on its way left,
+  // session 9's trace): the right branch's E (3.74 m) fills most of sector 1 (5..15 deg), whose
+  // far edge grazes the branch's top wall at 3.54 m. One ray per sector, at its centre, sees E;
+  // the closest hit among 8 rays is the wall, and the two resources on the right never add.
+  json j = json::parse(std::ifstream(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp3_tmaze_1.5.json"));
+  j["start"] = {{"x_m", 3.07}, {"y_m", 3.02}, {"heading_deg", 90}};
+  const int e = static_cast<int>(ResourceType::E), ep = static_cast<int>(ResourceType::Ep);
+  auto read = [&](int rays) {
+    j["sensors"] = {{"prox_rays_per_sector", rays}};
+    World w(scene_of(j));
+    Senses senses(w.scene());
+    Perception p;
+    senses.read(w, p);
+    return p;
+  };
+  const Perception one = read(1), eight = read(8);
+  EXPECT_GT(one.prox[e][1], 0.0);   // E, east
+  EXPECT_GT(one.prox[ep][0], 0.0);  // E_P2, east
+  EXPECT_EQ(eight.mprox[e], 0.0);   // E hidden behind the wall's nearer edge hit
+  EXPECT_EQ(scene_of(json::parse(std::ifstream(std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp3_tmaze_1.5.json")))
+                .sensors.prox_rays_per_sector, 1);  // the default
+}
+
+TEST(Camera, EightRaysPerSectorDoNotMissAFarResource) {
   // A 12 m x 2 m hall; a 0.5 m E square 10.5 m away, at every lateral offset.
   json j = box_scene();
   j["arena"] = {{"width_m", 12}, {"height_m", 2}};
   j["walls"] = {{{"points", {{0, 0}, {12, 0}, {12, 2}, {0, 2}, {0, 0}}}, {"gray", 90}}};
   j["start"] = {{"x_m", 0.5}, {"y_m", 1}, {"heading_deg", 0}};
+  j["sensors"] = {{"prox_rays_per_sector", 8}};
   for (double y = 0.3; y <= 1.7; y += 0.01) {
     j["resources"] = {{{"type", "E"}, {"centre_m", {11.0, y}}}};
     World w(scene_of(j));
@@ -125,11 +155,12 @@ TEST(Camera, AFarResourceIsNotMissedBetweenRays) {
     senses.read(w, p);
     EXPECT_GT(p.mprox[static_cast<int>(ResourceType::E)], 0.0) << "y " << y;
   }
-  // One ray per sector does miss it at some offsets (what the 8 rays are for).
+  // One ray per sector (the default) does miss it at some offsets: 0.5 m at 10.5 m is 2.7 deg
+  // of a 10 deg pixel, seen only when the pixel's centre falls on it.
   int missed = 0;
   for (double y = 0.3; y <= 1.7; y += 0.01) {
     j["resources"] = {{{"type", "E"}, {"centre_m", {11.0, y}}}};
-    j["sensors"] = {{"camera_rays_per_sector", 1}};
+    j["sensors"] = {{"prox_rays_per_sector", 1}};
     World w(scene_of(j));
     Senses senses(w.scene());
     Perception p;
@@ -185,8 +216,9 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
     EXPECT_FALSE(p.usable[static_cast<int>(ResourceType::E)]);
     // The near face x = 1.75..2.25 is at 0.44 or 0.46 m; its corners at +-0.25 m.
     const double half = rad_to_deg(std::atan2(0.25, d - 0.25));
-    const auto on = sectors_covering(180.0 - half, 180.0 + half);
-    for (int k = 0; k < 36; ++k) EXPECT_EQ(p.camera_gray[k] == kGrayEp, on[k]) << d << " sector " << k;
+    const auto seen = sectors_covering(180.0 - half, 180.0 + half, s.sensors.camera_rays_per_sector);
+    for (int k = 0; k < 36; ++k) EXPECT_EQ(p.camera_gray[k] == kGrayEp, seen[k]) << d << " sector " << k;
+    const auto on = sectors_covering(180.0 - half, 180.0 + half, s.sensors.prox_rays_per_sector);
     // Prox: longest run in the 7-window / 7; both distances cover sectors 15..21.
     for (int k = 0; k < 36; ++k) {
       int best = 0, run = 0;
@@ -196,10 +228,21 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
       }
       EXPECT_DOUBLE_EQ(p.prox[ep][k], best / 7.0) << d << " sector " << k;
     }
-    EXPECT_DOUBLE_EQ(p.mprox[ep], 1.0) << d;  // 7 sectors either way: A is the distance test
-    EXPECT_DOUBLE_EQ(p.prox[ep][18], 1.0);
-    EXPECT_DOUBLE_EQ(p.prox[ep][12], 1.0 / 7.0);  // window 9..15 holds sector 15 only
-    EXPECT_DOUBLE_EQ(p.prox[ep][11], 0.0);
+    // One ray per sector: the sectors whose centres fall on the face, 16..20 at both distances
+    // (half-angles 29.6 and 28.5 deg); all 7 of a window from 0.683 m in. A is the distance test.
+    EXPECT_DOUBLE_EQ(p.mprox[ep], 5.0 / 7.0) << d;
+    EXPECT_DOUBLE_EQ(p.prox[ep][18], 5.0 / 7.0);
+    EXPECT_DOUBLE_EQ(p.prox[ep][13], 1.0 / 7.0);  // window 10..16 holds sector 16 only
+    EXPECT_DOUBLE_EQ(p.prox[ep][12], 0.0);
+  }
+  {  // within reach, mProx = 1 (the paper's condition) from 0.683 m in
+    World w(s);
+    w.set_pose({2.65, 2.0, 0.0});
+    Senses senses(s);
+    senses.set_noise(false);
+    Perception p;
+    senses.read(w, p);
+    EXPECT_DOUBLE_EQ(p.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
   }
   // Farther away the square covers fewer sectors and mProx falls below 1.
   World w(s);

@@ -190,9 +190,11 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false;
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
-  EXPECT_GT(worst_estimate_error(scene, before, 500.0), 5.0);  // the trap, reproduced
+  world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per sector
+  then.sensors.prox_rays_per_sector = 8;
+  EXPECT_GT(worst_estimate_error(then, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;
-  EXPECT_LT(worst_estimate_error(scene, radius_only, 500.0), 1.0);
+  EXPECT_LT(worst_estimate_error(then, radius_only, 500.0), 1.0);
   EXPECT_LT(worst_estimate_error(scene, ModelParams{}.nav, 900.0), 1.0);  // the model now, the whole mapping run
 }

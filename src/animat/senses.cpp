@@ -217,6 +217,7 @@ Senses::Senses(const world::Scene& scene, std::uint64_t seed)
       sensor_params_(scene.sensors),
       noise_(scene.noise.enabled),
       camera_(scene.sensors.camera_rays_per_sector),
+      prox_camera_(scene.sensors.prox_rays_per_sector),
       sonar_rng_(seed, "sonar"),
       odometry_rng_(seed, "odometry"),
       compass_rng_(seed, "compass"),
@@ -254,7 +255,10 @@ void Senses::read(const world::World& w, Perception& out) {
 
   camera_.capture(w.visual_segments(), p, image_);
   for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
-  compute_prox(out.camera_gray, out);
+  prox_camera_.capture(w.visual_segments(), p, prox_image_);
+  std::array<double, kCameraSectors> prox_gray;
+  for (int k = 0; k < kCameraSectors; ++k) prox_gray[k] = prox_image_.gray[k];
+  compute_prox(prox_gray, out);
   for (int type = 0; type < kResourceTypes; ++type)
     out.usable[type] = w.usable_resource(static_cast<ResourceType>(type)) >= 0;
 
