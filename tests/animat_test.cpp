@@ -204,13 +204,17 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
   json j = box_scene();
   j["resources"] = {{{"type", "Ep"}, {"centre_m", {2.0, 2.0}}}};
   const Scene s = scene_of(j);
-  for (double d : {0.69, 0.71}) {
+  auto read_at = [&](double x) {  // noiseless, east of the square, facing it
     World w(s);
-    w.set_pose({2.0 + d, 2.0, 0.0});
+    w.set_pose({x, 2.0, 0.0});
     Senses senses(s);
     senses.set_noise(false);
     Perception p;
     senses.read(w, p);
+    return p;
+  };
+  for (double d : {0.69, 0.71}) {
+    const Perception p = read_at(2.0 + d);
     const int ep = static_cast<int>(ResourceType::Ep);
     EXPECT_EQ(p.usable[ep], d < 0.70) << d;
     EXPECT_FALSE(p.usable[static_cast<int>(ResourceType::E)]);
@@ -219,7 +223,7 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
     const auto seen = sectors_covering(180.0 - half, 180.0 + half, s.sensors.camera_rays_per_sector);
     for (int k = 0; k < 36; ++k) EXPECT_EQ(p.camera_gray[k] == kGrayEp, seen[k]) << d << " sector " << k;
     const auto on = sectors_covering(180.0 - half, 180.0 + half, s.sensors.prox_rays_per_sector);
-    // Prox: longest run in the 7-window / 7; both distances cover sectors 15..21.
+    // Prox: longest run in the 7-window / 7 (the map's image covers sectors 15..21, Prox's 16..20).
     for (int k = 0; k < 36; ++k) {
       int best = 0, run = 0;
       for (int w7 = -3; w7 <= 3; ++w7) {
@@ -235,23 +239,12 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
     EXPECT_DOUBLE_EQ(p.prox[ep][13], 1.0 / 7.0);  // window 10..16 holds sector 16 only
     EXPECT_DOUBLE_EQ(p.prox[ep][12], 0.0);
   }
-  {  // within reach, mProx = 1 (the paper's condition) from 0.683 m in
-    World w(s);
-    w.set_pose({2.65, 2.0, 0.0});
-    Senses senses(s);
-    senses.set_noise(false);
-    Perception p;
-    senses.read(w, p);
-    EXPECT_DOUBLE_EQ(p.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
-  }
-  // Farther away the square covers fewer sectors and mProx falls below 1.
-  World w(s);
-  w.set_pose({3.5, 2.0, 0.0});
-  Senses senses(s);
-  Perception p;
-  senses.read(w, p);
-  EXPECT_LT(p.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
-  EXPECT_GT(p.mprox[static_cast<int>(ResourceType::Ep)], 0.0);
+  // Within reach mProx = 1 (the paper's condition), from 0.683 m in; farther away the square
+  // covers fewer sectors and mProx falls below 1.
+  EXPECT_DOUBLE_EQ(read_at(2.65).mprox[static_cast<int>(ResourceType::Ep)], 1.0);
+  const Perception far = read_at(3.5);
+  EXPECT_LT(far.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
+  EXPECT_GT(far.mprox[static_cast<int>(ResourceType::Ep)], 0.0);
 }
 
 // ---------------------------------------------------------------- sonars
