@@ -343,6 +343,31 @@ TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
     }
 }
 
+// The fused persistence sum (the simulation's BG step) against the salience computed with Eigen
+// and the plain coupled step, every value compared exactly, with a ventral drive that moves.
+TEST(Step, PersistenceInsideTheStepEqualsSumThenStepBitForBit) {
+  const BgPreset pr = preset("paper");
+  const CoupledModel cm{LoopModel(pr.gpr, LateralShape::Uniform, 2, kDt),
+                        LoopModel(pr.gpr, LateralShape::Circular, 36, kDt)};
+  CoupledState fused(cm), ref(cm);
+  Eigen::ArrayXd ed = two(0.35, 0.2), ev(36), sd, sv, fd, fv;
+  for (int it = 0; it < 3000; ++it) {
+    for (int k = 0; k < 36; ++k) ev[k] = 0.5 * std::exp(-0.5 * (k - 9 - it / 300) * (k - 9 - it / 300) / 4.0);
+    sd = ed + pr.dorsal_persistence * ref.dorsal.y[P];
+    sv = ev + pr.ventral_persistence * ref.ventral.y[P];
+    step(cm, ref, sd, sv);
+    step_with_persistence(cm, fused, ed, ev, pr.dorsal_persistence, pr.ventral_persistence, fd, fv);
+    ASSERT_TRUE((fd == sd).all() && (fv == sv).all()) << it;
+  }
+  for (int n = 0; n < kNucleusCount; ++n) {
+    for (int k = 0; k < 2; ++k) ASSERT_EQ(fused.dorsal.y[n][k], ref.dorsal.y[n][k]) << kNucleusNames[n] << " " << k;
+    for (int k = 0; k < 36; ++k) {
+      ASSERT_EQ(fused.ventral.a[n][k], ref.ventral.a[n][k]) << kNucleusNames[n] << " " << k;
+      ASSERT_EQ(fused.ventral.y[n][k], ref.ventral.y[n][k]) << kNucleusNames[n] << " " << k;
+    }
+  }
+}
+
 TEST(Readout, RelativeVentralThresholdFollowsTheLoopAndIgnoresAUniformShift) {
   ReadoutParams fixed;
   fixed.ventral_reference = ReadoutParams::VentralReference::Fixed;

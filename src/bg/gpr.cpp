@@ -179,7 +179,8 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
 // vector types. A group's inputs read only the same channel's previous outputs and the sums, and
 // the order of the groups keeps every input on the previous step's outputs (thalamic_block), so
 // the passes change no value; three short passes instead of one fused one keep each pass's
-// pointers and constants in registers. Each pass runs in blocks: of 8 channels (the AVX-512
+// pointers and constants in registers. The simulation's step (step_with_persistence) runs a
+// fourth, first: the salience S = external + persistence * y_P from the previous y_P. Each pass runs in blocks: of 8 channels (the AVX-512
 // copy: the 36 ventral channels are 4 blocks and one of 4), of 4 (the AVX2 copy: 9 blocks) or
 // of 2 (the baseline copy, one SSE2 register), then smaller blocks and single channels for the
 // rest (the 2 dorsal channels are one block of 2). Every lane does exactly the scalar
@@ -203,6 +204,11 @@ struct Nucleus {
 struct Pass {
   Nucleus u[kNucleusCount];
   const double* S;
+  // With persistence (kPersist below): S = ext + persistence * y_P, written into S_out by a
+  // pass of its own before the thalamic pass updates P.
+  const double* ext;
+  double* S_out;
+  double persistence;
   double k, g1, g2, lat, gp_common, ep_common, trn_sum;
   double w_gp_stn, w_d2_gp, w_d1_ep, w_gp_ep, w_p_vl, w_ep_vl, w_trn_vl, w_vl_trn, w_p_trn, w_vl_p;
 };
@@ -229,6 +235,14 @@ ANIMAT_INLINE void euler(const Pass& c, int nu, int i, const V& input) {
 // v8d), each group's inputs then its updates. Run in this order, every input reads outputs
 // of the previous step only: the thalamic group reads EP/SNr (updated by the pallidal group
 // after it), the pallidal group reads D1 and D2 (updated by the striatal group after it).
+// The salience of this step from the previous step's y_P (with persistence). A pass of its own:
+// inside the thalamic pass, whose pointers already fill the registers, it cost 3x as much.
+template <class V>
+ANIMAT_INLINE void salience_block(const Pass& c, int i) {
+  V ext, yp;
+  load(ext, c.ext + i), load(yp, c.u[P].y + i);
+  store(c.S_out + i, ext + c.persistence * yp);
+}
 template <class V>
 ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
   V yep, yvl, ytrn, yp;
@@ -276,16 +290,26 @@ ANIMAT_INLINE void for_blocks(int n, F f) {
 }
 #define ANIMAT_BLOCK_TYPE(tag) std::remove_pointer_t<decltype(tag)>
 
+// The salience input of a loop's step: S itself, or (kPersist) S = ext + persistence * y_P
+// computed by the step into S_out.
+struct Salience {
+  const double* S;
+  const double* ext;
+  double* S_out;
+  double persistence;
+};
+
 // Everything after the lateral sums; `lat` scales them (1 if already scaled).
-template <class Wide>
-ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double* S, double extra_ep_input,
+template <class Wide, bool kPersist>
+ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const Salience& sal, double extra_ep_input,
                                  double lat) {
   const GprParams& p = m.params();
   const int n = m.channels();
   Pass c;
   for (int nu = 0; nu < kNucleusCount; ++nu)
     c.u[nu] = {s.a[nu].data(), s.y[nu].data(), s.input[nu].data(), p.transfer[nu].eps, p.transfer[nu].m};
-  c.S = S;
+  c.S = kPersist ? sal.S_out : sal.S;
+  c.ext = sal.ext, c.S_out = sal.S_out, c.persistence = sal.persistence;
   double stn_sum = 0.0, trn_sum = 0.0;
   for (int i = 0; i < n; ++i) stn_sum += s.y[STN][i];
   for (int i = 0; i < n; ++i) trn_sum += s.y[TRN][i];
@@ -295,6 +319,8 @@ ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const double*
   c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
   c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
+  if constexpr (kPersist)
+    for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
   for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
   for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
   for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
@@ -307,61 +333,104 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
   out[1] = total - y[1];
 }
 
-template <class Wide>
-ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const double* S, double extra_ep_input) {
+template <class Wide, bool kPersist>
+ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
   auto& I = s.input;
   const int n = m.channels();
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
     circular_pair(n, m.circle_distance().data(), s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
-    step_channels<Wide>(m, s, S, extra_ep_input, m.lateral_scale());
+    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, m.lateral_scale());
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
     uniform_pair(s.y[D1].data(), I[D1].data());
     uniform_pair(s.y[D2].data(), I[D2].data());
-    step_channels<Wide>(m, s, S, extra_ep_input, m.params().w_lateral);
+    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, m.params().w_lateral);
   } else {
     lateral_sum(m, s.y[D1], I[D1]);
     lateral_sum(m, s.y[D2], I[D2]);
-    step_channels<Wide>(m, s, S, extra_ep_input, 1.0);
+    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, 1.0);
   }
 }
 
-// One copy of the step per target (baseline, AVX2, AVX-512), picked once from the CPU. Under
-// the sanitizers, and off GCC/x86-64, the baseline alone. (The baseline takes blocks of 2: a
-// 4-lane vector in two SSE2 registers spills, and the step took 2.8x the time.)
-using StepFn = void (*)(const LoopModel&, LoopState&, const double*, double);
-void step_baseline(const LoopModel& m, LoopState& s, const double* S, double e) { step_loop<v2d>(m, s, S, e); }
+// The dorsal STN sum of the previous step as Eigen's sum() gives it: for one or two channels a
+// single addition (the dorsal loop's 2), without Eigen's reduction set-up.
+ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
+  const Eigen::Index n = y.size();
+  return n == 1 ? y[0] : n == 2 ? y[0] + y[1] : y.sum();
+}
+
+// The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
+// on, and feeds the ventral EP/SNr.
+template <class Wide, bool kPersist>
+ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
+                                const Salience& ventral) {
+  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
+  step_loop<Wide, kPersist>(m.dorsal, s.dorsal, dorsal, 0.0);
+  step_loop<Wide, kPersist>(m.ventral, s.ventral, ventral, m.ventral.params().w_trans_stn * dorsal_stn);
+}
+
+// One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
+// loop's step, the coupled step and the coupled step with persistence. Under the sanitizers,
+// and off GCC/x86-64, the baseline alone. (The baseline takes blocks of 2: a 4-lane vector in
+// two SSE2 registers spills, and the step took 2.8x the time.)
+struct StepFns {
+  void (*loop)(const LoopModel&, LoopState&, const Salience&, double);
+  void (*coupled)(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
+  void (*persistent)(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
+};
+#define ANIMAT_STEP_COPIES(name, attr, Wide)                                                                  \
+  attr void loop_##name(const LoopModel& m, LoopState& s, const Salience& S, double e) {                   \
+    step_loop<Wide, false>(m, s, S, e);                                                                      \
+  }                                                                                                          \
+  attr void coupled_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) {  \
+    coupled_step<Wide, false>(m, s, d, v);                                                                   \
+  }                                                                                                          \
+  attr void persistent_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) { \
+    coupled_step<Wide, true>(m, s, d, v);                                                                    \
+  }                                                                                                          \
+  constexpr StepFns steps_##name{loop_##name, coupled_##name, persistent_##name};
+ANIMAT_STEP_COPIES(baseline, , v2d)
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target("avx2"))) void step_avx2(const LoopModel& m, LoopState& s, const double* S, double e) {
-  step_loop<v4d>(m, s, S, e);
-}
-__attribute__((target("arch=x86-64-v4"))) void step_avx512(const LoopModel& m, LoopState& s, const double* S,
-                                                           double e) {
-  step_loop<v8d>(m, s, S, e);
-}
-StepFn pick_step() {
+ANIMAT_STEP_COPIES(avx2, __attribute__((target("avx2"))), v4d)
+ANIMAT_STEP_COPIES(avx512, __attribute__((target("arch=x86-64-v4"))), v8d)
+const StepFns& pick_steps() {
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("x86-64-v4")) return step_avx512;
-  if (__builtin_cpu_supports("avx2")) return step_avx2;
-  return step_baseline;
+  if (__builtin_cpu_supports("x86-64-v4")) return steps_avx512;
+  if (__builtin_cpu_supports("avx2")) return steps_avx2;
+  return steps_baseline;
 }
 #else
-StepFn pick_step() { return step_baseline; }
+const StepFns& pick_steps() { return steps_baseline; }
 #endif
+#undef ANIMAT_STEP_COPIES
+
+const StepFns& picked_steps() {
+  static const StepFns& picked = pick_steps();
+  return picked;
+}
 
 }  // namespace
 
 void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extra_ep_input) {
-  static const StepFn picked = pick_step();
   assert(S.size() == m.channels());
-  picked(m, s, S.data(), extra_ep_input);
+  picked_steps().loop(m, s, {S.data(), nullptr, nullptr, 0.0}, extra_ep_input);
 }
 
 void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
           const Eigen::ArrayXd& ventral_salience) {
-  // Read the dorsal STN of the previous step before the dorsal loop moves on.
-  const double dorsal_stn = s.dorsal.y[STN].sum();
-  step(m.dorsal, s.dorsal, dorsal_salience, 0.0);
-  step(m.ventral, s.ventral, ventral_salience, m.ventral.params().w_trans_stn * dorsal_stn);
+  assert(dorsal_salience.size() == m.dorsal.channels() && ventral_salience.size() == m.ventral.channels());
+  picked_steps().coupled(m, s, {dorsal_salience.data(), nullptr, nullptr, 0.0},
+                         {ventral_salience.data(), nullptr, nullptr, 0.0});
+}
+
+void step_with_persistence(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_external,
+                           const Eigen::ArrayXd& ventral_external, double dorsal_persistence,
+                           double ventral_persistence, Eigen::ArrayXd& dorsal_salience,
+                           Eigen::ArrayXd& ventral_salience) {
+  assert(dorsal_external.size() == m.dorsal.channels() && ventral_external.size() == m.ventral.channels());
+  dorsal_salience.resize(m.dorsal.channels());  // (no-ops at the right size)
+  ventral_salience.resize(m.ventral.channels());
+  picked_steps().persistent(m, s, {nullptr, dorsal_external.data(), dorsal_salience.data(), dorsal_persistence},
+                            {nullptr, ventral_external.data(), ventral_salience.data(), ventral_persistence});
 }
 
 }  // namespace animat::bg

@@ -197,9 +197,9 @@ control::VentralTerms Simulation::ventral_terms() const { return control::ventra
 // Stage 6: one BG step at the loops' own dt, with the tick's external saliences held.
 void Simulation::bg_substep() {
   SimState& s = state_;
-  control::add_persistence(weights_, s.dorsal_external, s.ventral_external, s.bg.dorsal.y[bg::P],
-                           s.bg.ventral.y[bg::P], s.dorsal_salience, s.ventral_salience);
-  bg::step(bg_model_, s.bg, s.dorsal_salience, s.ventral_salience);
+  // control::add_persistence's sum, done inside the step (bg::step_with_persistence).
+  bg::step_with_persistence(bg_model_, s.bg, s.dorsal_external, s.ventral_external, weights_.dorsal.persistence,
+                            weights_.ventral.persistence, s.dorsal_salience, s.ventral_salience);
   ++s.bg_step;
 }
 

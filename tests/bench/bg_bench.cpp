@@ -22,6 +22,22 @@ static void BM_CoupledStep(benchmark::State& state) {
 }
 BENCHMARK(BM_CoupledStep);
 
+// The simulation's BG step: the same, with the persistence sums inside it.
+static void BM_CoupledStepPersistence(benchmark::State& state) {
+  GprParams p;
+  CoupledModel m{LoopModel(p, LateralShape::Uniform, 2, 0.001), LoopModel(p, LateralShape::Circular, 36, 0.001)};
+  CoupledState s(m);
+  Eigen::ArrayXd ed(2), ev = Eigen::ArrayXd::Zero(36), sd, sv;
+  ed << 0.3, 0.1;
+  for (int k = 0; k < 36; ++k) ev[k] = 0.5 * std::exp(-0.5 * (k - 9) * (k - 9) / 4.0);
+  for (auto _ : state) {
+    step_with_persistence(m, s, ed, ev, 0.4, 0.2, sd, sv);
+    benchmark::DoNotOptimize(s.ventral.y[EP].data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CoupledStepPersistence);
+
 static void BM_VentralLateralSum(benchmark::State& state) {
   GprParams p;
   LoopModel m(p, LateralShape::Circular, 36, 0.001);
