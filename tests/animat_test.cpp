@@ -116,6 +116,41 @@ TEST(Camera, RasterEqualsBruteForceBitForBitInEveryScene) {
   }
 }
 
+// Both images cast together (Senses::read's), along a walk of small steps as in a run (the
+// last order re-sorted) and at random jumps, against the brute force of each.
+TEST(Camera, BothImagesCastTogetherEqualBruteForceBitForBit) {
+  RandomStream rng(12, "camera_both_test");
+  for (const char* n : kShipped) {
+    const Scene s = shipped(n);
+    World w(s);
+    const FreeSpace fs(s);
+    Camera map_cam(s.sensors.camera_rays_per_sector), prox_cam(s.sensors.prox_rays_per_sector);
+    CameraImage a, b, ra, rb;
+    Vec2 p{0, 0};
+    int checked = 0;
+    while (checked < 300) {
+      const bool walk = checked % 50 != 0;
+      const Vec2 q = walk ? Vec2{p.x + rng.uniform(-0.02, 0.02), p.y + rng.uniform(-0.02, 0.02)}
+                          : Vec2{rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
+      if (!fs.free(q)) {
+        if (walk) p = {rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
+        continue;
+      }
+      p = q;
+      ++checked;
+      Camera::capture_both(w.visual_segments(), p, map_cam, a, prox_cam, b);
+      camera_brute_force(w.visual_segments(), p, s.sensors.camera_rays_per_sector, ra);
+      camera_brute_force(w.visual_segments(), p, s.sensors.prox_rays_per_sector, rb);
+      ASSERT_EQ(a.gray, ra.gray) << n << " at " << p.x << ", " << p.y;
+      ASSERT_EQ(b.gray, rb.gray) << n << " at " << p.x << ", " << p.y;
+      ASSERT_EQ(a.resource, ra.resource) << n;
+      ASSERT_EQ(b.resource, rb.resource) << n;
+      ASSERT_EQ(0, std::memcmp(a.distance_m.data(), ra.distance_m.data(), sizeof a.distance_m)) << n;
+      ASSERT_EQ(0, std::memcmp(b.distance_m.data(), rb.distance_m.data(), sizeof b.distance_m)) << n;
+    }
+  }
+}
+
 TEST(Camera, AResourceAtACorridorsEndIsSeenThoughItsSideWallIsNearerAtTheSectorsEdge) {
   // The T-maze at ratio 1.5, from the junction (a position an animat passed on its way left,
   // session 9's trace): the right branch's E (3.74 m) fills most of sector 1 (5..15 deg), whose

@@ -69,25 +69,89 @@ Camera::Camera(int rays_per_sector)
 
 double Camera::ray_angle_rad(int r) const { return ray_angle(n_, r); }
 
-void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, CameraImage& out) {
-  const int R = static_cast<int>(dirs_.size());
-  const double dr = kSectorRad / n_, a0 = ray_angle(n_, 0);
+// Nearest segments first: a ray whose nearest hit so far is closer than a segment's nearest
+// point cannot hit that segment nearer, so most rays skip the far segments behind the near
+// ones. The result does not depend on the order: a ray keeps the least distance, and among
+// equal distances the lowest segment index, as the index-order loop with a strict < does. So
+// the order of the last capture is re-sorted (insertion sort: the animat moves 2 cm a tick, and
+// the order barely changes) instead of sorting from scratch; any order gives the same image.
+void Camera::order_segments(const std::vector<world::VisualSegment>& segs, Vec2 p) {
+  const std::size_t n = segs.size();
+  if (last_order_.size() != n) {  // first capture, or the segments changed: index order
+    last_order_.resize(n);
+    for (std::size_t s = 0; s < n; ++s) last_order_[s] = static_cast<int>(s);
+  }
+  order_.clear();
+  edge_on_.clear();
+  for (const int si : last_order_) {
+    const auto& sg = segs[static_cast<std::size_t>(si)];
+    if (world::cross(sg.a - p, sg.b - p) == 0.0) {  // edge-on: no ray hits it
+      edge_on_.push_back(si);
+      continue;
+    }
+    order_.push_back({world::point_segment_distance(p, sg.a, sg.b), si});
+  }
+  for (std::size_t i = 1; i < order_.size(); ++i) {
+    const auto x = order_[i];
+    std::size_t j = i;
+    for (; j > 0 && x.first < order_[j - 1].first; --j) order_[j] = order_[j - 1];
+    order_[j] = x;
+  }
+  std::size_t k = 0;
+  for (const auto& o : order_) last_order_[k++] = o.second;
+  for (const int si : edge_on_) last_order_[k++] = si;
+}
+
+void Camera::clear_rays() {
   std::fill(t_.begin(), t_.end(), kInf);
   std::fill(seg_.begin(), seg_.end(), -1);
-  // Nearest segments first: a ray whose nearest hit so far is closer than a segment's nearest
-  // point cannot hit that segment nearer, so most rays skip the far segments behind the near
-  // ones. The result does not depend on the order: a ray keeps the least distance, and among
-  // equal distances the lowest segment index, as the index-order loop with a strict < does.
-  order_.clear();
-  for (std::size_t s = 0; s < segs.size(); ++s) {
-    if (world::cross(segs[s].a - p, segs[s].b - p) == 0.0) continue;  // edge-on: no ray hits it
-    order_.push_back({world::point_segment_distance(p, segs[s].a, segs[s].b), static_cast<int>(s)});
-  }
-  std::sort(order_.begin(), order_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+}
+
+// The rays of this camera that can hit segment si (nearest point at `dist`, spanning the arc
+// `sweep` counter-clockwise from `start`, both from the segment's ends' coarse angles), cast
+// exactly.
+inline void Camera::cast_segment(int si, double dist, double start, double sweep, const world::RayFan& fan) {
+  const int R = static_cast<int>(dirs_.size());
+  const double dr = kSectorRad / n_, a0 = ray_angle(n_, 0);
   double* t = t_.data();  // (local pointers: the stores below do not make them reload)
   int* seg = seg_.data();
   const Vec2* dirs = dirs_.data();
-  for (const auto& [dist, si] : order_) {
+  const double s0 = wrap_2pi_near(start - a0);
+  // Candidate rays, widened by two on each side (one for the angles' error, far below a ray's
+  // spacing, one for rounding); the exact test below decides, so any superset of the rays
+  // that hit gives the same image. s0 / dr >= 0, so the casts are floor.
+  const double f = s0 / dr, l = (s0 + sweep) / dr;
+  const int first = static_cast<int>(f) + (static_cast<int>(f) < f) - 2;  // ceil - 2
+  const int last = static_cast<int>(l) + 2;                               // floor + 2
+  // No computed hit on this segment is below `bound` (1 um under its nearest point: far
+  // more than the rounding of either distance in an arena of metres).
+  const double bound = dist - 1e-6;
+  // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
+  const int count = std::min(last - first + 1, R);
+  auto keep = [&](int r, double h) {
+    if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) t[r] = h, seg[r] = si;
+  };
+  auto next = [R](int r) { return r + 1 == R ? 0 : r + 1; };
+  int r = first < 0 ? first + R : first >= R ? first - R : first;
+  int k = 0;
+  for (; k + 1 < count; k += 2, r = next(next(r))) {  // two rays at a time (RayFan::hit2)
+    const int r2 = next(r);
+    const bool skip1 = t[r] < bound, skip2 = t[r2] < bound;
+    if (skip1 && skip2) continue;
+    double h1, h2;
+    fan.hit2(dirs[r], dirs[r2], h1, h2);
+    if (!skip1) keep(r, h1);
+    if (!skip2) keep(r2, h2);
+  }
+  if (k < count && !(t[r] < bound)) keep(r, fan.hit(dirs[r]));
+}
+
+void Camera::capture_all(const std::vector<world::VisualSegment>& segs, Vec2 p, Camera* const* cams,
+                         CameraImage* const* outs, int count) {
+  Camera& lead = *cams[0];
+  lead.order_segments(segs, p);
+  for (int c = 0; c < count; ++c) cams[c]->clear_rays();
+  for (const auto& [dist, si] : lead.order_) {
     const Vec2 a = segs[static_cast<std::size_t>(si)].a, b = segs[static_cast<std::size_t>(si)].b;
     const Vec2 da = a - p, db = b - p;
     const double c = world::cross(da, db);
@@ -95,37 +159,23 @@ void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, Came
     // The arc the segment spans, counter-clockwise from `start`, is less than pi wide.
     const double start = c > 0 ? pa : pb;
     const double sweep = wrap_2pi_near(c > 0 ? pb - pa : pa - pb);
-    const double s0 = wrap_2pi_near(start - a0);
-    // Candidate rays, widened by two on each side (one for the angles' error, far below a ray's
-    // spacing, one for rounding); the exact test below decides, so any superset of the rays
-    // that hit gives the same image. s0 / dr >= 0, so the casts are floor.
-    const double f = s0 / dr, l = (s0 + sweep) / dr;
-    const int first = static_cast<int>(f) + (static_cast<int>(f) < f) - 2;  // ceil - 2
-    const int last = static_cast<int>(l) + 2;                               // floor + 2
-    // No computed hit on this segment is below `bound` (1 um under its nearest point: far
-    // more than the rounding of either distance in an arena of metres).
-    const double bound = dist - 1e-6;
-    // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
-    const int count = std::min(last - first + 1, R);
     const world::RayFan fan(p, a, b);
-    auto keep = [&](int r, double h) {
-      if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) t[r] = h, seg[r] = si;
-    };
-    auto next = [R](int r) { return r + 1 == R ? 0 : r + 1; };
-    int r = first < 0 ? first + R : first >= R ? first - R : first;
-    int k = 0;
-    for (; k + 1 < count; k += 2, r = next(next(r))) {  // two rays at a time (RayFan::hit2)
-      const int r2 = next(r);
-      const bool skip1 = t[r] < bound, skip2 = t[r2] < bound;
-      if (skip1 && skip2) continue;
-      double h1, h2;
-      fan.hit2(dirs[r], dirs[r2], h1, h2);
-      if (!skip1) keep(r, h1);
-      if (!skip2) keep(r2, h2);
-    }
-    if (k < count && !(t[r] < bound)) keep(r, fan.hit(dirs[r]));
+    for (int k = 0; k < count; ++k) cams[k]->cast_segment(si, dist, start, sweep, fan);
   }
-  sectors_from_rays(segs, n_, t_, seg_, out);
+  for (int c = 0; c < count; ++c) sectors_from_rays(segs, cams[c]->n_, cams[c]->t_, cams[c]->seg_, *outs[c]);
+}
+
+void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, CameraImage& out) {
+  Camera* cams[] = {this};
+  CameraImage* outs[] = {&out};
+  capture_all(segs, p, cams, outs, 1);
+}
+
+void Camera::capture_both(const std::vector<world::VisualSegment>& segs, Vec2 p, Camera& a, CameraImage& image_a,
+                          Camera& b, CameraImage& image_b) {
+  Camera* cams[] = {&a, &b};
+  CameraImage* outs[] = {&image_a, &image_b};
+  capture_all(segs, p, cams, outs, 2);
 }
 
 void camera_brute_force(const std::vector<world::VisualSegment>& segs, Vec2 p, int n, CameraImage& out) {
@@ -253,9 +303,8 @@ void Senses::read(const world::World& w, Perception& out) {
   const Vec2 p{pose.x_m, pose.y_m};
   out.t_s = w.time_s();
 
-  camera_.capture(w.visual_segments(), p, image_);
+  Camera::capture_both(w.visual_segments(), p, camera_, image_, prox_camera_, prox_image_);
   for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
-  prox_camera_.capture(w.visual_segments(), p, prox_image_);
   std::array<double, kCameraSectors> prox_gray;
   for (int k = 0; k < kCameraSectors; ++k) prox_gray[k] = prox_image_.gray[k];
   compute_prox(prox_gray, out);

@@ -30,7 +30,9 @@
 // The rays are cast exactly: each segment is projected to the range of ray indices it spans
 // (two polynomial atan2 to 1.2e-5 rad, the range widened by two rays: a superset), and only those
 // rays are intersected with it, keeping the nearest hit per ray; segments are cast nearest
-// first, and a ray already nearer than a segment skips it.
+// first (the last read's order re-sorted), and a ray already nearer than a segment skips it.
+// The two images are cast together (Camera::capture_both): one order and one pair of end angles
+// per segment for both.
 // The result is identical, bit for bit, to intersecting every ray with every segment
 // (camera_brute_force below, used by the tests), at a fraction of the cost.
 //
@@ -80,6 +82,11 @@ class Camera {
  public:
   explicit Camera(int rays_per_sector = 8);
   void capture(const std::vector<world::VisualSegment>& segments, world::Vec2 p, CameraImage& out);
+  // Two cameras' images at the same place (the map's and Prox's) in one pass over the segments:
+  // their order and the angles of their ends are computed once, each camera casts its own rays.
+  // Each image is bit for bit what its camera's capture() gives.
+  static void capture_both(const std::vector<world::VisualSegment>& segments, world::Vec2 p, Camera& a,
+                           CameraImage& image_a, Camera& b, CameraImage& image_b);
   int rays_per_sector() const { return n_; }
   double ray_angle_rad(int r) const;  // allocentric angle of ray r (sector r / n)
 
@@ -89,6 +96,12 @@ class Camera {
   std::vector<double> t_;
   std::vector<int> seg_;
   std::vector<std::pair<double, int>> order_;  // (distance, segment) of the segments to cast
+  std::vector<int> last_order_, edge_on_;      // the last capture's order of all segments; scratch
+  static void capture_all(const std::vector<world::VisualSegment>& segments, world::Vec2 p, Camera* const* cams,
+                          CameraImage* const* outs, int count);
+  void order_segments(const std::vector<world::VisualSegment>& segments, world::Vec2 p);
+  void clear_rays();
+  void cast_segment(int si, double dist, double start, double sweep, const world::RayFan& fan);
 };
 
 // The same image by intersecting every ray with every segment (reference for the tests).
