@@ -308,8 +308,9 @@ TEST(Presets, PaperAndGpr40DifferOnlyInTau) {
 
 // The optimised step (plain loops, run-time AVX2 clone) against a direct Eigen transcription
 // of the equations: bit for bit, over 2000 steps of a coupled-size ventral loop.
-TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
-  const GprParams p;
+namespace {
+// The step against the equations transcribed directly with Eigen, 2000 steps of 36 channels.
+void expect_step_equals_transcription(const GprParams& p) {
   LoopModel m(p, LateralShape::Circular, 36, kDt);
   LoopState s(m), r(m);
   Eigen::ArrayXd S(36), lat1(36), lat2(36);
@@ -341,6 +342,23 @@ TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
       ASSERT_EQ(s.a[n][k], r.a[n][k]) << kNucleusNames[n] << " " << k;
       ASSERT_EQ(s.y[n][k], r.y[n][k]) << kNucleusNames[n] << " " << k;
     }
+}
+}  // namespace
+
+TEST(Step, OptimisedStepEqualsDirectTranscriptionBitForBit) {
+  ASSERT_TRUE(LoopModel(GprParams{}, LateralShape::Circular, 36, kDt).unit_weights());
+  expect_step_equals_transcription(GprParams{});
+}
+
+// Weights and slopes other than 1 (and thresholds other than 0) take the step's general variant.
+TEST(Step, OptimisedStepWithOtherWeightsEqualsDirectTranscriptionBitForBit) {
+  GprParams p;
+  p.w_p_vl = 0.9, p.w_ep_vl = 1.1, p.w_vl_trn = 0.95, p.w_p_trn = 1.05, p.w_vl_p = 0.98;
+  p.w_gp_stn = 1.02, p.w_d2_gp = 0.97, p.w_d1_ep = 1.03;
+  p.transfer[D1].m = 1.1, p.transfer[STN].m = 0.9, p.transfer[P].m = 1.2;
+  p.transfer[TRN].eps = 0.01, p.transfer[P].eps = -0.02;
+  ASSERT_FALSE(LoopModel(p, LateralShape::Circular, 36, kDt).unit_weights());
+  expect_step_equals_transcription(p);
 }
 
 // The fused persistence sum (the simulation's BG step) against the salience computed with Eigen

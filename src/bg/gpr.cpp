@@ -21,6 +21,11 @@ namespace animat::bg {
 LoopModel::LoopModel(const GprParams& p, LateralShape s, int n, double dt)
     : params_(p), shape_(s), channels_(n), dt_s_(dt), k_(dt / p.tau_s) {
   assert(n >= 1 && dt > 0 && p.tau_s > 0);
+  const auto& f = p.transfer;
+  unit_weights_ = p.w_p_vl == 1.0 && p.w_ep_vl == 1.0 && p.w_vl_trn == 1.0 && p.w_p_trn == 1.0 && p.w_vl_p == 1.0 &&
+                  p.w_gp_stn == 1.0 && p.w_d2_gp == 1.0 && p.w_d1_ep == 1.0 && f[D1].m == 1.0 && f[D2].m == 1.0 &&
+                  f[STN].m == 1.0 && f[GP].m == 1.0 && f[EP].m == 1.0 && f[P].m == 1.0 && f[TRN].eps == 0.0 &&
+                  f[P].eps == 0.0;
   if (s == LateralShape::Circular && n % 2 == 0) {
     const int half = n / 2;
     for (int j = 0; j < n; ++j) circle_distance_.push_back(j <= half ? j : n - j);
@@ -217,24 +222,65 @@ struct Pass {
 // The clamp, y < 0 ? 0 : (y > 1 ? 1 : y), is m = min(1, y) then max(0, m) (clamp01): the same
 // value for every y, since where y < 0, m is y, and a NaN or a -0 passes through both as
 // through the nested select. Two instructions where GCC made the select four (two compares,
-// a blend, an and-not).
-template <class V>
-ANIMAT_INLINE void euler(const Pass& c, int nu, int i, const V& input) {
+// a blend, an and-not). kUnit (LoopModel::unit_weights(): the paper's slopes of 1 and
+// thresholds of 0) leaves out the products by 1 and the differences with 0, which change no
+// value (1 * x and x - 0 are x, bit for bit).
+template <int nu, bool kUnit, class V>
+ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
+  constexpr bool kSlopeOne = kUnit && nu != VL && nu != TRN, kEpsZero = kUnit && (nu == TRN || nu == P);
   const Nucleus& u = c.u[nu];
   store(u.in + i, input);
   V a0;
   load(a0, u.a + i);
   const V ai = a0 + (input - a0) * c.k;
   store(u.a + i, ai);
-  V yi = u.slope * (ai - u.eps);
+  V yi = ai;
+  if constexpr (!kEpsZero) yi = ai - u.eps;
+  if constexpr (!kSlopeOne) yi = u.slope * yi;
   clamp01(yi);
   store(u.y + i, yi);
 }
+// w * v, or v where kUnit fixes w at 1 (the paper's unit weights: the same value).
+#define ANIMAT_W(w, v) (kUnit ? (v) : (w) * (v))
 
 // The three groups of nuclei on one block of channels starting at i (V: double, v2d, v4d or
 // v8d), each group's inputs then its updates. Run in this order, every input reads outputs
 // of the previous step only: the thalamic group reads EP/SNr (updated by the pallidal group
 // after it), the pallidal group reads D1 and D2 (updated by the striatal group after it).
+template <class V, bool kUnit>
+ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
+  V yep, yvl, ytrn, yp;
+  load(yep, c.u[EP].y + i), load(yvl, c.u[VL].y + i), load(ytrn, c.u[TRN].y + i), load(yp, c.u[P].y + i);
+  const V in_vl = ANIMAT_W(c.w_p_vl, yp) - ANIMAT_W(c.w_ep_vl, yep) - c.w_trn_vl * (c.trn_sum - ytrn);
+  const V in_trn = ANIMAT_W(c.w_vl_trn, yvl) + ANIMAT_W(c.w_p_trn, yp);
+  const V in_p = ANIMAT_W(c.w_vl_p, yvl);
+  euler<VL, kUnit>(c, i, in_vl);
+  euler<TRN, kUnit>(c, i, in_trn);
+  euler<P, kUnit>(c, i, in_p);
+}
+// (-w) * y with w = 1 is -y for every finite y; only a NaN's sign bit could differ, and a NaN
+// stops the run (NonFiniteState).
+template <class V, bool kUnit>
+ANIMAT_INLINE void pallidal_block(const Pass& c, int i) {  // STN, GP, EP/SNr
+  V sv, yd1, yd2, ygp;
+  load(sv, c.S + i), load(yd1, c.u[D1].y + i), load(yd2, c.u[D2].y + i), load(ygp, c.u[GP].y + i);
+  const V in_stn = sv - ANIMAT_W(c.w_gp_stn, ygp);
+  const V in_gp = (kUnit ? -yd2 : -c.w_d2_gp * yd2) + c.gp_common;
+  const V in_ep = (kUnit ? -yd1 : -c.w_d1_ep * yd1) - c.w_gp_ep * ygp + c.ep_common;
+  euler<STN, kUnit>(c, i, in_stn);
+  euler<GP, kUnit>(c, i, in_gp);
+  euler<EP, kUnit>(c, i, in_ep);
+}
+template <class V, bool kUnit>
+ANIMAT_INLINE void striatal_block(const Pass& c, int i) {  // D1, D2
+  V sv, l1, l2;
+  load(sv, c.S + i), load(l1, c.u[D1].in + i), load(l2, c.u[D2].in + i);  // the lateral sums
+  const V in_d1 = c.g1 * sv - c.lat * l1;
+  const V in_d2 = c.g2 * sv - c.lat * l2;
+  euler<D1, kUnit>(c, i, in_d1);
+  euler<D2, kUnit>(c, i, in_d2);
+}
+#undef ANIMAT_W
 // The salience of this step from the previous step's y_P (with persistence). A pass of its own:
 // inside the thalamic pass, whose pointers already fill the registers, it cost 3x as much.
 template <class V>
@@ -242,37 +288,6 @@ ANIMAT_INLINE void salience_block(const Pass& c, int i) {
   V ext, yp;
   load(ext, c.ext + i), load(yp, c.u[P].y + i);
   store(c.S_out + i, ext + c.persistence * yp);
-}
-template <class V>
-ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
-  V yep, yvl, ytrn, yp;
-  load(yep, c.u[EP].y + i), load(yvl, c.u[VL].y + i), load(ytrn, c.u[TRN].y + i), load(yp, c.u[P].y + i);
-  const V in_vl = c.w_p_vl * yp - c.w_ep_vl * yep - c.w_trn_vl * (c.trn_sum - ytrn);
-  const V in_trn = c.w_vl_trn * yvl + c.w_p_trn * yp;
-  const V in_p = c.w_vl_p * yvl;
-  euler(c, VL, i, in_vl);
-  euler(c, TRN, i, in_trn);
-  euler(c, P, i, in_p);
-}
-template <class V>
-ANIMAT_INLINE void pallidal_block(const Pass& c, int i) {  // STN, GP, EP/SNr
-  V sv, yd1, yd2, ygp;
-  load(sv, c.S + i), load(yd1, c.u[D1].y + i), load(yd2, c.u[D2].y + i), load(ygp, c.u[GP].y + i);
-  const V in_stn = sv - c.w_gp_stn * ygp;
-  const V in_gp = -c.w_d2_gp * yd2 + c.gp_common;
-  const V in_ep = -c.w_d1_ep * yd1 - c.w_gp_ep * ygp + c.ep_common;
-  euler(c, STN, i, in_stn);
-  euler(c, GP, i, in_gp);
-  euler(c, EP, i, in_ep);
-}
-template <class V>
-ANIMAT_INLINE void striatal_block(const Pass& c, int i) {  // D1, D2
-  V sv, l1, l2;
-  load(sv, c.S + i), load(l1, c.u[D1].in + i), load(l2, c.u[D2].in + i);  // the lateral sums
-  const V in_d1 = c.g1 * sv - c.lat * l1;
-  const V in_d2 = c.g2 * sv - c.lat * l2;
-  euler(c, D1, i, in_d1);
-  euler(c, D2, i, in_d2);
 }
 
 // Calls f(tag, i) on the n channels in blocks: of Wide (v8d, v4d or v2d), then 4, 2 and 1
@@ -300,7 +315,7 @@ struct Salience {
 };
 
 // Everything after the lateral sums; `lat` scales them (1 if already scaled).
-template <class Wide, bool kPersist>
+template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const Salience& sal, double extra_ep_input,
                                  double lat) {
   const GprParams& p = m.params();
@@ -321,9 +336,9 @@ ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const Salienc
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
   if constexpr (kPersist)
     for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
 }
 
 // The uniform lateral sum of 2 channels, unscaled: Eigen's y.sum() - y[i].
@@ -333,21 +348,21 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
   out[1] = total - y[1];
 }
 
-template <class Wide, bool kPersist>
+template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
   auto& I = s.input;
   const int n = m.channels();
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
     circular_pair(n, m.circle_distance().data(), s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
-    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, m.lateral_scale());
+    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, m.lateral_scale());
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
     uniform_pair(s.y[D1].data(), I[D1].data());
     uniform_pair(s.y[D2].data(), I[D2].data());
-    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, m.params().w_lateral);
+    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, m.params().w_lateral);
   } else {
     lateral_sum(m, s.y[D1], I[D1]);
     lateral_sum(m, s.y[D2], I[D2]);
-    step_channels<Wide, kPersist>(m, s, S, extra_ep_input, 1.0);
+    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, 1.0);
   }
 }
 
@@ -360,34 +375,41 @@ ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
 
 // The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
 // on, and feeds the ventral EP/SNr.
-template <class Wide, bool kPersist>
+template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
                                 const Salience& ventral) {
   const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-  step_loop<Wide, kPersist>(m.dorsal, s.dorsal, dorsal, 0.0);
-  step_loop<Wide, kPersist>(m.ventral, s.ventral, ventral, m.ventral.params().w_trans_stn * dorsal_stn);
+  step_loop<Wide, kPersist, kUnit>(m.dorsal, s.dorsal, dorsal, 0.0);
+  step_loop<Wide, kPersist, kUnit>(m.ventral, s.ventral, ventral, m.ventral.params().w_trans_stn * dorsal_stn);
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
-// loop's step, the coupled step and the coupled step with persistence. Under the sanitizers,
-// and off GCC/x86-64, the baseline alone. (The baseline takes blocks of 2: a 4-lane vector in
-// two SSE2 registers spills, and the step took 2.8x the time.)
+// loop's step, the coupled step and the coupled step with persistence, each in two variants,
+// [0] any parameters and [1] the paper's unit weights and slopes (kUnit), picked per call from
+// LoopModel::unit_weights(). Under the sanitizers, and off GCC/x86-64, the baseline alone. (The
+// baseline takes blocks of 2: a 4-lane vector in two SSE2 registers spills, and the step took
+// 2.8x the time.)
 struct StepFns {
-  void (*loop)(const LoopModel&, LoopState&, const Salience&, double);
-  void (*coupled)(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
-  void (*persistent)(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
+  void (*loop[2])(const LoopModel&, LoopState&, const Salience&, double);
+  void (*coupled[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
+  void (*persistent[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
 };
 #define ANIMAT_STEP_COPIES(name, attr, Wide)                                                                  \
+  template <bool kUnit>                                                                                      \
   attr void loop_##name(const LoopModel& m, LoopState& s, const Salience& S, double e) {                   \
-    step_loop<Wide, false>(m, s, S, e);                                                                      \
+    step_loop<Wide, false, kUnit>(m, s, S, e);                                                               \
   }                                                                                                          \
+  template <bool kUnit>                                                                                      \
   attr void coupled_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) {  \
-    coupled_step<Wide, false>(m, s, d, v);                                                                   \
+    coupled_step<Wide, false, kUnit>(m, s, d, v);                                                            \
   }                                                                                                          \
+  template <bool kUnit>                                                                                      \
   attr void persistent_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) { \
-    coupled_step<Wide, true>(m, s, d, v);                                                                    \
+    coupled_step<Wide, true, kUnit>(m, s, d, v);                                                             \
   }                                                                                                          \
-  constexpr StepFns steps_##name{loop_##name, coupled_##name, persistent_##name};
+  constexpr StepFns steps_##name{{loop_##name<false>, loop_##name<true>},                                  \
+                                 {coupled_##name<false>, coupled_##name<true>},                            \
+                                 {persistent_##name<false>, persistent_##name<true>}};
 ANIMAT_STEP_COPIES(baseline, , v2d)
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 ANIMAT_STEP_COPIES(avx2, __attribute__((target("avx2"))), v4d)
@@ -412,13 +434,13 @@ const StepFns& picked_steps() {
 
 void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extra_ep_input) {
   assert(S.size() == m.channels());
-  picked_steps().loop(m, s, {S.data(), nullptr, nullptr, 0.0}, extra_ep_input);
+  picked_steps().loop[m.unit_weights()](m, s, {S.data(), nullptr, nullptr, 0.0}, extra_ep_input);
 }
 
 void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
           const Eigen::ArrayXd& ventral_salience) {
   assert(dorsal_salience.size() == m.dorsal.channels() && ventral_salience.size() == m.ventral.channels());
-  picked_steps().coupled(m, s, {dorsal_salience.data(), nullptr, nullptr, 0.0},
+  picked_steps().coupled[m.dorsal.unit_weights() && m.ventral.unit_weights()](m, s, {dorsal_salience.data(), nullptr, nullptr, 0.0},
                          {ventral_salience.data(), nullptr, nullptr, 0.0});
 }
 
@@ -429,7 +451,7 @@ void step_with_persistence(const CoupledModel& m, CoupledState& s, const Eigen::
   assert(dorsal_external.size() == m.dorsal.channels() && ventral_external.size() == m.ventral.channels());
   dorsal_salience.resize(m.dorsal.channels());  // (no-ops at the right size)
   ventral_salience.resize(m.ventral.channels());
-  picked_steps().persistent(m, s, {nullptr, dorsal_external.data(), dorsal_salience.data(), dorsal_persistence},
+  picked_steps().persistent[m.dorsal.unit_weights() && m.ventral.unit_weights()](m, s, {nullptr, dorsal_external.data(), dorsal_salience.data(), dorsal_persistence},
                             {nullptr, ventral_external.data(), ventral_salience.data(), ventral_persistence});
 }
 

@@ -95,6 +95,11 @@ class LoopModel {
   // w_lateral / (N/2) (the step's O(N) lateral sum, gpr.cpp). Empty and 0 otherwise.
   const std::vector<double>& circle_distance() const { return circle_distance_; }
   double lateral_scale() const { return lateral_scale_; }
+  // The paper's unit weights and slopes: w_p_vl, w_ep_vl, w_vl_trn, w_p_trn, w_vl_p, w_gp_stn,
+  // w_d2_gp, w_d1_ep and the slopes m of D1, D2, STN, GP, EP/SNr and P are 1, the thresholds eps
+  // of TRN and P 0. The step then leaves out those products and differences (gpr.cpp), which
+  // change no finite value.
+  bool unit_weights() const { return unit_weights_; }
 
  private:
   GprParams params_;
@@ -104,6 +109,7 @@ class LoopModel {
   double k_;
   std::vector<double> circle_distance_;
   double lateral_scale_ = 0.0;
+  bool unit_weights_ = false;
 };
 
 // What changes: activations and outputs of the eight nuclei, plus step workspace.
