@@ -377,6 +377,18 @@ TEST(Step, PersistenceInsideTheStepEqualsSumThenStepBitForBit) {
     step_with_persistence(cm, fused, ed, ev, pr.dorsal_persistence, pr.ventral_persistence, fd, fv);
     ASSERT_TRUE((fd == sd).all() && (fv == sv).all()) << it;
   }
+  // A run of 50 steps in one call (the simulation's tick) equals 50 calls of one step.
+  CoupledState one_by_one = fused, at_once = fused;
+  Eigen::ArrayXd od, ov, ad, av;
+  for (int it = 0; it < 50; ++it)
+    step_with_persistence(cm, one_by_one, ed, ev, pr.dorsal_persistence, pr.ventral_persistence, od, ov);
+  step_with_persistence(cm, at_once, ed, ev, pr.dorsal_persistence, pr.ventral_persistence, ad, av, 50);
+  ASSERT_TRUE((od == ad).all() && (ov == av).all());
+  for (int n = 0; n < kNucleusCount; ++n)
+    ASSERT_TRUE((one_by_one.dorsal.y[n] == at_once.dorsal.y[n]).all() &&
+                (one_by_one.ventral.a[n] == at_once.ventral.a[n]).all() &&
+                (one_by_one.ventral.y[n] == at_once.ventral.y[n]).all())
+        << kNucleusNames[n];
   for (int n = 0; n < kNucleusCount; ++n) {
     for (int k = 0; k < 2; ++k) ASSERT_EQ(fused.dorsal.y[n][k], ref.dorsal.y[n][k]) << kNucleusNames[n] << " " << k;
     for (int k = 0; k < 36; ++k) {

@@ -314,31 +314,22 @@ struct Salience {
   double persistence;
 };
 
-// Everything after the lateral sums; `lat` scales them (1 if already scaled).
-template <class Wide, bool kPersist, bool kUnit>
-ANIMAT_INLINE void step_channels(const LoopModel& m, LoopState& s, const Salience& sal, double extra_ep_input,
-                                 double lat) {
+// What a loop's steps read that does not change from step to step: the model's constants, the
+// state's arrays, the salience's pointers, and the scale of the lateral sums as step_pass
+// stores them (1 if already scaled). Set once for a run of steps (coupled_step).
+ANIMAT_INLINE void init_pass(Pass& c, const LoopModel& m, LoopState& s, const Salience& sal, bool persist) {
   const GprParams& p = m.params();
-  const int n = m.channels();
-  Pass c;
   for (int nu = 0; nu < kNucleusCount; ++nu)
     c.u[nu] = {s.a[nu].data(), s.y[nu].data(), s.input[nu].data(), p.transfer[nu].eps, p.transfer[nu].m};
-  c.S = kPersist ? sal.S_out : sal.S;
+  c.S = persist ? sal.S_out : sal.S;
   c.ext = sal.ext, c.S_out = sal.S_out, c.persistence = sal.persistence;
-  double stn_sum = 0.0, trn_sum = 0.0;
-  for (int i = 0; i < n; ++i) stn_sum += s.y[STN][i];
-  for (int i = 0; i < n; ++i) trn_sum += s.y[TRN][i];
-  c.k = m.k(), c.g1 = 1.0 + p.dopamine, c.g2 = 1.0 - p.dopamine, c.lat = lat;
-  c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
-  c.trn_sum = trn_sum;
+  const bool circular = m.shape() == LateralShape::Circular && m.channels() % 2 == 0;
+  const bool pair = m.shape() == LateralShape::Uniform && m.channels() == 2;
+  c.k = m.k(), c.g1 = 1.0 + p.dopamine, c.g2 = 1.0 - p.dopamine;
+  c.lat = circular ? m.lateral_scale() : pair ? p.w_lateral : 1.0;
   c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
   c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
-  if constexpr (kPersist)
-    for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
 }
 
 // The uniform lateral sum of 2 channels, unscaled: Eigen's y.sum() - y[i].
@@ -348,22 +339,38 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
   out[1] = total - y[1];
 }
 
+// One step of a loop on its Pass (init_pass): the lateral sums, the STN and TRN sums, the passes.
 template <class Wide, bool kPersist, bool kUnit>
-ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
+ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
   auto& I = s.input;
+  const GprParams& p = m.params();
   const int n = m.channels();
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
-    circular_pair(n, m.circle_distance().data(), s.y[D1].data(), s.y[D2].data(), I[D1].data(), I[D2].data());
-    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, m.lateral_scale());
+    circular_pair(n, m.circle_distance().data(), c.u[D1].y, c.u[D2].y, c.u[D1].in, c.u[D2].in);
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
-    uniform_pair(s.y[D1].data(), I[D1].data());
-    uniform_pair(s.y[D2].data(), I[D2].data());
-    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, m.params().w_lateral);
+    uniform_pair(c.u[D1].y, c.u[D1].in);
+    uniform_pair(c.u[D2].y, c.u[D2].in);
   } else {
     lateral_sum(m, s.y[D1], I[D1]);
     lateral_sum(m, s.y[D2], I[D2]);
-    step_channels<Wide, kPersist, kUnit>(m, s, S, extra_ep_input, 1.0);
   }
+  double stn_sum = 0.0, trn_sum = 0.0;
+  for (int i = 0; i < n; ++i) stn_sum += c.u[STN].y[i];
+  for (int i = 0; i < n; ++i) trn_sum += c.u[TRN].y[i];
+  c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
+  c.trn_sum = trn_sum;
+  if constexpr (kPersist)
+    for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+}
+
+template <class Wide, bool kPersist, bool kUnit>
+ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
+  Pass c;
+  init_pass(c, m, s, S, kPersist);
+  step_pass<Wide, kPersist, kUnit>(m, s, c, extra_ep_input);
 }
 
 // The dorsal STN sum of the previous step as Eigen's sum() gives it: for one or two channels a
@@ -375,12 +382,19 @@ ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
 
 // The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
 // on, and feeds the ventral EP/SNr.
+// `steps` of them, each loop's Pass set once.
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
-                                const Salience& ventral) {
-  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-  step_loop<Wide, kPersist, kUnit>(m.dorsal, s.dorsal, dorsal, 0.0);
-  step_loop<Wide, kPersist, kUnit>(m.ventral, s.ventral, ventral, m.ventral.params().w_trans_stn * dorsal_stn);
+                                const Salience& ventral, int steps) {
+  Pass cd, cv;
+  init_pass(cd, m.dorsal, s.dorsal, dorsal, kPersist);
+  init_pass(cv, m.ventral, s.ventral, ventral, kPersist);
+  const double w_trans_stn = m.ventral.params().w_trans_stn;
+  for (int k = 0; k < steps; ++k) {
+    const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
+    step_pass<Wide, kPersist, kUnit>(m.dorsal, s.dorsal, cd, 0.0);
+    step_pass<Wide, kPersist, kUnit>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+  }
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
@@ -391,8 +405,8 @@ ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Sa
 // 2.8x the time.)
 struct StepFns {
   void (*loop[2])(const LoopModel&, LoopState&, const Salience&, double);
-  void (*coupled[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
-  void (*persistent[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&);
+  void (*coupled[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&, int);
+  void (*persistent[2])(const CoupledModel&, CoupledState&, const Salience&, const Salience&, int);
 };
 #define ANIMAT_STEP_COPIES(name, attr, Wide)                                                                  \
   template <bool kUnit>                                                                                      \
@@ -400,12 +414,14 @@ struct StepFns {
     step_loop<Wide, false, kUnit>(m, s, S, e);                                                               \
   }                                                                                                          \
   template <bool kUnit>                                                                                      \
-  attr void coupled_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) {  \
-    coupled_step<Wide, false, kUnit>(m, s, d, v);                                                            \
+  attr void coupled_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v,   \
+                            int steps) {                                                                     \
+    coupled_step<Wide, false, kUnit>(m, s, d, v, steps);                                                     \
   }                                                                                                          \
   template <bool kUnit>                                                                                      \
-  attr void persistent_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v) { \
-    coupled_step<Wide, true, kUnit>(m, s, d, v);                                                             \
+  attr void persistent_##name(const CoupledModel& m, CoupledState& s, const Salience& d, const Salience& v, \
+                               int steps) {                                                                  \
+    coupled_step<Wide, true, kUnit>(m, s, d, v, steps);                                                      \
   }                                                                                                          \
   constexpr StepFns steps_##name{{loop_##name<false>, loop_##name<true>},                                  \
                                  {coupled_##name<false>, coupled_##name<true>},                            \
@@ -440,19 +456,23 @@ void step(const LoopModel& m, LoopState& s, const Eigen::ArrayXd& S, double extr
 void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
           const Eigen::ArrayXd& ventral_salience) {
   assert(dorsal_salience.size() == m.dorsal.channels() && ventral_salience.size() == m.ventral.channels());
-  picked_steps().coupled[m.dorsal.unit_weights() && m.ventral.unit_weights()](m, s, {dorsal_salience.data(), nullptr, nullptr, 0.0},
-                         {ventral_salience.data(), nullptr, nullptr, 0.0});
+  const bool unit = m.dorsal.unit_weights() && m.ventral.unit_weights();
+  picked_steps().coupled[unit](m, s, {dorsal_salience.data(), nullptr, nullptr, 0.0},
+                               {ventral_salience.data(), nullptr, nullptr, 0.0}, 1);
 }
 
 void step_with_persistence(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_external,
                            const Eigen::ArrayXd& ventral_external, double dorsal_persistence,
                            double ventral_persistence, Eigen::ArrayXd& dorsal_salience,
-                           Eigen::ArrayXd& ventral_salience) {
+                           Eigen::ArrayXd& ventral_salience, int steps) {
   assert(dorsal_external.size() == m.dorsal.channels() && ventral_external.size() == m.ventral.channels());
+  if (steps < 1) return;
   dorsal_salience.resize(m.dorsal.channels());  // (no-ops at the right size)
   ventral_salience.resize(m.ventral.channels());
-  picked_steps().persistent[m.dorsal.unit_weights() && m.ventral.unit_weights()](m, s, {nullptr, dorsal_external.data(), dorsal_salience.data(), dorsal_persistence},
-                            {nullptr, ventral_external.data(), ventral_salience.data(), ventral_persistence});
+  const bool unit = m.dorsal.unit_weights() && m.ventral.unit_weights();
+  picked_steps().persistent[unit](m, s, {nullptr, dorsal_external.data(), dorsal_salience.data(), dorsal_persistence},
+                                  {nullptr, ventral_external.data(), ventral_salience.data(), ventral_persistence},
+                                  steps);
 }
 
 }  // namespace animat::bg

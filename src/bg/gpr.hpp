@@ -139,13 +139,14 @@ struct CoupledState {
 };
 void step(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_salience,
           const Eigen::ArrayXd& ventral_salience);
-// The coupled step with the persistence loops closed (MODEL.md §2): each loop's salience is
-// S = external + persistence * y_P, y_P of the previous step, written into `*_salience` (resized
-// to the loop's channels) and stepped with. The same values, bit for bit, as computing S with
-// Eigen and calling step() above; the sum is done inside the step's pass that reads y_P anyway.
+// `steps` coupled steps with the persistence loops closed (MODEL.md §2) and the external
+// saliences held: at each step each loop's salience is S = external + persistence * y_P, y_P of
+// the previous step, written into `*_salience` (resized to the loop's channels) and stepped
+// with. The same values, bit for bit, as computing S with Eigen and calling step() above, step
+// after step; the sum is a pass of the step's own, and the steps share their set-up.
 void step_with_persistence(const CoupledModel& m, CoupledState& s, const Eigen::ArrayXd& dorsal_external,
                            const Eigen::ArrayXd& ventral_external, double dorsal_persistence,
                            double ventral_persistence, Eigen::ArrayXd& dorsal_salience,
-                           Eigen::ArrayXd& ventral_salience);
+                           Eigen::ArrayXd& ventral_salience, int steps = 1);
 
 }  // namespace animat::bg

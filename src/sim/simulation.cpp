@@ -120,14 +120,14 @@ void Simulation::set_energy(double E, double Ep) {
 void Simulation::tick() {
   if (state_.dead) return;
   if (state_.bg_step == 0) begin_tick();
-  while (state_.bg_step < bg_substeps_) bg_substep();
+  run_bg_steps(bg_substeps_ - state_.bg_step);
   end_tick();
 }
 
 bool Simulation::step_bg() {
   if (state_.dead) return false;
   if (state_.bg_step == 0) begin_tick();
-  bg_substep();
+  run_bg_steps(1);
   if (state_.bg_step < bg_substeps_) return false;
   end_tick();
   return true;
@@ -194,13 +194,13 @@ control::SalienceInputs Simulation::salience_inputs(const SimState& s) {
 
 control::VentralTerms Simulation::ventral_terms() const { return control::ventral_terms(weights_, salience_inputs(state_)); }
 
-// Stage 6: one BG step at the loops' own dt, with the tick's external saliences held.
-void Simulation::bg_substep() {
+// Stage 6: `count` BG steps at the loops' own dt, with the tick's external saliences held
+// (control::add_persistence's sum done inside the step: bg::step_with_persistence).
+void Simulation::run_bg_steps(int count) {
   SimState& s = state_;
-  // control::add_persistence's sum, done inside the step (bg::step_with_persistence).
   bg::step_with_persistence(bg_model_, s.bg, s.dorsal_external, s.ventral_external, weights_.dorsal.persistence,
-                            weights_.ventral.persistence, s.dorsal_salience, s.ventral_salience);
-  ++s.bg_step;
+                            weights_.ventral.persistence, s.dorsal_salience, s.ventral_salience, count);
+  s.bg_step += count;
 }
 
 // Stages 7-10: readouts, reflex, motor command, metabolism.

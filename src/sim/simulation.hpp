@@ -136,7 +136,7 @@ class Simulation {
   SimState state_;
   int bg_substeps_ = 50;
   void begin_tick();
-  void bg_substep();
+  void run_bg_steps(int count);
   void end_tick();
 };
 
