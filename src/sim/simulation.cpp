@@ -59,10 +59,15 @@ control::SalienceWeights make_weights(const world::Scene& s, const world::StateO
   return w;
 }
 
+// Whether every value is finite: x - x is 0 for a finite x and NaN for an infinity or a NaN, and
+// a sum of zeros and NaNs is 0 only without a NaN, in any order (so Eigen's vectorised sum; its
+// allFinite tested each of the 304 outputs one by one).
+bool all_finite(const Eigen::ArrayXd& v) { return (v - v).sum() == 0.0; }
+
 bool finite_state(const SimState& s) {
   if (!std::isfinite(s.pose.x_m) || !std::isfinite(s.pose.y_m) || !std::isfinite(s.internal.energy)) return false;
   for (int n = 0; n < bg::kNucleusCount; ++n)
-    if (!s.bg.dorsal.y[n].allFinite() || !s.bg.ventral.y[n].allFinite()) return false;
+    if (!all_finite(s.bg.dorsal.y[n]) || !all_finite(s.bg.ventral.y[n])) return false;
   return true;
 }
 
