@@ -59,6 +59,16 @@ double wrap_2pi_near(double a) {
   return a;
 }
 
+// Sorts (distance, index) pairs by distance: few moves when they are nearly sorted already.
+void insertion_sort(std::vector<std::pair<double, int>>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const auto x = v[i];
+    std::size_t j = i;
+    for (; j > 0 && x.first < v[j - 1].first; --j) v[j] = v[j - 1];
+    v[j] = x;
+  }
+}
+
 }  // namespace
 
 Camera::Camera(int rays_per_sector)
@@ -91,12 +101,7 @@ void Camera::order_segments(const std::vector<world::VisualSegment>& segs, Vec2 
     }
     order_.push_back({world::point_segment_distance(p, sg.a, sg.b), si});
   }
-  for (std::size_t i = 1; i < order_.size(); ++i) {
-    const auto x = order_[i];
-    std::size_t j = i;
-    for (; j > 0 && x.first < order_[j - 1].first; --j) order_[j] = order_[j - 1];
-    order_[j] = x;
-  }
+  insertion_sort(order_);
   std::size_t k = 0;
   for (const auto& o : order_) last_order_[k++] = o.second;
   for (const int si : edge_on_) last_order_[k++] = si;
@@ -275,14 +280,28 @@ Senses::Senses(const world::Scene& scene, std::uint64_t seed)
       sonar_sin_(std::sin(sonar_half_angle_rad_)),
       sonar_cos_(std::cos(sonar_half_angle_rad_)) {}
 
-// The walls within range, nearest first, with the distance to their nearest point.
+// The walls within range, nearest first, with the distance to their nearest point. The walls are
+// taken in the last read's order and re-sorted by insertion (the animat moves 2 cm a tick); the
+// order among equal distances does not matter, since each sonar takes the least distance.
 void Senses::sort_walls(const std::vector<world::Wall>& walls, Vec2 p, double range_m) {
-  walls_near_.clear();
-  for (std::size_t i = 0; i < walls.size(); ++i) {
-    const double d = world::point_segment_distance(p, walls[i].a, walls[i].b);
-    if (d - 1e-6 <= range_m) walls_near_.push_back({d, static_cast<int>(i)});
+  if (wall_order_.size() != walls.size()) {
+    wall_order_.resize(walls.size());
+    for (std::size_t i = 0; i < walls.size(); ++i) wall_order_[i] = static_cast<int>(i);
   }
-  std::sort(walls_near_.begin(), walls_near_.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  walls_near_.clear();
+  walls_far_.clear();
+  for (const int i : wall_order_) {
+    const auto& w = walls[static_cast<std::size_t>(i)];
+    const double d = world::point_segment_distance(p, w.a, w.b);
+    if (d - 1e-6 <= range_m)
+      walls_near_.push_back({d, i});
+    else
+      walls_far_.push_back(i);
+  }
+  insertion_sort(walls_near_);
+  std::size_t k = 0;
+  for (const auto& wn : walls_near_) wall_order_[k++] = wn.second;
+  for (const int i : walls_far_) wall_order_[k++] = i;
 }
 
 // cast_cone over the sorted walls, stopping at the first wall whose nearest point is beyond

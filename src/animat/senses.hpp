@@ -156,6 +156,7 @@ class Senses {
   // nearest first (distance, index), so that each sonar stops at the first wall beyond its echo.
   double sonar_half_angle_rad_, sonar_sin_, sonar_cos_;
   std::vector<std::pair<double, int>> walls_near_;
+  std::vector<int> wall_order_, walls_far_;  // the last read's order of all walls; scratch
   void sort_walls(const std::vector<world::Wall>& walls, world::Vec2 p, double range_m);
   double sonar_truth(const std::vector<world::Wall>& walls, world::Vec2 p, double axis_rad, double range_m) const;
 };
