@@ -22,7 +22,8 @@ static void BM_CoupledStep(benchmark::State& state) {
 }
 BENCHMARK(BM_CoupledStep);
 
-// The simulation's BG step: the same, with the persistence sums inside it.
+// The simulation's BG steps: the same, with the persistence sums inside the step, a tick's 50
+// steps per call (Simulation::tick); the time is per step (items: steps).
 static void BM_CoupledStepPersistence(benchmark::State& state) {
   GprParams p;
   CoupledModel m{LoopModel(p, LateralShape::Uniform, 2, 0.001), LoopModel(p, LateralShape::Circular, 36, 0.001)};
@@ -31,10 +32,10 @@ static void BM_CoupledStepPersistence(benchmark::State& state) {
   ed << 0.3, 0.1;
   for (int k = 0; k < 36; ++k) ev[k] = 0.5 * std::exp(-0.5 * (k - 9) * (k - 9) / 4.0);
   for (auto _ : state) {
-    step_with_persistence(m, s, ed, ev, 0.4, 0.2, sd, sv);
+    step_with_persistence(m, s, ed, ev, 0.4, 0.2, sd, sv, 50);
     benchmark::DoNotOptimize(s.ventral.y[EP].data());
   }
-  state.SetItemsProcessed(state.iterations());
+  state.SetItemsProcessed(state.iterations() * 50);
 }
 BENCHMARK(BM_CoupledStepPersistence);
 
