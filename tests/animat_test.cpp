@@ -206,11 +206,13 @@ TEST(Camera, EightRaysPerSectorDoNotMissAFarResource) {
 }
 
 TEST(Camera, ProxWindowsWrapAroundTheRing) {
-  // compute_prox against the 7-window's definition (sectors k-3..k+3 modulo 36) on random
-  // patterns, most of them across sector 0.
+  // compute_prox against the 7-window's definition (sectors k-3..k+3 modulo 36, the longest run
+  // over full sectors, capped at 1) on random patterns, most of them across sector 0, for every
+  // normalisation 1..7.
   RandomStream rng(11, "prox");
   const int ep = static_cast<int>(ResourceType::Ep);
-  for (int trial = 0; trial < 500; ++trial) {
+  for (int trial = 0; trial < 700; ++trial) {
+    const int full = 1 + trial % 7;
     std::array<double, kCameraSectors> gray{};
     std::array<bool, kCameraSectors> on{};
     const int first = trial % 2 == 0 ? 30 + trial % 6 : static_cast<int>(rng.uniform(0.0, 36.0)) % 36;
@@ -220,7 +222,7 @@ TEST(Camera, ProxWindowsWrapAroundTheRing) {
       gray[j] = on[j] ? resource_gray(ResourceType::Ep) : 50.0;
     }
     Perception p;
-    compute_prox(gray, p);
+    compute_prox(gray, full, p);
     double m = 0.0;
     for (int k = 0; k < kCameraSectors; ++k) {
       int best = 0, run = 0;
@@ -228,8 +230,9 @@ TEST(Camera, ProxWindowsWrapAroundTheRing) {
         run = on[(k + w7 + 36) % 36] ? run + 1 : 0;
         best = std::max(best, run);
       }
-      ASSERT_EQ(p.prox[ep][k], best / 7.0) << "trial " << trial << " sector " << k;
-      m = std::max(m, best / 7.0);
+      const double want = best >= full ? 1.0 : static_cast<double>(best) / full;
+      ASSERT_EQ(p.prox[ep][k], want) << "trial " << trial << " sector " << k << " full " << full;
+      m = std::max(m, want);
     }
     EXPECT_EQ(p.mprox[ep], m);
   }
@@ -258,28 +261,34 @@ TEST(Camera, ProxAndUsableAt069And071Metres) {
     const auto seen = sectors_covering(180.0 - half, 180.0 + half, s.sensors.camera_rays_per_sector);
     for (int k = 0; k < 36; ++k) EXPECT_EQ(p.camera_gray[k] == kGrayEp, seen[k]) << d << " sector " << k;
     const auto on = sectors_covering(180.0 - half, 180.0 + half, s.sensors.prox_rays_per_sector);
-    // Prox: longest run in the 7-window / 7 (the map's image covers sectors 15..21, Prox's 16..20).
+    // Prox: the longest run in the 7-window over prox_full_sectors (4), capped at 1 (the map's
+    // image covers sectors 15..21, Prox's 16..20).
+    const int full = s.sensors.prox_full_sectors;
+    ASSERT_EQ(full, 4);  // the default
     for (int k = 0; k < 36; ++k) {
       int best = 0, run = 0;
       for (int w7 = -3; w7 <= 3; ++w7) {
         run = on[(k + w7 + 36) % 36] ? run + 1 : 0;
         best = std::max(best, run);
       }
-      EXPECT_DOUBLE_EQ(p.prox[ep][k], best / 7.0) << d << " sector " << k;
+      EXPECT_DOUBLE_EQ(p.prox[ep][k], std::min(1.0, best / 4.0)) << d << " sector " << k;
     }
     // One ray per sector: the sectors whose centres fall on the face, 16..20 at both distances
-    // (half-angles 29.6 and 28.5 deg); all 7 of a window from 0.683 m in. A is the distance test.
-    EXPECT_DOUBLE_EQ(p.mprox[ep], 5.0 / 7.0) << d;
-    EXPECT_DOUBLE_EQ(p.prox[ep][18], 5.0 / 7.0);
-    EXPECT_DOUBLE_EQ(p.prox[ep][13], 1.0 / 7.0);  // window 10..16 holds sector 16 only
+    // (half-angles 29.6 and 28.5 deg), five, over the four that make Prox 1. A is the distance test.
+    EXPECT_DOUBLE_EQ(p.mprox[ep], 1.0) << d;
+    EXPECT_DOUBLE_EQ(p.prox[ep][18], 1.0);
+    EXPECT_DOUBLE_EQ(p.prox[ep][14], 0.5);   // window 11..17 holds sectors 16, 17
+    EXPECT_DOUBLE_EQ(p.prox[ep][13], 0.25);  // window 10..16 holds sector 16 only
     EXPECT_DOUBLE_EQ(p.prox[ep][12], 0.0);
   }
-  // Within reach mProx = 1 (the paper's condition), from 0.683 m in; farther away the square
-  // covers fewer sectors and mProx falls below 1.
-  EXPECT_DOUBLE_EQ(read_at(2.65).mprox[static_cast<int>(ResourceType::Ep)], 1.0);
-  const Perception far = read_at(3.5);
-  EXPECT_LT(far.mprox[static_cast<int>(ResourceType::Ep)], 1.0);
-  EXPECT_GT(far.mprox[static_cast<int>(ResourceType::Ep)], 0.0);
+  // Face on, the square centred on sector 18's centre covers an odd number of sector centres:
+  // five (mProx 1) from 0.937 m in (half-angle 20 deg), three (0.75) out to 1.67 m, then one (0.25).
+  const int ep = static_cast<int>(ResourceType::Ep);
+  EXPECT_DOUBLE_EQ(read_at(2.65).mprox[ep], 1.0);
+  EXPECT_DOUBLE_EQ(read_at(2.9).mprox[ep], 1.0);
+  EXPECT_DOUBLE_EQ(read_at(3.0).mprox[ep], 0.75);
+  EXPECT_DOUBLE_EQ(read_at(3.5).mprox[ep], 0.75);
+  EXPECT_DOUBLE_EQ(read_at(3.8).mprox[ep], 0.25);
 }
 
 // ---------------------------------------------------------------- sonars

@@ -381,8 +381,20 @@ TEST(NavFile, CorruptMapsAreRejected) {
   n.x_m = 0.5;
   m.add_node(n);
   m.add_link(0, 1, 0.5, 0.0);
+  m.visited_mut().mark(0.25, 0.0, 0.25);  // cells (0, -1), (1, -1), (0, 0), (1, 0) and more
   const std::string good = m.to_json_text();
   EXPECT_NO_THROW(TopoMap::from_json_text(good, "good.json"));
+  // The visited grid comes back cell for cell; a version 1 map (no "visited") loads with none.
+  const TopoMap back = TopoMap::from_json_text(good, "good.json");
+  EXPECT_FALSE(m.visited().marked_cells().empty());
+  EXPECT_EQ(back.visited().marked_cells(), m.visited().marked_cells());
+  EXPECT_TRUE(back.visited().marked(0.25, 0.0));
+  EXPECT_FALSE(back.visited().marked(3.0, 0.0));
+  const auto at = good.find(",\"visited\":");
+  ASSERT_NE(at, std::string::npos);
+  std::string v1 = good.substr(0, at) + "}\n";
+  v1.replace(v1.find("\"version\":2"), 11, "\"version\":1");
+  EXPECT_TRUE(TopoMap::from_json_text(v1, "v1.json").visited().marked_cells().empty());
   auto expect_reject = [&](const std::string& text, const std::string& needle) {
     const auto path = dir / "bad.json";
     test::write_file(path, text);
@@ -404,7 +416,14 @@ TEST(NavFile, CorruptMapsAreRejected) {
   };
   expect_reject(good.substr(0, good.size() / 2), "not a valid JSON map file");
   expect_reject("", "not a valid JSON map file");
-  expect_reject(replace(good, "\"version\":1", "\"version\":2"), "version");
+  expect_reject(replace(good, "\"version\":2", "\"version\":3"), "version");
+  expect_reject(replace(good, "\"version\":2", "\"version\":0"), "version");
+  expect_reject(replace(good, "\"version\":2", "\"version\":1"), "visited");  // unknown in version 1
+  expect_reject(replace(good, "\"visited\":[", "\"visited\":[[0,0],"), "listed twice");
+  expect_reject(replace(good, "\"visited\":[", "\"visited\":[[200,0],"), "visited[0]");
+  expect_reject(replace(good, "\"visited\":[", "\"visited\":[[0.5,0],"), "visited[0]");
+  expect_reject(replace(good, "\"visited\":[", "\"visited\":[[1],"), "visited[0]");
+  expect_reject(good.substr(0, at) + ",\"visited\":{}}\n", "visited");
   expect_reject(replace(good, "\"animat-navmap\"", "\"something-else\""), "format");
   expect_reject(replace(good, "\"b\":1", "\"b\":7"), "links[0].b");
   expect_reject(replace(good, "\"b\":1", "\"b\":0"), "links[0].b");

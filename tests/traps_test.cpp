@@ -190,8 +190,9 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false;
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
-  world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per sector
-  then.sensors.prox_rays_per_sector = 8;
+  world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
+  then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7
+  then.sensors.prox_full_sectors = 7;
   EXPECT_GT(worst_estimate_error(then, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;

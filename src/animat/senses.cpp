@@ -195,7 +195,7 @@ void camera_brute_force(const std::vector<world::VisualSegment>& segs, Vec2 p, i
   sectors_from_rays(segs, n, t, seg, out);
 }
 
-void compute_prox(const std::array<double, kCameraSectors>& gray, Perception& out) {
+void compute_prox(const std::array<double, kCameraSectors>& gray, int full_sectors, Perception& out) {
   for (int type = 0; type < kResourceTypes; ++type) {
     const double g = world::resource_gray(static_cast<ResourceType>(type));
     // px[3 + k] for sector k, with the ring's 3 sectors either side copied around its ends, so
@@ -216,7 +216,7 @@ void compute_prox(const std::array<double, kCameraSectors>& gray, Perception& ou
         run = px[k + w] ? run + 1 : 0;
         best = std::max(best, run);
       }
-      out.prox[type][k] = best / 7.0;
+      out.prox[type][k] = std::min(1.0, best / static_cast<double>(full_sectors));
       m = std::max(m, out.prox[type][k]);
     }
     out.mprox[type] = m;
@@ -326,7 +326,7 @@ void Senses::read(const world::World& w, Perception& out) {
   for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
   std::array<double, kCameraSectors> prox_gray;
   for (int k = 0; k < kCameraSectors; ++k) prox_gray[k] = prox_image_.gray[k];
-  compute_prox(prox_gray, out);
+  compute_prox(prox_gray, sensor_params_.prox_full_sectors, out);
   for (int type = 0; type < kResourceTypes; ++type)
     out.usable[type] = w.usable_resource(static_cast<ResourceType>(type)) >= 0;
 

@@ -109,7 +109,8 @@ void camera_brute_force(const std::vector<world::VisualSegment>& segments, world
                         CameraImage& out);
 
 // Prox, mProx of every resource type from a camera image (see the design note).
-void compute_prox(const std::array<double, kCameraSectors>& camera_gray, Perception& out);
+// Prox = min(1, longest run / full_sectors), full_sectors in 1..7.
+void compute_prox(const std::array<double, kCameraSectors>& camera_gray, int full_sectors, Perception& out);
 
 // Distance from o along direction angle_rad to the nearest wall, or range_m if none within.
 double cast_walls(const std::vector<world::Wall>& walls, world::Vec2 o, double angle_rad, double range_m);

@@ -269,6 +269,9 @@ std::string TopoMap::to_json_text() const {
   json links = json::array();
   for (const Link& l : links_) links.push_back({{"a", l.a}, {"b", l.b}, {"dx_m", l.dx_m}, {"dy_m", l.dy_m}});
   j["links"] = std::move(links);
+  json visited = json::array();
+  for (const auto& c : visited_.marked_cells()) visited.push_back({c[0], c[1]});
+  j["visited"] = std::move(visited);
   return j.dump() + "\n";
 }
 
@@ -315,6 +318,24 @@ struct Reader {
   }
 };
 
+// "visited": [[i, j], ...], each cell on the grid and listed once.
+void read_visited(const Reader& r, const json& v, VisitedGrid& out) {
+  if (!v.is_array()) r.fail("visited", "expected an array of [i, j] cells");
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string p = "visited[" + std::to_string(k) + "]";
+    const json& c = v[k];
+    if (!c.is_array() || c.size() != 2 || !c[0].is_number_integer() || !c[1].is_number_integer())
+      r.fail(p, "expected [i, j], two integers");
+    const long long i = c[0].get<long long>(), jj = c[1].get<long long>();
+    constexpr long long kHalf = VisitedGrid::kCells / 2;
+    if (i < -kHalf || i >= kHalf || jj < -kHalf || jj >= kHalf)
+      r.fail(p, "expected cell indices in [" + std::to_string(-kHalf) + ", " + std::to_string(kHalf - 1) + "]");
+    const int ci = static_cast<int>(i), cj = static_cast<int>(jj);
+    if (out.marked_cell(ci, cj)) r.fail(p, "cell listed twice");
+    out.mark_cell(ci, cj);
+  }
+}
+
 }  // namespace
 
 TopoMap TopoMap::from_json_text(const std::string& text, const std::string& where) {
@@ -326,13 +347,15 @@ TopoMap TopoMap::from_json_text(const std::string& text, const std::string& wher
   }
   Reader r{where};
   if (!j.is_object()) throw InputError(where, "expected a JSON object");
-  r.only_keys(j, "", {"format", "version", "nodes", "links"});
   const json& fmt = r.field(j, "", "format");
   if (!fmt.is_string() || fmt.get<std::string>() != kFormatName)
     r.fail("format", std::string("expected \"") + kFormatName + "\"");
   const json& ver = r.field(j, "", "version");
-  if (!ver.is_number_integer() || ver.get<long long>() != kMapFormatVersion)
-    r.fail("version", "unsupported map version (this build reads version " + std::to_string(kMapFormatVersion) + ")");
+  if (!ver.is_number_integer() || ver.get<long long>() < 1 || ver.get<long long>() > kMapFormatVersion)
+    r.fail("version", "unsupported map version (this build reads versions 1 to " + std::to_string(kMapFormatVersion) + ")");
+  const bool has_visited = ver.get<long long>() >= 2;
+  if (has_visited) r.only_keys(j, "", {"format", "version", "nodes", "links", "visited"});
+  else r.only_keys(j, "", {"format", "version", "nodes", "links"});
   const json& nodes = r.field(j, "", "nodes");
   if (!nodes.is_array()) r.fail("nodes", "expected an array");
   const json& links = r.field(j, "", "links");
@@ -375,6 +398,7 @@ TopoMap TopoMap::from_json_text(const std::string& text, const std::string& wher
     if (m.linked(static_cast<int>(a), static_cast<int>(b))) r.fail(p, "duplicate link");
     m.add_link(static_cast<int>(a), static_cast<int>(b), dx, dy);
   }
+  if (has_visited) read_visited(r, r.field(j, "", "visited"), m.visited_);
   m.rebuild_grid();
   return m;
 }

@@ -28,9 +28,11 @@
 //   nearest_distance) read a second grid of every node's position, rebuilt at each add_node,
 //   and so scan no list of new nodes (that scan was most of the navigation update's time).
 //
-// File format (save/load): JSON, {"format": "animat-navmap", "version": 1, "nodes": [...],
-// "links": [...]}; every key required, no unknown key, sizes and ranges checked, indices in
-// range; any violation is an InputError naming the file and the key path.
+// File format (save/load): JSON, {"format": "animat-navmap", "version": 2, "nodes": [...],
+// "links": [...], "visited": [[i, j], ...]} (the visited grid's marked cells, signed indices of
+// 0.2 m cells; version 1, without "visited", still loads with an empty grid); every key
+// required, no unknown key, sizes and ranges checked, indices in range, no cell twice; any
+// violation is an InputError naming the file and the key path.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -40,10 +42,11 @@
 
 #include "animat/perception.hpp"
 #include "nav/params.hpp"
+#include "nav/visited.hpp"
 
 namespace animat::nav {
 
-inline constexpr int kMapFormatVersion = 1;
+inline constexpr int kMapFormatVersion = 2;  // 2 adds "visited"; version 1 files still load
 
 // 8 sonar ranges with the allocentric direction of sonar 0 (the current sonars, or a node's
 // stored ones), read at any direction from the two sonars either side of it.
@@ -122,6 +125,9 @@ class TopoMap {
   // Versioned file I/O. save() writes through AtomicFile; load() throws InputError naming the
   // file and the key path; on error the map is unchanged.
   void save(const std::string& path) const;
+  // Where the position estimate has been (nav/visited.hpp): saved and loaded with the map.
+  const VisitedGrid& visited() const { return visited_; }
+  VisitedGrid& visited_mut() { return visited_; }
   static TopoMap load(const std::string& path);
   static TopoMap from_json_text(const std::string& text, const std::string& where);
   std::string to_json_text() const;
@@ -129,6 +135,7 @@ class TopoMap {
  private:
   std::vector<Node> nodes_;
   std::vector<Link> links_;
+  VisitedGrid visited_;
   std::vector<std::vector<std::pair<int, int>>> adj_;
   // Dense grid, CSR layout: cell c holds grid_items_[grid_start_[c] .. grid_start_[c + 1]).
   double cell_m_ = 0.5, gx0_ = 0.0, gy0_ = 0.0;

@@ -47,7 +47,6 @@ void Navigation::set_map(TopoMap m) {
   off_x_ = off_y_ = 0.0;
   lost_ = map_.size() > 0;
   d_ = 0.0;
-  visited_.clear();
   frontier_cursor_ = 0;
   expl_dir_valid_ = false;
   ++version_;

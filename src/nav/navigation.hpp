@@ -89,7 +89,6 @@
 #include "animat/perception.hpp"
 #include "nav/map.hpp"
 #include "nav/params.hpp"
-#include "nav/visited.hpp"
 
 namespace animat::nav {
 
@@ -215,7 +214,6 @@ class Navigation {
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
   std::size_t frontier_cursor_ = 0;
-  VisitedGrid visited_;  // where the estimate has been (expl_visited_m)
   struct GoalField {
     std::vector<double> phi;  // path length to the place, from -decay ln w at its nodes
     std::vector<int> next;    // neighbour on the best path toward the place

@@ -74,7 +74,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
   out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
   bka_vector(x, y, sonar);
-  if (params_.expl_visited_m > 0.0) visited_.mark(x, y, params_.expl_visited_m);
+  if (params_.expl_visited_m > 0.0) map_.visited_mut().mark(x, y, params_.expl_visited_m);
   expl_vector(in, dt_s, x, y, sonar);
 }
 
@@ -113,7 +113,7 @@ Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int 
     const double c = kSectorTrig.c[k], s = kSectorTrig.s[k];
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
-      if (params_.expl_visited_m > 0.0 && visited_.marked(x + r * c, y + r * s)) continue;  // been there
+      if (params_.expl_visited_m > 0.0 && map_.visited().marked(x + r * c, y + r * s)) continue;  // been there
       if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
       const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
       best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));

@@ -3,8 +3,11 @@
 // Expl's local novelty skips marked points (NavParams::expl_visited_m): a node is created only
 // where no node within match_radius_m matches the perception, so a point between two nodes
 // 1.2 m apart stayed novel however often the animat stood on it (src/sim/README.md, "No trap").
-// Run-time memory only: not part of the saved map. Points off the grid are never marked.
+// Part of the map (TopoMap::visited, saved with it from map format version 2): a test that starts
+// from a map built beforehand knows where the mapping run has been, as a run that built its map
+// itself does (src/sim/README.md, "No trap", session 10). Points off the grid are never marked.
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -33,6 +36,21 @@ class VisitedGrid {
     return i >= 0 && j >= 0 && i < kCells && j < kCells && cells_[index(i, j)] != 0;
   }
   void clear() { cells_.clear(); }
+
+  // Cells as signed indices (cell i spans [i, i + 1) * kCellM), marked ones in index order.
+  std::vector<std::array<int, 2>> marked_cells() const {
+    std::vector<std::array<int, 2>> out;
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+      if (cells_[c] != 0) out.push_back({static_cast<int>(c % kCells) - kCells / 2, static_cast<int>(c / kCells) - kCells / 2});
+    return out;
+  }
+  bool marked_cell(int i, int j) const {
+    return !cells_.empty() && cells_[index(i + kCells / 2, j + kCells / 2)] != 0;
+  }
+  void mark_cell(int i, int j) {  // signed indices in [-kCells / 2, kCells / 2)
+    if (cells_.empty()) cells_.assign(static_cast<std::size_t>(kCells) * kCells, 0);
+    cells_[index(i + kCells / 2, j + kCells / 2)] = 1;
+  }
 
  private:
   static int cell(double v) { return static_cast<int>(std::floor(v / kCellM)) + kCells / 2; }

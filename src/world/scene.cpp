@@ -583,6 +583,8 @@ void read_sensors(const Ctx& c, const json& j, Scene& s) {
   const auto rays = [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 64)); };
   optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, rays);
   optional_into(q, "prox_rays_per_sector", s.sensors.prox_rays_per_sector, rays);
+  optional_into(q, "prox_full_sectors", s.sensors.prox_full_sectors,
+                [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 7)); });
   opt_number(c, q, "sonar_cone_half_angle_deg", s.sensors.sonar_cone_half_angle_rad, {0, 45}, deg_to_rad);
   opt_number(c, q, "sonar_range_m", s.sensors.sonar_range_m, {0, 100, true});
   opt_number(c, q, "usable_distance_m", s.sensors.usable_distance_m, {0, 10, true});

@@ -136,6 +136,7 @@ struct BodyParams {  // paper, "The animat"
 struct SensorParams {
   int camera_rays_per_sector = 8;  // the map's image (Perception::camera_gray): see animat/senses.hpp for why 8
   int prox_rays_per_sector = 1;    // the image Prox is read from: one ray at each sector's centre (senses.hpp)
+  int prox_full_sectors = 4;       // Prox = min(1, longest run of the 7-window / this) (senses.hpp)
   double sonar_range_m = 5.0;      // paper
   double sonar_cone_half_angle_rad = deg_to_rad(5.0);  // paper: "directional incertitude of +-5 deg"
   double usable_distance_m = 0.70; // paper: A(res) below 70 cm centre to centre
