@@ -37,12 +37,18 @@
 // (camera_brute_force below, used by the tests), at a fraction of the cost.
 //
 // Prox(res)_k: the longest run of contiguous sectors showing the resource's gray inside the
-// 7-sector window centred on k (circular), divided by 7, so Prox = 1 when the resource covers
-// the centres of all seven sectors of the window (a 0.5 m square, face on, does from 0.683 m
-// in: 60 deg; at 0.70 m it covers five). mProx(res) = max_k Prox_k. A(res) = 1 when a present
-// resource of that type has its centre within 0.70 m of the animat's centre with no wall between
-// (World::usable_resource): MODEL.md pins A by distance; the paper's "mProx = 1" is nearly the
-// same condition (0.683 m face on, farther when the square is seen across a corner).
+// 7-sector window centred on k (circular), over `prox_full_sectors` (default 4), capped at 1
+// (MODEL.md: "normalised to [0, 1], document the normalisation"). A 0.5 m square face on, centred
+// on a sector's centre, covers five sector centres from 0.937 m in (Prox 1), three out to 1.67 m
+// (0.75), then one (0.25). Over 7 (before session 10) Prox reached 1 only from 0.683 m in, and a
+// resource 2 m away gave at most 2/7: its taxon term, 0.55 sqrt(Prox) m(E_P) = 0.15 at m = 0.5,
+// could not outweigh the plan toward a resource 10 m away even at W_plan 0.45 (exp 2.1), and the
+// choice was left to the exploration term. Over 4, measured on 32 scene seeds with the visited
+// grid saved in the map (src/sim/README.md, "No trap", session 10): exp 2.1 E_P1 95 / 51 / 25 %
+// at W_plan 0.65 / 0.55 / 0.45 (the paper 87 / 47 / 13; over 7: 100 / 69 / 44), over 3 83 / 21 /
+// 5 and over 5 99 / 56 / 31 (maps of the old model). mProx(res) = max_k Prox_k. A(res) = 1 when a
+// present resource of that type has its centre within 0.70 m of the animat's centre with no wall
+// between (World::usable_resource): MODEL.md pins A by distance, not by mProx = 1.
 //
 // Sonars. Sonar i points at true heading + i * 45 deg and measures the distance from the
 // animat's centre to the nearest wall inside its cone of +-5 deg about that axis (the paper's
