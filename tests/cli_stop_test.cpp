@@ -300,6 +300,24 @@ TEST(Stop, ExperimentRefusesAFolderOfAnotherPlan) {
   EXPECT_NE(r.err.find("another plan"), std::string::npos) << r.err;
 }
 
+TEST(Stop, ExperimentRefusesAFolderBegunByAnotherBuild) {
+  const auto d = scratch_dir("stop_exp_build");
+  const fs::path sc = short_scenes(d), out = d / "o";
+  auto j = nlohmann::json::parse(read_file(sc / "exp1.json"));
+  j["protocol"]["max_duration_s"] = 5;
+  write_file(sc / "exp1.json", j.dump(1));
+  ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);
+  ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);  // the same build resumes
+  auto m = nlohmann::json::parse(read_file(out / "shard.json"));
+  ASSERT_EQ(m["binary"].get<std::string>().size(), 16u);
+  m["binary"] = "0123456789abcdef";  // as if another build had begun the folder
+  write_file(out / "shard.json", m.dump(2));
+  const auto r = run_animat(experiment_args("exp1", sc, out, 2), d);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("another build"), std::string::npos) << r.err;
+}
+
 // The handler itself, in child processes (death tests): the first signal only sets the flag; the
 // same signal again within the repeat window (what `timeout` does: child, then process group) is
 // the same stop; a second signal after the window kills the program as if never caught.

@@ -102,6 +102,9 @@ void claim_folder(const std::string& out_dir, const nlohmann::ordered_json& meta
       if (!old.contains(k) || old[k] != meta[k])
         throw InputError(mp.string(), std::string("holds runs of another plan (its '") + k +
                                           "' differs: other options or scene files); choose another --out or remove the folder");
+    if (!old.contains("binary") || old["binary"] != meta["binary"])
+      throw InputError(mp.string(), "holds runs made by another build of animat (its 'binary' differs: the model's "
+                                    "defaults may differ); choose another --out or remove the folder");
   } else if (fs::exists(fs::path(out_dir) / "runs.csv", ec)) {
     throw InputError((fs::path(out_dir) / "runs.csv").string(), "exists without shard.json; choose another --out or remove the folder");
   }
@@ -120,7 +123,8 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   const nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
                                        {"scenes", a.scenes}, {"seed_index", a.seed_index}, {"shard", shard + 1},
                                        {"shards", shards}, {"total_runs", plan.runs.size()},
-                                       {"map_per_test", a.map_per_test}, {"plan", sim::plan_fingerprint(plan)}};
+                                       {"map_per_test", a.map_per_test}, {"plan", sim::plan_fingerprint(plan)},
+                                       {"binary", sim::binary_fingerprint()}};
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +32,11 @@ struct Fnv {
   }
   void add(const std::optional<double>& v) { v ? add(*v) : add("-"); }
   void add_int(long long v) { add(std::to_string(v)); }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
 };
 
 std::string file_bytes(const std::string& path) {
@@ -77,9 +83,18 @@ std::string plan_fingerprint(const ExperimentPlan& plan) {
     f.add(r.rule.max_duration_s);
     f.add_int(r.rule.stop_on_reload_ep), f.add_int(r.rule.stop_needs_usable);
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(f.h));
-  return buf;
+  return f.hex();
+}
+
+std::string binary_fingerprint() {
+  static const std::string h = [] {
+    const std::string bytes = file_bytes("/proc/self/exe");
+    if (bytes.empty()) return std::string();
+    Fnv f;
+    f.add(bytes);
+    return f.hex();
+  }();
+  return h;
 }
 
 RunLog::RunLog(const std::string& path, const ExperimentPlan& plan) : path_(path) {

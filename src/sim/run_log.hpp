@@ -2,7 +2,8 @@
 //
 //   shard.json  the plan manifest, written before the first map or run: experiment, runs,
 //               runs_scale, scenes, seed_index, shard, shards, total_runs and `plan`, a
-//               fingerprint of everything the runs depend on (plan_fingerprint).
+//               fingerprint of everything the runs depend on (plan_fingerprint), and
+//               `binary`, the build's (binary_fingerprint).
 //   runs.csv    one row per finished run (rows_csv format), appended with one write(2) as
 //               soon as the run ends, in completion order; rewritten sorted by run index with
 //               the results. A run cut by a signal is not a result and is not written.
@@ -26,6 +27,11 @@ namespace animat::sim {
 // overrides, map file name, stand rule, stop rule). Equal fingerprints give equal runs with
 // the same build.
 std::string plan_fingerprint(const ExperimentPlan& plan);
+
+// Hex FNV-1a 64 of this executable's bytes (/proc/self/exe; "" if unreadable). The runs also
+// depend on the model's defaults, which live in the code: a folder begun by another build is
+// refused on resume (the manifest's `binary`), so that two models are never mixed in one table.
+std::string binary_fingerprint();
 
 // The runs.csv of one output folder, appended as runs finish. Thread-safe.
 class RunLog {
