@@ -285,13 +285,20 @@ TEST(Stop, ExperimentStoppedDuringTheMapBuildResumes) {
   expect_same_results(full, part);
 }
 
+// Short scenes in d whose exp1 lasts max_s, its 20 runs finished into d / "o".
+static fs::path finished_exp1(const fs::path& d, int max_s, nlohmann::json& j) {
+  const fs::path sc = short_scenes(d);
+  j = nlohmann::json::parse(read_file(sc / "exp1.json"));
+  j["protocol"]["max_duration_s"] = max_s;
+  write_file(sc / "exp1.json", j.dump(1));
+  EXPECT_EQ(run_animat(experiment_args("exp1", sc, d / "o", 2), d).exit_code, 0);
+  return sc;
+}
+
 TEST(Stop, ExperimentRefusesAFolderOfAnotherPlan) {
   const auto d = scratch_dir("stop_exp_other");
-  const fs::path sc = short_scenes(d), out = d / "o";
-  auto j = nlohmann::json::parse(read_file(sc / "exp1.json"));
-  j["protocol"]["max_duration_s"] = 5;
-  write_file(sc / "exp1.json", j.dump(1));
-  ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);
+  nlohmann::json j;
+  const fs::path sc = finished_exp1(d, 5, j), out = d / "o";
   j["protocol"]["max_duration_s"] = 6;  // another scene file: another plan
   write_file(sc / "exp1.json", j.dump(1));
   const auto r = run_animat(experiment_args("exp1", sc, out, 2), d);
@@ -302,11 +309,8 @@ TEST(Stop, ExperimentRefusesAFolderOfAnotherPlan) {
 
 TEST(Stop, ExperimentRefusesAFolderBegunByAnotherBuild) {
   const auto d = scratch_dir("stop_exp_build");
-  const fs::path sc = short_scenes(d), out = d / "o";
-  auto j = nlohmann::json::parse(read_file(sc / "exp1.json"));
-  j["protocol"]["max_duration_s"] = 5;
-  write_file(sc / "exp1.json", j.dump(1));
-  ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);
+  nlohmann::json j;
+  const fs::path sc = finished_exp1(d, 5, j), out = d / "o";
   ASSERT_EQ(run_animat(experiment_args("exp1", sc, out, 2), d).exit_code, 0);  // the same build resumes
   auto m = nlohmann::json::parse(read_file(out / "shard.json"));
   ASSERT_EQ(m["binary"].get<std::string>().size(), 16u);
