@@ -29,6 +29,11 @@ LoopModel::LoopModel(const GprParams& p, LateralShape s, int n, double dt)
   if (s == LateralShape::Circular && n % 2 == 0) {
     const int half = n / 2;
     for (int j = 0; j < n; ++j) circle_distance_.push_back(j <= half ? j : n - j);
+    for (int j = 0; j < n; j += 2)  // {d(0, j), d(0, j+1)} twice: one block of circular_pair
+      for (int r = 0; r < 2; ++r) {
+        circle_distance_pairs_.push_back(circle_distance_[static_cast<std::size_t>(j)]);
+        circle_distance_pairs_.push_back(circle_distance_[static_cast<std::size_t>(j + 1)]);
+      }
     lateral_scale_ = p.w_lateral / half;
   }
 }
@@ -129,15 +134,16 @@ ANIMAT_INLINE void load_pairs(v4d& v, const double* p, const double* q) {
 // independent add chains of length N/2 (two vectors x two halves) replace two chains of length
 // N; the CPU overlaps them. No modulo in the loop. T, D_0 and A_0 take two accumulators each
 // (even and odd j) to halve their chains: the lanes of one 4-lane block {a_j, a_j+1, b_j, b_j+1}.
-// `dist` is d(0, j) (LoopModel::circle_distance()).
-ANIMAT_INLINE void circular_pair(int n, const double* dist, const double* ya, const double* yb, double* oa,
+// `dist2` is {d(0, j), d(0, j+1), d(0, j), d(0, j+1)} for even j (LoopModel::circle_distance_pairs()).
+ANIMAT_INLINE void circular_pair(int n, const double* dist2, const double* ya, const double* yb, double* oa,
                                  double* ob) {
   const int half = n / 2;
   v4d t = {0, 0, 0, 0}, d = {0, 0, 0, 0}, w4 = {0, 0, 0, 0};
   for (int j = 0; j < n; j += 2) {
     v4d yj;
     load_pairs(yj, ya + j, yb + j);
-    const v4d dj = {dist[j], dist[j + 1], dist[j], dist[j + 1]};
+    v4d dj;
+    load(dj, dist2 + 2 * j);
     t += yj;
     d += dj * yj;
   }
@@ -174,7 +180,7 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
     out = (m.lateral_weights() * y.matrix()).array();
   } else {
     // One vector in both slots; the same scaling as the step's pass (D_i times w / (N/2)).
-    circular_pair(m.channels(), m.circle_distance().data(), y.data(), y.data(), out.data(), out.data());
+    circular_pair(m.channels(), m.circle_distance_pairs().data(), y.data(), y.data(), out.data(), out.data());
     out = m.lateral_scale() * out;
   }
 }
@@ -346,7 +352,7 @@ ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double e
   const GprParams& p = m.params();
   const int n = m.channels();
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
-    circular_pair(n, m.circle_distance().data(), c.u[D1].y, c.u[D2].y, c.u[D1].in, c.u[D2].in);
+    circular_pair(n, m.circle_distance_pairs().data(), c.u[D1].y, c.u[D2].y, c.u[D1].in, c.u[D2].in);
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
     uniform_pair(c.u[D1].y, c.u[D1].in);
     uniform_pair(c.u[D2].y, c.u[D2].in);

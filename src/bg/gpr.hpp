@@ -94,6 +94,8 @@ class LoopModel {
   // Circular shape, even N: d(0, j) for j < N, and the weight of one unit of distance,
   // w_lateral / (N/2) (the step's O(N) lateral sum, gpr.cpp). Empty and 0 otherwise.
   const std::vector<double>& circle_distance() const { return circle_distance_; }
+  // The same as {d(0, j), d(0, j+1), d(0, j), d(0, j+1)} for even j: the step's 4-lane blocks.
+  const std::vector<double>& circle_distance_pairs() const { return circle_distance_pairs_; }
   double lateral_scale() const { return lateral_scale_; }
   // The paper's unit weights and slopes: w_p_vl, w_ep_vl, w_vl_trn, w_p_trn, w_vl_p, w_gp_stn,
   // w_d2_gp, w_d1_ep and the slopes m of D1, D2, STN, GP, EP/SNr and P are 1, the thresholds eps
@@ -107,7 +109,7 @@ class LoopModel {
   int channels_;
   double dt_s_;
   double k_;
-  std::vector<double> circle_distance_;
+  std::vector<double> circle_distance_, circle_distance_pairs_;
   double lateral_scale_ = 0.0;
   bool unit_weights_ = false;
 };
