@@ -201,6 +201,11 @@ long integer(const Ctx& c, const json& j, const std::string& path, long lo, long
   return static_cast<long>(v);
 }
 
+// A reader for optional_into: an integer in lo..hi (integer above), as an int.
+auto int_in(const Ctx& c, long lo, long hi) {
+  return [&c, lo, hi](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, lo, hi)); };
+}
+
 std::string string(const Ctx& c, const json& j, const std::string& path) {
   if (!j.is_string()) c.fail(path, std::string("expected a string, got ") + shown(j));
   return j.get<std::string>();
@@ -333,7 +338,7 @@ void read_protocol(const Ctx& c, const json& j, Scene& s) {
   Protocol& p = s.protocol;
   p.experiment = one_of(c, o.req("experiment"), o.at("experiment"),
                         {"exp1", "exp2_new", "exp2_exhausted", "exp3_danger", "exp3_tmaze", "none"});
-  optional_into(o, "runs", p.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
+  optional_into(o, "runs", p.runs, int_in(c, 1, 100000));
   optional_into(o, "stop_on", p.stop_on, [&](const json& v, const std::string& at) {
     return one_of(c, v, at, {kStopOnNames[0], kStopOnNames[1]}) == kStopOnNames[0] ? StopOn::Death : StopOn::ReloadEp;
   });
@@ -345,7 +350,7 @@ void read_protocol(const Ctx& c, const json& j, Scene& s) {
       Obj r(c, (*rows)[i], index(o.at("rows"), i));
       ProtocolRow row;
       row.label = string(c, r.req("label"), r.at("label"));
-      optional_into(r, "runs", row.runs, [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 100000)); });
+      optional_into(r, "runs", row.runs, int_in(c, 1, 100000));
       for (const OverrideField& f : kOverrideFields) optional_into(r, f.key, row.overrides.*f.value, overridable(c, f));
       if (const json* ab = r.opt("absent")) {
         array(c, *ab, r.at("absent"));
@@ -580,11 +585,9 @@ void read_metabolism(const Ctx& c, const json& j, Scene& s) {
 
 void read_sensors(const Ctx& c, const json& j, Scene& s) {
   Obj q(c, j, "sensors");
-  const auto rays = [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 64)); };
-  optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, rays);
-  optional_into(q, "prox_rays_per_sector", s.sensors.prox_rays_per_sector, rays);
-  optional_into(q, "prox_full_sectors", s.sensors.prox_full_sectors,
-                [&](const json& v, const std::string& at) { return static_cast<int>(integer(c, v, at, 1, 7)); });
+  optional_into(q, "camera_rays_per_sector", s.sensors.camera_rays_per_sector, int_in(c, 1, 64));
+  optional_into(q, "prox_rays_per_sector", s.sensors.prox_rays_per_sector, int_in(c, 1, 64));
+  optional_into(q, "prox_full_sectors", s.sensors.prox_full_sectors, int_in(c, 1, 7));
   opt_number(c, q, "sonar_cone_half_angle_deg", s.sensors.sonar_cone_half_angle_rad, {0, 45}, deg_to_rad);
   opt_number(c, q, "sonar_range_m", s.sensors.sonar_range_m, {0, 100, true});
   opt_number(c, q, "usable_distance_m", s.sensors.usable_distance_m, {0, 10, true});
