@@ -724,6 +724,44 @@ TEST(NavExpl, AKeptDirectionSurvivesTheSonarNoise) {
   }
 }
 
+// A kept exploration direction remembers its free range. One node; the only novel point is
+// 1 m east. The east sonar reads 3 m for 10 s, then 0.7 m (a beam grazing a wall end as the body
+// turns by 0.5 deg): the reach, 0.65 m with the margin, misses the point. Without the memory the
+// focus goes at the first short read (in exp1 it came back at the next long one, tick after
+// tick, and the animat stood until it died); with it the focus stays while the last 3 m read is
+// younger than expl_keep_free_memory_s, once the animat has been on the spot for
+// expl_keep_free_after_s.
+TEST(NavExpl, AKeptDirectionRemembersItsFreeRange) {
+  const std::string path = saved_map("nav_expl_memory", nlohmann::json::array({map_node(0.0, 0.0, 0.5, 0.0)}));
+  struct Case {
+    double memory_s, after_s, last_kept_s;
+  };
+  for (const Case c : {Case{0.0, 0.0, 10.0}, Case{5.0, 0.0, 15.0}, Case{5.0, 20.0, 10.0}}) {
+    NavParams p;
+    p.expl_focus = true;
+    p.expl_random_height_mapped = 0.0;  // no random walk: Expl is the novelty alone
+    p.expl_keep_reach_margin_m = 0.25;
+    p.expl_keep_free_memory_s = c.memory_s;
+    p.expl_keep_free_after_s = c.after_s;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    Perception in = gray_perception(0.5);
+    for (int i = 0; i <= 400; ++i) {  // a read every 0.05 s on the spot
+      in.t_s = 0.05 * i;
+      in.sonar_m[0] = i <= 200 ? 3.0 : 0.7;
+      const NavOutput& o = nav.update(in);
+      const double peak = *std::max_element(o.expl.begin(), o.expl.end());
+      const std::string what = "t " + std::to_string(in.t_s) + ", memory " + std::to_string(c.memory_s) + ", after " + std::to_string(c.after_s);
+      if (in.t_s <= c.last_kept_s + 1e-9) {
+        ASSERT_NEAR(peak, 1.0, 1e-12) << what;
+        ASSERT_NEAR(synth::peak(o.expl), 0.0, 1e-12) << what;  // east
+      } else {
+        ASSERT_EQ(peak, 0.0) << what;  // out of reach: lost
+      }
+    }
+  }
+}
+
 // A node is a frontier when its own stored sonars see a free, unmapped point. One node, flagged
 // a frontier, whose stored sonars read 0.6 m all round but 5 m along the 45 deg beam (a wall
 // corner with a gap seen by one beam). Interpolated, the 30 and 60 deg directions reach 3.5 m,

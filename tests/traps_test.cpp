@@ -188,7 +188,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   ASSERT_EQ(scene.seed, 1u);  // the case traced
   nav::NavParams before = ModelParams{}.nav;  // the model when the trap was traced
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
-  before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false;
+  before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false, before.expl_keep_free_memory_s = 0.0;
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
   world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
   then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7
@@ -198,4 +198,38 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;
   EXPECT_LT(worst_estimate_error(then, radius_only, 500.0), 1.0);
   EXPECT_LT(worst_estimate_error(scene, ModelParams{}.nav, 900.0), 1.0);  // the model now, the whole mapping run
+}
+
+namespace {
+
+// The true distance an exp1 condition-A run travels between from_s and to_s.
+double distance_travelled(std::uint64_t seed, const nav::NavParams& nav, double from_s, double to_s) {
+  SimParams p;
+  p.run.seed = seed;
+  p.model.nav = nav;
+  Simulation sim(shipped("exp1.json"), p);
+  double d = 0.0, x = 0.0, y = 0.0;
+  while (sim.state().t_s < to_s) {
+    sim.tick();
+    const auto& s = sim.state();
+    if (s.t_s > from_s) d += std::hypot(s.pose.x_m - x, s.pose.y_m - y);
+    x = s.pose.x_m, y = s.pose.y_m;
+  }
+  return d;
+}
+
+}  // namespace
+
+// An exp1 animat (condition A, run seed 10233933144313515736, traced in session 11) stood from
+// about 1100 s until it died at 1980 s (under 0.5 m travelled in 1200-1300 s): a beam grazing a
+// wall end read 1.2 or 1.8 m as the body turned by 0.5 deg, the kept Expl focus (160 deg) and a
+// frontier behind the animat (320 deg) took turns tick by tick, and the ventral loop selected
+// nothing. With the kept direction's free range remembered on the spot
+// (expl_keep_free_memory_s) it moves on.
+TEST(ExplTraps, TheExp1StandOnTheSpotIsGone) {
+  constexpr std::uint64_t kSeed = 10233933144313515736ull;
+  nav::NavParams before = ModelParams{}.nav;
+  before.expl_keep_free_memory_s = 0.0;
+  EXPECT_LT(distance_travelled(kSeed, before, 1200.0, 1300.0), 0.5);  // the trap, reproduced
+  EXPECT_GT(distance_travelled(kSeed, ModelParams{}.nav, 1200.0, 1300.0), 10.0);
 }

@@ -81,6 +81,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <span>
 #include <string>
@@ -211,6 +212,13 @@ class Navigation {
   double rw_heading_rad_ = 0.0;
   double expl_dir_rad_ = 0.0;  // last focused exploration direction (expl_focus)
   bool expl_dir_valid_ = false;
+  // expl_keep_free_memory_s: per direction, the longest free range read within the memory and
+  // when it was read.
+  // expl_keep_free_radius_m: where they were read (all are dropped when the estimate moves).
+  std::array<double, kCameraSectors> free_mem_m_{}, free_mem_t_s_{};
+  double free_mem_x_m_ = std::numeric_limits<double>::infinity(), free_mem_y_m_ = free_mem_x_m_;
+  double free_mem_since_s_ = 0.0;  // when the estimate came there
+  void remember_free(const SonarView& sonar, double x_m, double y_m);
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
   std::size_t frontier_cursor_ = 0;

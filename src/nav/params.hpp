@@ -91,6 +91,17 @@ struct NavParams {
   double expl_local_keep_min = 0.2;   // a kept focus direction stays while this novel (hysteresis)
   double expl_keep_reach_margin_m = 0.0;  // ...seen this far beyond the sonar-capped reach (the
                                           // sonar noise must not make it come and go)
+  // > 0: the kept focus direction's free range is the longest the sonars read along it within
+  // this long (renewed by any reading at least as long), not the last read alone. A beam grazing
+  // a wall end read 0.7 or 4 m as the body turned by 0.5 deg, the focus and a frontier behind
+  // the animat took turns tick by tick, and the ventral loop, never given 0.1 s of one drive,
+  // selected nothing: exp1 animats stood like that for 900-1,600 s until they died. Turning at
+  // 10 deg/s, the next beam sweeps the kept direction within 4.5 s (src/sim/README.md, "No trap").
+  double expl_keep_free_memory_s = 0.0;
+  double expl_keep_free_radius_m = 0.1;  // ...read from within this of the estimate now (a
+                                         // free range is only known from where it was read)
+  double expl_keep_free_after_s = 0.0;   // ...once the estimate has stayed there this long (an
+                                         // animat on the spot, not one turning at a junction)
   double expl_visited_m = 0.0;        // > 0: a point this near a place the estimate has been is
                                       // mapped for Expl (nav/visited.hpp; 0: nodes alone map)
   double expl_frontier_height = 0.8;  // height of the bump toward the nearest frontier node

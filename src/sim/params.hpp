@@ -52,6 +52,8 @@ inline nav::NavParams simulation_nav_params() {
   p.plan_goal_centre = true;      // no plan-less stand on a goal node away from the resource
   p.hebb_forget_rate_per_s = 0.1; // exp 2.2's forgetting (the paper: "modifying the gain")
   p.expl_keep_reach_margin_m = 0.25;  // no focus lost to the sonar noise (a turn on the spot)
+  p.expl_keep_free_memory_s = 5.0;   // ...nor to a beam grazing a wall end as the body turns
+  p.expl_keep_free_after_s = 10.0;   // ...on the spot
   p.frontier_sonar_min = true;    // no frontier seen past a wall corner (mapping runs stuck on one)
   p.link_isolated_to_anchor = true;  // no map in pieces (routes from the start to every goal)
   p.expl_visited_m = 0.5;         // no novelty where the animat has been (exp1 deaths along a wall)
