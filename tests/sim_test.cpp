@@ -216,15 +216,36 @@ TEST(Simulation, OverlaySaysWhyTheAnimatStands) {
       continue;
     }
     EXPECT_FALSE(f.overlay.heading_rad.has_value());
-    if (sim.state().dorsal_act == control::kReloadEp && !sim.state().reflex && sim.state().bg_heading_rad) {
-      EXPECT_EQ(f.overlay.stand_reason, "reloading");
-      ++reloading;
+    if (!sim.state().reflex && sim.state().bg_heading_rad) {  // the stand rule, or a turn in place
+      const bool stands = stands_for_act(sim.state(), sim.params().model.stand);
+      EXPECT_EQ(f.overlay.stand_reason, stands ? "reloading" : "turning in place");
+      reloading += stands && sim.state().dorsal_act == control::kReloadEp;
     }
     if (!sim.state().bg_heading_rad && !sim.state().reflex) {
       EXPECT_EQ(f.overlay.stand_reason, "no channel disinhibited");
     }
   }
   EXPECT_GT(reloading, 20);
+}
+
+// The stand rule: an executed act holds the animat still always (Selected), never (Never), or
+// while its resource is in reach (Usable, the default): an act selected out of reach (the
+// appendix's mProx terms) does not, and a frame then says "turning in place", not "reloading".
+TEST(Simulation, StandRuleHoldsTheAnimatForAnActInReachOnly) {
+  const Simulation sim(room(R"({"type": "Ep", "centre_m": [2.0, 2.0]})", 1.0, 0.1), SimParams{});
+  SimState s = sim.state();
+  s.dorsal_act = -1;
+  for (auto& u : s.perception.usable) u = false;
+  using R = ModelParams::StandRule;
+  for (const R r : {R::Never, R::Selected, R::Usable}) EXPECT_FALSE(stands_for_act(s, r));  // no act
+  s.dorsal_act = control::kReloadE;
+  s.perception.usable[static_cast<int>(ResourceType::Ep)] = true;  // the other resource in reach
+  EXPECT_FALSE(stands_for_act(s, R::Never));
+  EXPECT_TRUE(stands_for_act(s, R::Selected));
+  EXPECT_FALSE(stands_for_act(s, R::Usable));
+  s.perception.usable[static_cast<int>(ResourceType::E)] = true;
+  EXPECT_TRUE(stands_for_act(s, R::Usable));
+  EXPECT_EQ(ModelParams{}.stand, R::Usable);
 }
 
 TEST(Simulation, ShortExp1RunIsDeterministic) {

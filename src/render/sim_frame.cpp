@@ -104,11 +104,13 @@ FrameState SimFrameBuilder::frame(const sim::Simulation& sim, double speed_facto
   if (s.motivations.da > 0) o.motivations.push_back({"m(DA) = F", s.motivations.da});
   o.selected_act = s.dorsal_act == control::kReloadE ? "ReloadE" : s.dorsal_act == control::kReloadEp ? "ReloadE_P" : "";
   if (s.motor.translate) o.heading_rad = s.motor.heading_rad;
-  // Why the animat does not translate: the reflex turning it, a reload in reach (the stand
-  // rule), or no ventral channel disinhibited.
+  // Why the animat does not translate, as the tick decided it: the reflex turning it, no
+  // ventral channel disinhibited, a reload the stand rule holds it for (an act selected out of
+  // reach does not), or a heading too far off the body's to drive toward (it turns in place).
   if (s.reflex) o.stand_reason = "reflex turning";
-  else if (s.bg_heading_rad && s.dorsal_act >= 0) o.stand_reason = "reloading";
   else if (!s.bg_heading_rad) o.stand_reason = "no channel disinhibited";
+  else if (sim::stands_for_act(s, sim.params().model.stand)) o.stand_reason = "reloading";
+  else o.stand_reason = "turning in place";
   o.speed_factor = speed_factor;
   o.E_history.assign(e_.begin(), e_.end());
   o.Ep_history.assign(ep_.begin(), ep_.end());

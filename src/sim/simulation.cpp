@@ -227,10 +227,7 @@ void Simulation::end_tick() {
 
   // 8-9. Reflex override, motor command.
   world::MotorCommand desired;
-  bool stand = false;
-  if (s.dorsal_act >= 0 && params_.model.stand == ModelParams::StandRule::Selected) stand = true;
-  if (s.dorsal_act >= 0 && params_.model.stand == ModelParams::StandRule::Usable)
-    stand = s.perception.usable[static_cast<int>(s.dorsal_act == control::kReloadE ? ResourceType::E : ResourceType::Ep)];
+  const bool stand = stands_for_act(s, params_.model.stand);
   // No orbit: the world drives at 0.4 cos(error) m/s while turning at 10 deg/s, so a target
   // about 90 deg off is a stable circle of radius v / omega (0.15 m at 87 deg: an exp1 run
   // circled a planned node from 2520 s until its death). Beyond max_drive_error_rad the BG's
@@ -278,6 +275,12 @@ void Simulation::end_tick() {
   if (!finite_state(s))
     throw NonFiniteState("non-finite simulation state at tick " + std::to_string(s.tick) + " (t = " +
                              std::to_string(s.t_s) + " s)");
+}
+
+bool stands_for_act(const SimState& s, ModelParams::StandRule rule) {
+  if (s.dorsal_act < 0 || rule == ModelParams::StandRule::Never) return false;
+  if (rule == ModelParams::StandRule::Selected) return true;
+  return s.perception.usable[static_cast<int>(s.dorsal_act == control::kReloadE ? ResourceType::E : ResourceType::Ep)];
 }
 
 }  // namespace animat::sim

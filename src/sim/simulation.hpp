@@ -145,6 +145,10 @@ class Simulation {
 // as --tick's error.
 std::string step_error(double tick_s, double bg_dt_s);
 
+// Whether the stand rule holds the animat still at this state (the executed dorsal act under
+// ModelParams::stand): what the tick decides, and what a frame says.
+bool stands_for_act(const SimState& s, ModelParams::StandRule rule);
+
 // Deterministic 64-bit stream seeds derived from the run seed and a stream name.
 std::uint64_t derive_seed(std::uint64_t seed, const char* stream);
 
