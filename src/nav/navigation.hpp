@@ -187,7 +187,7 @@ class Navigation {
   // compute_vectors' stages (vectors.cpp).
   void paths_from_anchor();
   void bka_vector(double x, double y, const SonarView& sonar);
-  Vec36 local_novelty(double x, double y, const SonarView& sonar, int kept_k = -1) const;
+  Vec36 local_novelty(double x, double y, const Vec36& free_m, int kept_k = -1) const;
   int focus_channel(const Vec36& raw, double raw_max) const;
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
@@ -218,7 +218,7 @@ class Navigation {
   std::array<double, kCameraSectors> free_mem_m_{}, free_mem_t_s_{};
   double free_mem_x_m_ = std::numeric_limits<double>::infinity(), free_mem_y_m_ = free_mem_x_m_;
   double free_mem_since_s_ = 0.0;  // when the estimate came there
-  void remember_free(const SonarView& sonar, double x_m, double y_m);
+  void remember_free(const Vec36& free_m, double x_m, double y_m);
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
   std::size_t frontier_cursor_ = 0;

@@ -102,18 +102,18 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
 // Local novelty along each direction, up to the obstacle the sonars see: per direction, the
 // most novel sample point (0 within expl_novel_min_m of a node or, with expl_visited_m, where the
 // estimate has been; 1 beyond expl_novel_full_m).
-// Direction kept_k (the kept focus, or -1) looks expl_keep_reach_margin_m further.
-Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int kept_k) const {
+// free_m: the sonars' free range along each direction. Direction kept_k (the kept focus, or -1)
+// looks expl_keep_reach_margin_m further, and with expl_keep_free_memory_s as far as remembered.
+Vec36 Navigation::local_novelty(double x, double y, const Vec36& free_m, int kept_k) const {
   Vec36 raw{};
   const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
-    const double dir = static_cast<double>(k) * kSectorRad;
     const bool kept = static_cast<int>(k) == kept_k;
     const double margin = kept ? params_.expl_keep_reach_margin_m : 0.0;
     const bool remembered = kept && params_.expl_keep_free_memory_s > 0.0 &&
                             t_s_ - free_mem_since_s_ >= params_.expl_keep_free_after_s;
-    const double free_m = remembered ? std::max(sonar.at(dir), free_mem_m_[k]) : sonar.at(dir);
-    const double reach = std::min(params_.expl_range_m, free_m - params_.expl_clearance_m + margin);
+    const double free = remembered ? std::max(free_m[k], free_mem_m_[k]) : free_m[k];
+    const double reach = std::min(params_.expl_range_m, free - params_.expl_clearance_m + margin);
     const double c = kSectorTrig.c[k], s = kSectorTrig.s[k];
     double best = 0.0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
@@ -127,11 +127,11 @@ Vec36 Navigation::local_novelty(double x, double y, const SonarView& sonar, int 
   return raw;
 }
 
-void Navigation::remember_free(const SonarView& sonar, double x_m, double y_m) {
+void Navigation::remember_free(const Vec36& free_m, double x_m, double y_m) {
   const bool moved = std::hypot(x_m - free_mem_x_m_, y_m - free_mem_y_m_) > params_.expl_keep_free_radius_m;
   if (moved) free_mem_x_m_ = x_m, free_mem_y_m_ = y_m, free_mem_since_s_ = t_s_;
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
-    const double r = sonar.at(static_cast<double>(k) * kSectorRad);
+    const double r = free_m[k];
     if (moved || r >= free_mem_m_[k] || t_s_ - free_mem_t_s_[k] > params_.expl_keep_free_memory_s)
       free_mem_m_[k] = r, free_mem_t_s_[k] = t_s_;
   }
@@ -157,8 +157,10 @@ int Navigation::focus_channel(const Vec36& raw, double raw_max) const {
 void Navigation::expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar) {
   const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
   const bool may_keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_;
-  if (params_.expl_keep_free_memory_s > 0.0) remember_free(sonar, x, y);
-  const Vec36 raw = local_novelty(x, y, sonar, may_keep ? prev_k : -1);
+  Vec36 free_m;  // the sonars' free range along each direction, read once for both uses
+  for (std::size_t k = 0; k < kCameraSectors; ++k) free_m[k] = sonar.at(static_cast<double>(k) * kSectorRad);
+  if (params_.expl_keep_free_memory_s > 0.0) remember_free(free_m, x, y);
+  const Vec36 raw = local_novelty(x, y, free_m, may_keep ? prev_k : -1);
   const double raw_max = *std::max_element(raw.begin(), raw.end());
   out_.expl.fill(0.0);
   // Hysteresis of the focus: a kept direction stays while its novelty is at least
