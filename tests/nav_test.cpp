@@ -665,6 +665,34 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
   EXPECT_LT(o.node, 3);
 }
 
+// The route toward a dangerous area and a route past it aim at nodes 20 deg apart (exp 3.1: the
+// DA place at the danger corridor's mouth, the E_P1 route's aim deeper in it). A bump of the
+// goal's width (0.35 rad) inhibited the route past it by 0.61 of its height; across the 32 maps of
+// a screen, P(DA) inhibited the E_P1 route by 0.25-0.85 and the map, not the need, chose the
+// resource. With plan_danger_sigma_rad 0.8 (the simulation's), P(DA) keeps 0.91 of its height 20 deg
+// off; P(E) keeps its own width.
+TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
+  nlohmann::json da = map_node(1.0, 0.0, 5.0, 0.0), e = map_node(1.0, std::tan(20.0 * kPi / 180.0), 5.0, 1.0);
+  da["assoc"] = {0.0, 0.0, 1.0};
+  const std::string path = saved_map(
+      "nav_danger_width", {map_node(0.0, 0.0, 5.0, 0.0), da, e},
+      {{{"a", 0}, {"b", 1}, {"dx_m", 1.0}, {"dy_m", 0.0}}, {{"a", 0}, {"b", 2}, {"dx_m", 1.0}, {"dy_m", e["y_m"]}}});
+  for (const double sigma : {0.0, 0.8}) {
+    NavParams p;
+    p.plan_danger_sigma_rad = sigma;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    const auto v = nav.planner_from(0, 0.0, 0.0);
+    const Vec36& pda = v[static_cast<std::size_t>(ResourceType::DA)];
+    const Vec36& pe = v[static_cast<std::size_t>(ResourceType::E)];
+    EXPECT_NEAR(synth::peak(pda), 0.0, 1e-9);  // the danger east
+    EXPECT_NEAR(pe[2] / *std::max_element(pe.begin(), pe.end()), 1.0, 1e-9);  // E at 20 deg, narrow
+    EXPECT_NEAR(pe[4] / pe[2], std::exp(-0.5 * std::pow(20.0 * kPi / 180.0 / 0.35, 2)), 1e-9);
+    const double width = sigma > 0.0 ? sigma : p.plan_bump_sigma_rad;
+    EXPECT_NEAR(pda[2] / pda[0], std::exp(-0.5 * std::pow(20.0 * kPi / 180.0 / width, 2)), 1e-9);
+  }
+}
+
 // A path whose start the animat has walked past. Five nodes in a row 0.5 m apart, the goal at
 // the east end; the animat stands at x = 0.3, between nodes 0 and 1, and its east sonar reads
 // 0.1 m, so the start (a node near it that the sonars see) is node 0, behind it. Every node

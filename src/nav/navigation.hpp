@@ -61,8 +61,8 @@
 // given by string pulling: the farthest path node at most plan_lookahead_m along the path whose
 // straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
 // is free for the current sonars, never (plan_skip_passed) a path node the animat is already
-// nearer the next one than. P(res) is a bump of width plan_bump_sigma_rad at that
-// direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
+// nearer the next one than. P(res) is a bump of width plan_bump_sigma_rad (P(DA):
+// plan_danger_sigma_rad, when set) at that direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
 // proximity of the resource (sector k = allocentric k * 10 deg); P(res) is the maximum of the
 // places' bumps, so two E_P resources in two directions give two bumps. Near a place the bump fades
 // (plan_arrive_m, while the resource is seen), measured to the place's association-weighted
@@ -191,6 +191,7 @@ class Navigation {
   int focus_channel(const Vec36& raw, double raw_max) const;
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
+  void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const;
   bool known(int i) const;
   void refresh_link_lengths() const;
   void ensure_plan_cache() const;

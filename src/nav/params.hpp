@@ -155,6 +155,9 @@ struct NavParams {
   double plan_start_keep_m = 0.0;     // > 0: the path keeps the previous update's start node
                                       // while its cost is within this of the best start's
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA
+  double plan_danger_sigma_rad = 0.0;  // > 0: the width of P(DA)'s bumps instead: the route toward
+                                      // the danger and a route past it aim at nodes 10-30 deg apart,
+                                      // and a bump as narrow as the goal's missed what it inhibits
 };
 
 }  // namespace animat::nav

@@ -59,7 +59,11 @@ double Navigation::goal_direction(int goal, const std::vector<double>&, const st
 }
 
 void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
-  const double inv2s2 = 0.5 / (params_.plan_bump_sigma_rad * params_.plan_bump_sigma_rad);
+  add_bump(v, dir_rad, height, params_.plan_bump_sigma_rad);
+}
+
+void Navigation::add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const {
+  const double inv2s2 = 0.5 / (sigma_rad * sigma_rad);
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
     v[k] = std::max(v[k], height * std::exp(-dth * dth * inv2s2));
@@ -266,7 +270,9 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > kCentreReachedM)
       dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
     if (std::isnan(dir)) continue;
-    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox));
+    const bool danger = r == static_cast<std::size_t>(ResourceType::DA) && params_.plan_danger_sigma_rad > 0.0;
+    add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox),
+             danger ? params_.plan_danger_sigma_rad : params_.plan_bump_sigma_rad);
   }
   }
   return p;
