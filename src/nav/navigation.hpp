@@ -145,6 +145,8 @@ class Navigation {
     const std::array<double, kResourceTypes>* seen_mprox = nullptr;
     std::array<std::vector<int>, kResourceTypes>* starts = nullptr;
     std::array<std::vector<int>, kResourceTypes>* aims = nullptr;  // string-pulling aim per place
+    std::array<std::vector<double>, kResourceTypes>* dirs = nullptr;  // bump direction per place (rad)
+    double dt_s = 0.0;  // since the last update: how far a bump may turn (plan_turn_rate_rad_per_s)
   };
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar) const;
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar,
@@ -192,6 +194,7 @@ class Navigation {
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const;
+  double turn_toward(double dir, double& last, double dt_s) const;
   bool known(int i) const;
   void refresh_link_lengths() const;
   void ensure_plan_cache() const;
@@ -233,6 +236,7 @@ class Navigation {
   double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
                         const std::array<double, kResourceTypes>* seen_mprox) const;
   std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
+  std::array<std::vector<double>, kResourceTypes> plan_dirs_;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;
