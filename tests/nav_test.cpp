@@ -699,6 +699,7 @@ TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
 // advance moved it 40 deg in one update, the channel the ventral loop held lost its drive, and
 // the left branch's E_P, seen first, took the selection. With 0.6 rad/s and 0.05 s per update,
 // it turns 0.03 rad per update and reaches east after 53 updates, then stays.
+// (A NavParams option, off in the simulation: it did not hold on held-out seeds, src/sim/README.md.)
 TEST(NavPlanning, APlacesBumpTurnsAtMostAtItsRate) {
   const std::string path = saved_map("nav_turn_rate", {map_node(0.0, 0.0, 5.0, 0.0), map_node(1.0, 0.0, 5.0, 1.0)},
                                      {{{"a", 0}, {"b", 1}, {"dx_m", 1.0}, {"dy_m", 0.0}}});
