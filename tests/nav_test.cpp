@@ -669,7 +669,7 @@ TEST(NavPlanning, OnTheLastNodeOfAPlaceTheBumpPointsAtItsCentre) {
 // DA place at the danger corridor's mouth, the E_P1 route's aim deeper in it). A bump of the
 // goal's width (0.35 rad) inhibited the route past it by 0.61 of its height; across the 32 maps of
 // a screen, P(DA) inhibited the E_P1 route by 0.25-0.85 and the map, not the need, chose the
-// resource. With plan_danger_sigma_rad 0.8 (the simulation's), P(DA) keeps 0.91 of its height 20 deg
+// resource. With plan_danger_sigma_rad 0.6 (the simulation's), P(DA) keeps 0.84 of its height 20 deg
 // off; P(E) keeps its own width.
 TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
   nlohmann::json da = map_node(1.0, 0.0, 5.0, 0.0), e = map_node(1.0, std::tan(20.0 * kPi / 180.0), 5.0, 1.0);
@@ -677,7 +677,7 @@ TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
   const std::string path = saved_map(
       "nav_danger_width", {map_node(0.0, 0.0, 5.0, 0.0), da, e},
       {{{"a", 0}, {"b", 1}, {"dx_m", 1.0}, {"dy_m", 0.0}}, {{"a", 0}, {"b", 2}, {"dx_m", 1.0}, {"dy_m", e["y_m"]}}});
-  for (const double sigma : {0.0, 0.8}) {
+  for (const double sigma : {0.0, 0.6}) {
     NavParams p;
     p.plan_danger_sigma_rad = sigma;
     Navigation nav(p, 1);
