@@ -62,13 +62,15 @@
 // straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
 // is free for the current sonars, never (plan_skip_passed) a path node the animat is already
 // nearer the next one than. P(res) is a bump of width plan_bump_sigma_rad (P(DA):
-// plan_danger_sigma_rad, when set) at that direction, of height exp(-phi_here / plan_decay_m) = max_g w_g exp(-path length / decay): the
-// proximity of the resource (sector k = allocentric k * 10 deg); P(res) is the maximum of the
-// places' bumps, so two E_P resources in two directions give two bumps. Near a place the bump fades
-// (plan_arrive_m, while the resource is seen), measured to the place's association-weighted
-// centre with plan_goal_centre; standing on its last node (no path node beyond reach) the bump
-// then points at that centre, which lies among the nodes where the resource was usable. Goal
-// fields are cached and recomputed only when nodes, links, positions or associations change.
+// plan_danger_sigma_rad, when set) at that direction (turning toward a new one at most
+// plan_turn_rate_rad_per_s, when set), of height exp(-phi_here / plan_decay_m) =
+// max_g w_g exp(-path length / decay): the proximity of the resource (sector k = allocentric
+// k * 10 deg); P(res) is the maximum of the places' bumps, so two E_P resources in two
+// directions give two bumps. Near a place the bump fades (plan_arrive_m, while the resource is
+// seen), measured to the place's association-weighted centre with plan_goal_centre; standing
+// on its last node (no path node beyond reach) the bump then points at that centre, which lies
+// among the nodes where the resource was usable. Goal fields are cached and recomputed only
+// when nodes, links, positions or associations change.
 // BKA: the same string pulling along the shortest path from the anchor to the nearest known
 // node (height 1), zero while the anchor is known. Expl: local novelty of points along each
 // direction, up to the sonar-measured obstacle (a point is novel when far from every node),
@@ -236,7 +238,7 @@ class Navigation {
   double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
                         const std::array<double, kResourceTypes>* seen_mprox) const;
   std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
-  std::array<std::vector<double>, kResourceTypes> plan_dirs_;
+  std::array<std::vector<double>, kResourceTypes> plan_dirs_;  // ...and the bump's last direction
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;
