@@ -693,44 +693,6 @@ TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
   }
 }
 
-// A place's bump turns toward a new direction at most plan_turn_rate_rad_per_s. The goal lies
-// east of the animat; the place's last direction was north (an aim the string pulling has just
-// left behind). Without the rate the bump jumps east at once: at the T-maze junction the aim's
-// advance moved it 40 deg in one update, the channel the ventral loop held lost its drive, and
-// the left branch's E_P, seen first, took the selection. With 0.6 rad/s and 0.05 s per update,
-// it turns 0.03 rad per update and reaches east after 53 updates, then stays.
-// (A NavParams option, off in the simulation: it did not hold on held-out seeds, src/sim/README.md.)
-TEST(NavPlanning, APlacesBumpTurnsAtMostAtItsRate) {
-  const std::string path = saved_map("nav_turn_rate", {map_node(0.0, 0.0, 5.0, 0.0), map_node(1.0, 0.0, 5.0, 1.0)},
-                                     {{{"a", 0}, {"b", 1}, {"dx_m", 1.0}, {"dy_m", 0.0}}});
-  SonarView sonar;
-  sonar.range_m.fill(5.0);
-  for (const double rate : {0.0, 0.6}) {
-    NavParams p;
-    p.plan_turn_rate_rad_per_s = rate;
-    Navigation nav(p, 1);
-    nav.load_map(path);
-    std::array<std::vector<double>, kResourceTypes> dirs;
-    dirs[static_cast<std::size_t>(ResourceType::E)] = {kPi / 2};
-    const Navigation::PlanContext ctx{nullptr, nullptr, nullptr, &dirs, 0.05};
-    const std::size_t e = static_cast<std::size_t>(ResourceType::E);
-    nav.planner_from(0, 0.0, 0.0, sonar, ctx);
-    if (rate == 0.0) {
-      EXPECT_EQ(dirs[e][0], kPi / 2);  // untouched: the bump points east at once
-      EXPECT_NEAR(synth::peak(nav.planner_from(0, 0.0, 0.0, sonar, ctx)[e]), 0.0, 1e-12);
-      continue;
-    }
-    EXPECT_NEAR(dirs[e][0], kPi / 2 - 0.03, 1e-12);
-    for (int i = 1; i < 52; ++i) nav.planner_from(0, 0.0, 0.0, sonar, ctx);
-    EXPECT_NEAR(dirs[e][0], kPi / 2 - 52 * 0.03, 1e-9);  // still turning
-    const Vec36 last = nav.planner_from(0, 0.0, 0.0, sonar, ctx)[e];
-    EXPECT_EQ(dirs[e][0], 0.0);  // there: east
-    EXPECT_NEAR(synth::peak(last), 0.0, 1e-12);
-    nav.planner_from(0, 0.0, 0.0, sonar, ctx);
-    EXPECT_EQ(dirs[e][0], 0.0);
-  }
-}
-
 // A path whose start the animat has walked past. Five nodes in a row 0.5 m apart, the goal at
 // the east end; the animat stands at x = 0.3, between nodes 0 and 1, and its east sonar reads
 // 0.1 m, so the start (a node near it that the sonars see) is node 0, behind it. Every node

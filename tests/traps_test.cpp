@@ -190,7 +190,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false, before.expl_keep_free_memory_s = 0.0;
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
-  before.plan_danger_sigma_rad = 0.0, before.plan_turn_rate_rad_per_s = 0.0;
+  before.plan_danger_sigma_rad = 0.0;
   world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
   then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7
   then.sensors.prox_full_sectors = 7;

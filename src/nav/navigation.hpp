@@ -62,8 +62,7 @@
 // straight line from the animat stays in mapped space (within plan_corridor_m of some node) and
 // is free for the current sonars, never (plan_skip_passed) a path node the animat is already
 // nearer the next one than. P(res) is a bump of width plan_bump_sigma_rad (P(DA):
-// plan_danger_sigma_rad, when set) at that direction (turning toward a new one at most
-// plan_turn_rate_rad_per_s, when set), of height exp(-phi_here / plan_decay_m) =
+// plan_danger_sigma_rad, when set) at that direction, of height exp(-phi_here / plan_decay_m) =
 // max_g w_g exp(-path length / decay): the proximity of the resource (sector k = allocentric
 // k * 10 deg); P(res) is the maximum of the places' bumps, so two E_P resources in two
 // directions give two bumps. Near a place the bump fades (plan_arrive_m, while the resource is
@@ -147,8 +146,6 @@ class Navigation {
     const std::array<double, kResourceTypes>* seen_mprox = nullptr;
     std::array<std::vector<int>, kResourceTypes>* starts = nullptr;
     std::array<std::vector<int>, kResourceTypes>* aims = nullptr;  // string-pulling aim per place
-    std::array<std::vector<double>, kResourceTypes>* dirs = nullptr;  // bump direction per place (rad)
-    double dt_s = 0.0;  // since the last update: how far a bump may turn (plan_turn_rate_rad_per_s)
   };
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar) const;
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m, const SonarView& sonar,
@@ -196,7 +193,6 @@ class Navigation {
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const;
-  double turn_toward(double dir, double& last, double dt_s) const;
   bool known(int i) const;
   void refresh_link_lengths() const;
   void ensure_plan_cache() const;
@@ -238,7 +234,6 @@ class Navigation {
   double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
                         const std::array<double, kResourceTypes>* seen_mprox) const;
   std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
-  std::array<std::vector<double>, kResourceTypes> plan_dirs_;  // ...and the bump's last direction
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;

@@ -154,9 +154,6 @@ struct NavParams {
                                       // fallback aim was a kept start behind the animat
   double plan_start_keep_m = 0.0;     // > 0: the path keeps the previous update's start node
                                       // while its cost is within this of the best start's
-  double plan_turn_rate_rad_per_s = 0.0;  // > 0: a place's bump turns toward its new direction
-                                      // at most this fast (the aim's advance jumped it 40 deg in
-                                      // one update, and the channel the ventral loop held lost it)
   double plan_bump_sigma_rad = 0.35;  // angular width (~20 deg) of the bump in P(res) and BKA
   double plan_danger_sigma_rad = 0.0;  // > 0: the width of P(DA)'s bumps instead: the route toward
                                       // the danger and a route past it aim at nodes 10-30 deg apart,

@@ -229,7 +229,6 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   for (std::size_t r = 0; r < kResourceTypes; ++r) {
   if (ctx.starts) (*ctx.starts)[r].resize(fields_c_[r].size(), -1);
   if (ctx.aims) (*ctx.aims)[r].resize(fields_c_[r].size(), -1);
-  if (ctx.dirs) (*ctx.dirs)[r].resize(fields_c_[r].size(), std::nan(""));
   for (std::size_t c = 0; c < fields_c_[r].size(); ++c) {
     const GoalField& field = fields_c_[r][c];
     const std::vector<double>& phi_ = field.phi;
@@ -270,7 +269,6 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     // animat stood there until the test timed out (9 of 20 tests at seed 2).
     if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > kCentreReachedM)
       dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
-    if (ctx.dirs) dir = turn_toward(dir, (*ctx.dirs)[r][c], ctx.dt_s);
     if (std::isnan(dir)) continue;
     const bool danger = r == static_cast<std::size_t>(ResourceType::DA) && params_.plan_danger_sigma_rad > 0.0;
     add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox),
@@ -278,19 +276,6 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   }
   }
   return p;
-}
-
-// With plan_turn_rate_rad_per_s, the bump's direction turns from the place's last one toward dir
-// at most that fast; `last` becomes the result (NaN, no direction, leaves it as it was).
-double Navigation::turn_toward(double dir, double& last, double dt_s) const {
-  if (std::isnan(dir) || params_.plan_turn_rate_rad_per_s <= 0.0) return dir;
-  if (!std::isnan(last)) {
-    const double step = params_.plan_turn_rate_rad_per_s * dt_s;
-    const double d = wrap_neg_pi(dir - last);
-    if (std::abs(d) > step) dir = wrap_neg_pi(last + std::copysign(step, d));
-  }
-  last = dir;
-  return dir;
 }
 
 double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,

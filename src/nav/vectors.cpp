@@ -72,7 +72,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
   out_.closures = closures_;
 
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
-  out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_, &plan_dirs_, dt_s});  // refreshes the cache if the map changed
+  out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
   bka_vector(x, y, sonar);
   if (params_.expl_visited_m > 0.0) map_.visited_mut().mark(x, y, params_.expl_visited_m);
   expl_vector(in, dt_s, x, y, sonar);
