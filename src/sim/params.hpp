@@ -50,7 +50,7 @@ inline nav::NavParams simulation_nav_params() {
   p.lost_after_s = 10.0;          // a stale estimate beyond a thin wall is dropped...
   p.lost_radius_m = 1.5;          // ...for a node near it, not a look-alike across the map
   p.plan_goal_centre = true;      // no plan-less stand on a goal node away from the resource
-  p.hebb_forget_rate_per_s = 0.1; // exp 2.2's forgetting (the paper: "modifying the gain")
+  p.hebb_forget_rate_per_s = 0.06;  // exp 2.2: forgetting in the middle of 60-300 s (the paper: "the gain")
   p.expl_keep_reach_margin_m = 0.25;  // no focus lost to the sonar noise (a turn on the spot)
   p.expl_keep_free_memory_s = 5.0;   // ...nor to a beam grazing a wall end as the body turns
   p.expl_keep_free_after_s = 10.0;   // ...on the spot
