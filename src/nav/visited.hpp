@@ -19,14 +19,16 @@ class VisitedGrid {
   static constexpr double kCellM = 0.2;
   static constexpr int kCells = 400;  // per side: +-40 m
 
-  // Marks every cell whose centre lies within radius_m of (x_m, y_m).
+  // Marks every cell whose centre lies within radius_m of (x_m, y_m). A cell already marked is
+  // skipped before its distance: the estimate moves a few cm per update, so nearly every cell
+  // in reach was marked by the updates before (the hypot was most of the mark's time).
   void mark(double x_m, double y_m, double radius_m) {
     if (cells_.empty()) cells_.assign(static_cast<std::size_t>(kCells) * kCells, 0);
     const int reach = static_cast<int>(std::ceil(radius_m / kCellM));
     const int cx = cell(x_m), cy = cell(y_m);
     for (int j = cy - reach; j <= cy + reach; ++j)
       for (int i = cx - reach; i <= cx + reach; ++i) {
-        if (i < 0 || j < 0 || i >= kCells || j >= kCells) continue;
+        if (i < 0 || j < 0 || i >= kCells || j >= kCells || cells_[index(i, j)] != 0) continue;
         if (std::hypot(centre(i) - x_m, centre(j) - y_m) <= radius_m) cells_[index(i, j)] = 1;
       }
   }
@@ -53,7 +55,13 @@ class VisitedGrid {
   }
 
  private:
-  static int cell(double v) { return static_cast<int>(std::floor(v / kCellM)) + kCells / 2; }
+  // floor(v / kCellM) as an int: the truncation, one less below a negative non-integer (the same
+  // value as std::floor wherever the int holds it, without floor's dozen instructions).
+  static int cell(double v) {
+    const double q = v / kCellM;
+    const int t = static_cast<int>(q);
+    return (q < t ? t - 1 : t) + kCells / 2;
+  }
   static double centre(int i) { return (i - kCells / 2 + 0.5) * kCellM; }
   static std::size_t index(int i, int j) { return static_cast<std::size_t>(j) * kCells + static_cast<std::size_t>(i); }
   std::vector<unsigned char> cells_;
