@@ -193,6 +193,14 @@ class Navigation {
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;
   void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const;
+  // A bump's values per sector with what they were computed for: Expl's focus keeps its
+  // direction for many updates, and its bump (36 exp) is then computed once.
+  struct KeptBump {
+    double dir_rad = std::numeric_limits<double>::quiet_NaN(), height = 0.0, sigma_rad = 0.0;
+    Vec36 value{};
+  };
+  void add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const;
+  KeptBump expl_bump_;
   bool known(int i) const;
   void refresh_link_lengths() const;
   void ensure_plan_cache() const;

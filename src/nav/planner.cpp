@@ -62,12 +62,28 @@ void Navigation::add_bump(Vec36& v, double dir_rad, double height) const {
   add_bump(v, dir_rad, height, params_.plan_bump_sigma_rad);
 }
 
+namespace {
+// Sector k's value of a bump toward dir_rad: height exp(-d^2 inv2s2), d the wrapped angle.
+double bump_value(std::size_t k, double dir_rad, double height, double inv2s2) {
+  const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
+  return height * std::exp(-dth * dth * inv2s2);
+}
+}  // namespace
+
 void Navigation::add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const {
   const double inv2s2 = 0.5 / (sigma_rad * sigma_rad);
-  for (std::size_t k = 0; k < kCameraSectors; ++k) {
-    const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
-    v[k] = std::max(v[k], height * std::exp(-dth * dth * inv2s2));
+  for (std::size_t k = 0; k < kCameraSectors; ++k) v[k] = std::max(v[k], bump_value(k, dir_rad, height, inv2s2));
+}
+
+// The same values as add_bump(v, dir_rad, height), computed only when the key changes.
+void Navigation::add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const {
+  const double sigma_rad = params_.plan_bump_sigma_rad;
+  if (!(kept.dir_rad == dir_rad && kept.height == height && kept.sigma_rad == sigma_rad)) {
+    const double inv2s2 = 0.5 / (sigma_rad * sigma_rad);
+    kept.dir_rad = dir_rad, kept.height = height, kept.sigma_rad = sigma_rad;
+    for (std::size_t k = 0; k < kCameraSectors; ++k) kept.value[k] = bump_value(k, dir_rad, height, inv2s2);
   }
+  for (std::size_t k = 0; k < kCameraSectors; ++k) v[k] = std::max(v[k], kept.value[k]);
 }
 
 std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m) const {

@@ -188,7 +188,7 @@ void Navigation::expl_vector(const Perception& in, double dt_s, double x, double
     const int best_k = keep ? prev_k : focus_channel(raw, raw_max);
     expl_dir_rad_ = best_k * kSectorRad;
     expl_dir_valid_ = true;
-    add_bump(out_.expl, expl_dir_rad_, 1.0);  // a direction to take: full height (see above)
+    add_bump(out_.expl, expl_dir_rad_, 1.0, expl_bump_);  // a direction to take: full height (see above)
     return;
   }
   if (raw_max >= params_.expl_local_min) {
