@@ -48,6 +48,7 @@ void Navigation::set_map(TopoMap m) {
   lost_ = map_.size() > 0;
   d_ = 0.0;
   frontier_cursor_ = 0;
+  frontier_dir_.clear();
   expl_dir_valid_ = false;
   ++version_;
 }
@@ -408,13 +409,19 @@ const FrontierDirs kFrontierDirs;
 bool Navigation::novel_direction_from_node(int i) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
   const SonarView sonar = map_.node_sonar(i);
-  for (std::size_t k = 0; k < kFrontierDirs.dir.size(); ++k) {
+  frontier_dir_.resize(static_cast<std::size_t>(map_.size()), 0);
+  int& first = frontier_dir_[static_cast<std::size_t>(i)];
+  for (int j = 0; j < kFrontierDirections; ++j) {
+    const auto k = static_cast<std::size_t>((first + j) % kFrontierDirections);
     const double dir = kFrontierDirs.dir[k];
     const double free_m = params_.frontier_sonar_min ? sonar.min_at(dir) : sonar.at(dir);
     const double reach = std::min(params_.expl_range_m, free_m - params_.expl_clearance_m);
     const double c = kFrontierDirs.c[k], s = kFrontierDirs.s[k];
     for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
-      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
+      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) {
+        first = static_cast<int>(k);
+        return true;
+      }
   }
   return false;
 }

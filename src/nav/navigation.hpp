@@ -178,6 +178,10 @@ class Navigation {
   bool update_memory(const Perception& in, double dt_s);  // true if an association changed
   void refresh_frontiers();
   bool novel_direction_from_node(int i) const;
+  // Per node, the frontier direction (index) where the last test found a novel point: the next
+  // test starts there (its answer, whether any point of any direction is novel, is the same in
+  // any order, and a frontier that stays one is then confirmed by its first direction).
+  mutable std::vector<int> frontier_dir_;
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
   void shortest_paths(std::span<const std::pair<double, int>> seeds, std::vector<double>& dist,
                       std::vector<int>& prev) const;
