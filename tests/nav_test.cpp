@@ -829,6 +829,29 @@ TEST(VisitedGrid, MarksCellsWithinTheRadiusOnly) {
   EXPECT_FALSE(g.marked(0.0, 0.0));
 }
 
+// mark's squared-distance band (visited.hpp) marks exactly the cells whose centre hypot puts
+// within the radius: random positions and radii, radii that put a cell centre on the edge.
+TEST(VisitedGrid, MarksTheCellsHypotPutsWithinTheRadius) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0), radius(0.05, 1.0);
+  auto centre = [](int i) { return (i + 0.5) * VisitedGrid::kCellM; };
+  for (int q = 0; q < 400; ++q) {
+    VisitedGrid g;
+    const double x = pos(rng), y = pos(rng);
+    const int ci = static_cast<int>(std::floor(x / VisitedGrid::kCellM)) + 2;
+    const int cj = static_cast<int>(std::floor(y / VisitedGrid::kCellM)) - 1;
+    const double r = q % 2 ? radius(rng) : std::hypot(centre(ci) - x, centre(cj) - y);  // on the edge
+    g.mark(x, y, r);
+    for (int j = -12; j < 12; ++j)
+      for (int i = -12; i < 12; ++i) {
+        const int gi = static_cast<int>(std::floor(x / VisitedGrid::kCellM)) + i;
+        const int gj = static_cast<int>(std::floor(y / VisitedGrid::kCellM)) + j;
+        const bool within = std::hypot(centre(gi) - x, centre(gj) - y) <= r;
+        ASSERT_EQ(g.marked_cell(gi, gj), within) << x << ", " << y << " r " << r << " cell " << gi << ", " << gj;
+      }
+  }
+}
+
 // A place the animat has been is not novel (expl_visited_m). One node; a point 1 m east is novel
 // (the east sonar reaches 1.05 m). The estimate goes there and back by odometry, no node is
 // created on the way (the perception matches the node within 1 m), and the point stays novel

@@ -19,17 +19,22 @@ class VisitedGrid {
   static constexpr double kCellM = 0.2;
   static constexpr int kCells = 400;  // per side: +-40 m
 
-  // Marks every cell whose centre lies within radius_m of (x_m, y_m). A cell already marked is
-  // skipped before its distance: the estimate moves a few cm per update, so nearly every cell
-  // in reach was marked by the updates before (the hypot was most of the mark's time).
+  // Marks every cell whose centre lies within radius_m of (x_m, y_m): hypot(dx, dy) <= radius_m.
+  // A cell already marked is skipped before its distance: the estimate moves a few cm per
+  // update, so nearly every cell in reach was marked by the updates before. The hypot is called
+  // only where the squared distance is within 1e-9 of the squared radius: the squares are
+  // rounded by a few 1e-16 and hypot by less than an ulp, so beyond that band both sides agree.
   void mark(double x_m, double y_m, double radius_m) {
     if (cells_.empty()) cells_.assign(static_cast<std::size_t>(kCells) * kCells, 0);
     const int reach = static_cast<int>(std::ceil(radius_m / kCellM));
     const int cx = cell(x_m), cy = cell(y_m);
+    const double r2 = radius_m * radius_m;
     for (int j = cy - reach; j <= cy + reach; ++j)
       for (int i = cx - reach; i <= cx + reach; ++i) {
         if (i < 0 || j < 0 || i >= kCells || j >= kCells || cells_[index(i, j)] != 0) continue;
-        if (std::hypot(centre(i) - x_m, centre(j) - y_m) <= radius_m) cells_[index(i, j)] = 1;
+        const double dx = centre(i) - x_m, dy = centre(j) - y_m, d2 = dx * dx + dy * dy;
+        if (d2 > r2 * (1.0 + 1e-9)) continue;
+        if (d2 < r2 * (1.0 - 1e-9) || std::hypot(dx, dy) <= radius_m) cells_[index(i, j)] = 1;
       }
   }
   bool marked(double x_m, double y_m) const {
