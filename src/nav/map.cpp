@@ -54,12 +54,15 @@ namespace {
 struct SonarPair {
   double r0, r1, w;
 };
+static_assert((kSonars & (kSonars - 1)) == 0, "sonar_pair wraps the index with a mask");
 SonarPair sonar_pair(const SonarView& v, double dir_rad) {
   double f = fmod_two_pi(dir_rad - v.heading_rad);
   if (f < 0) f += kTwoPi;
-  f /= kSonarStepRad;  // fractional sonar index in [0, 8)
-  const int k0 = static_cast<int>(f) % kSonars, k1 = (k0 + 1) % kSonars;
-  return {v.range_m[static_cast<std::size_t>(k0)], v.range_m[static_cast<std::size_t>(k1)], f - std::floor(f)};
+  f /= kSonarStepRad;  // fractional sonar index in [0, 8] (8 when f + 2 pi rounds to 2 pi)
+  // f is not negative (or -0): its truncation is its floor, and the index's modulo a mask.
+  // f - floor(f) is never -0 (x - x is +0), f - t is for f = -0: the + 0.0 makes it +0.
+  const int t = static_cast<int>(f), k0 = t & (kSonars - 1), k1 = (k0 + 1) & (kSonars - 1);
+  return {v.range_m[static_cast<std::size_t>(k0)], v.range_m[static_cast<std::size_t>(k1)], (f - t) + 0.0};
 }
 }  // namespace
 
