@@ -54,13 +54,13 @@ namespace {
 struct SonarPair {
   double r0, r1, w;
 };
-static_assert((kSonars & (kSonars - 1)) == 0, "sonar_pair wraps the index with a mask");
+static_assert((kSonars & (kSonars - 1)) == 0, "sonar_pair and match wrap the sonar index with a mask");
 SonarPair sonar_pair(const SonarView& v, double dir_rad) {
   double f = fmod_two_pi(dir_rad - v.heading_rad);
   if (f < 0) f += kTwoPi;
   f /= kSonarStepRad;  // fractional sonar index in [0, 8] (8 when f + 2 pi rounds to 2 pi)
-  // f is not negative (or -0): its truncation is its floor, and the index's modulo a mask.
-  // f - floor(f) is never -0 (x - x is +0), f - t is for f = -0: the + 0.0 makes it +0.
+  // f >= 0 (or -0): its truncation is its floor, and the index's modulo is a mask. The + 0.0
+  // turns f - t's -0 (at f = -0) into the +0 that f - floor(f) gives there.
   const int t = static_cast<int>(f), k0 = t & (kSonars - 1), k1 = (k0 + 1) & (kSonars - 1);
   return {v.range_m[static_cast<std::size_t>(k0)], v.range_m[static_cast<std::size_t>(k1)], (f - t) + 0.0};
 }
@@ -91,15 +91,16 @@ Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCamera
   double cam = 0.0;
   for (std::size_t k = 0; k < kCameraSectors; ++k) cam += std::abs(gray[k] - n.gray[k]);
   cam /= 255.0 * kCameraSectors;
-  // Every current sonar k sits at the same fractional offset f0 + k in the node's sonar ring.
+  // Every current sonar k sits at the same fractional offset f0 + k in the node's sonar ring
+  // (the index and the fraction as in sonar_pair).
   double f0 = fmod_two_pi(heading_rad - n.sonar_heading_rad);
   if (f0 < 0) f0 += kTwoPi;
   f0 /= kSonarStepRad;
-  const int k0 = static_cast<int>(f0) % kSonars;
-  const double w = f0 - std::floor(f0);
+  const int t0 = static_cast<int>(f0), k0 = t0 & (kSonars - 1);
+  const double w = (f0 - t0) + 0.0;
   double son = 0.0;
   for (int k = 0; k < kSonars; ++k) {
-    const auto a = static_cast<std::size_t>((k0 + k) % kSonars), b = static_cast<std::size_t>((k0 + k + 1) % kSonars);
+    const auto a = static_cast<std::size_t>((k0 + k) & (kSonars - 1)), b = static_cast<std::size_t>((k0 + k + 1) & (kSonars - 1));
     const double e = sonar_m[static_cast<std::size_t>(k)] - ((1.0 - w) * n.sonar_m[a] + w * n.sonar_m[b]);
     // Interpolating across 45 deg is unreliable where the two readings differ: widen sigma.
     const double spread = p.match_sonar_interp_gain * std::min(w, 1.0 - w) * std::abs(n.sonar_m[a] - n.sonar_m[b]);
