@@ -70,6 +70,16 @@ TEST(CliExperiment, BadArguments) {
   expect_clean_error(run_animat("merge '" + (d / "nothing").string() + "'", d), "shard.json");
   expect_clean_error(run_animat("reproduce --seeds 0 --out '" + (d / "o").string() + "'", d), "--seeds");
   expect_clean_error(run_animat("reproduce --report-only" + sc + " --out '" + (d / "none").string() + "'", d), "runs.csv");
+  const std::string o = " --out '" + (d / "o").string() + "'";
+  expect_clean_error(run_animat("reproduce --scene-seeds 5-3" + sc + o, d), "--scene-seeds: expected seeds or ranges A-B separated by commas (the range 5-3 runs backwards)");
+  expect_clean_error(run_animat("reproduce --scene-seeds 1,x" + sc + o, d), "--scene-seeds: expected seeds or ranges A-B separated by commas ('x' is not a seed)");
+  expect_clean_error(run_animat("reproduce --scene-seeds 1-3,2" + sc + o, d), "(seed 2 twice)");
+  expect_clean_error(run_animat("reproduce --scene-seeds 7," + sc + o, d), "(no seed)");
+  expect_clean_error(run_animat("reproduce --scene-seeds 1-20000" + sc + o, d), "(more than 10,000 seeds)");
+  expect_clean_error(run_animat("reproduce --scene-seeds 1 --seeds 2" + sc + o, d), "--scene-seeds");
+  expect_clean_error(run_animat("reproduce --experiments exp2_new,exp9" + sc + o, d), "--experiments: unknown experiment 'exp9'");
+  expect_clean_error(run_animat("experiment exp1 --scene-seed -1" + sc + o, d), "--scene-seed");
+  EXPECT_FALSE(fs::exists(d / "o"));
 }
 
 // The main job's clip rule (tools/reload_clip.sh, called by tools/main.sh): the first E_P reload

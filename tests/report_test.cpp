@@ -236,7 +236,7 @@ TEST(Report, IndexHtmlReferencesFilesThatExistAndDecode) {
   ReportInput in;
   in.command = "animat reproduce --seeds 2";
   for (int k = 0; k < 2; ++k) {
-    SeedOutcome s{k, {}};
+    SeedOutcome s{k, std::nullopt, {}};
     s.experiments.push_back(exp1(4, k));
     s.experiments.push_back(choices("exp3_tmaze", 3, [k](int row) { return (row + k) % 3; }, k));
     in.seeds.push_back(s);
@@ -265,6 +265,26 @@ TEST(Report, IndexHtmlReferencesFilesThatExistAndDecode) {
                     "1/6 = 0.17 [0.03, 0.56] | consistent with the paper (Fisher p = 1) | 0.00 to 0.33 (0.00, 0.33) |"),
             std::string::npos) << md;
   EXPECT_NE(md.find("| exp1 | A vs B, exact Mann-Whitney p | p | < 0.01 | "), std::string::npos) << md;
+}
+
+TEST(Report, ExplicitSceneSeedsNameTheSeedsAndCountThePairs) {
+  // --scene-seeds: the tables name each seed by its value, and the criteria table says how
+  // many (result, seed) pairs hold; with one experiment only, the others' results are "-".
+  ReportInput in;
+  in.command = "animat reproduce --scene-seeds 101-102 --experiments exp3_tmaze";
+  for (int k = 0; k < 2; ++k) {
+    SeedOutcome s{k, 101u + static_cast<std::uint64_t>(k), {}};
+    // seed 101: rights 15, 15, 3 of 15 at ratios 1, 1.5, 2 (both T-maze results hold); 102: all left.
+    s.experiments.push_back(choices("exp3_tmaze", 15, [k](int row) { return k == 0 ? (row < 2 ? 0 : 12) : 15; }, k));
+    in.seeds.push_back(s);
+  }
+  const std::string md = build_report(in).doc.markdown();
+  EXPECT_NE(md.find("ours, scene seed 101 [95 % CI]"), std::string::npos) << md;
+  EXPECT_NE(md.find("seed by seed (scene seed: yes / no / -)"), std::string::npos) << md;
+  EXPECT_NE(md.find("101: yes, 102: no"), std::string::npos) << md;
+  EXPECT_NE(md.find("The paper's experiments at scene seed 101"), std::string::npos) << md;
+  EXPECT_NE(md.find("2 of 4 (result, seed) pairs hold."), std::string::npos) << md;
+  EXPECT_EQ(md.find("index"), std::string::npos) << md;
 }
 
 TEST(Document, HtmlEscapesTextAndKeepsCodeSpans) {

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <stdexcept>
 
@@ -338,6 +340,32 @@ TEST(Experiment, SeedIndexReplacesEverySceneSeedDeterministically) {
     EXPECT_NE(k1.mappings[i].seed, own.mappings[i].seed);
   }
   EXPECT_NE(k1.runs[0].params.run.seed, own.runs[0].params.run.seed);
+}
+
+TEST(Experiment, ExplicitSceneSeedIsTheSceneFileWithThatSeed) {
+  // --scene-seeds S plans what a copy of the scenes folder with `seed` edited to S plans: the
+  // same scene seeds, mapping seeds and run seeds, at any seed index.
+  const std::string scenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+  const auto d = test::scratch_dir("scene_seed");
+  const std::filesystem::path edited = d / "scenes";
+  std::filesystem::create_directories(edited);
+  for (const auto& e : std::filesystem::directory_iterator(scenes)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    nlohmann::json j = nlohmann::json::parse(in);
+    j["seed"] = 101;
+    std::ofstream(edited / e.path().filename()) << j.dump(2);
+  }
+  for (const std::string name : {"exp1", "exp2_new", "exp3_tmaze"}) {
+    const ExperimentPlan file = plan_experiment(name, edited.string(), 1, 1.0, d.string());
+    const ExperimentPlan given = plan_experiment(name, scenes, 1, 1.0, d.string(), 3, false, 101);
+    ASSERT_EQ(file.scenes.size(), given.scenes.size());
+    for (std::size_t i = 0; i < file.scenes.size(); ++i) EXPECT_EQ(given.scenes[i].seed, 101u) << name;
+    ASSERT_EQ(file.mappings.size(), given.mappings.size());
+    for (std::size_t i = 0; i < file.mappings.size(); ++i) EXPECT_EQ(file.mappings[i].seed, given.mappings[i].seed) << name;
+    ASSERT_EQ(file.runs.size(), given.runs.size());
+    for (std::size_t i = 0; i < file.runs.size(); ++i) EXPECT_EQ(file.runs[i].params.run.seed, given.runs[i].params.run.seed) << name;
+  }
 }
 
 TEST(Experiment, EveryRowOfThePapersTableIsARowOfItsPlan) {

@@ -1,11 +1,14 @@
 // `animat experiment NAME`, `animat reproduce`, `animat merge DIR...`: the paper's protocols
 // over seeded runs (see sim/experiment.hpp); their analysis is sim/analysis.hpp, and reproduce's
 // report (all five experiments, optionally at several scene seeds) is report/report.hpp.
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -47,7 +50,64 @@ struct ExpArgs {
   int seeds = 1;       // reproduce: scene seed indices 0 .. seeds - 1
   int seed_index = 0;  // the one run_one plans with (sim::plan_experiment)
   bool map_per_test = false;  // experiments 2 and 3: each test from its own map
+  std::optional<std::uint64_t> scene_seed;  // set: every scene's `seed` replaced by it (run_one)
+  std::string scene_seeds, experiments;     // reproduce: --scene-seeds and --experiments as given
 };
+
+// A scene seed: decimal digits, below 10^19 (CLI11 would take "-1" as 2^64 - 1).
+std::optional<std::uint64_t> parse_seed(const std::string& t) {
+  if (t.empty() || t.find_first_not_of("0123456789") != std::string::npos || t.size() > 19) return std::nullopt;
+  return static_cast<std::uint64_t>(std::stoull(t));
+}
+
+// "101-132,140": the seeds and ranges of --scene-seeds, in order, each once.
+std::vector<std::uint64_t> parse_scene_seeds(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    return InputError("--scene-seeds", "expected seeds or ranges A-B separated by commas (" + why + "), got '" + text + "'");
+  };
+  const auto number = [&](const std::string& t) {
+    const auto v = parse_seed(t);
+    if (!v) throw bad("'" + t + "' is not a seed");
+    return *v;
+  };
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const auto dash = item.find('-');
+    const std::uint64_t lo = number(item.substr(0, dash)), hi = dash == std::string::npos ? lo : number(item.substr(dash + 1));
+    if (hi < lo) throw bad("the range " + item + " runs backwards");
+    if (hi - lo >= 10000 || seeds.size() + (hi - lo) >= 10000) throw bad("more than 10,000 seeds");
+    for (std::uint64_t v = lo;; ++v) {
+      if (!seen.insert(v).second) throw bad("seed " + std::to_string(v) + " twice");
+      seeds.push_back(v);
+      if (v == hi) break;
+    }
+  }
+  if (seeds.empty() || text.back() == ',') throw bad("no seed");
+  return seeds;
+}
+
+// "exp2_new,exp3_danger": --experiments, checked against sim::experiment_names() and run in
+// that order; empty: all of them.
+std::vector<std::string> parse_experiments(const std::string& text) {
+  const std::vector<std::string> all = sim::experiment_names();
+  if (text.empty()) return all;
+  std::set<std::string> asked;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    if (std::find(all.begin(), all.end(), item) == all.end()) {
+      std::string known;
+      for (const auto& n : all) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("--experiments", "unknown experiment '" + item + "' (known: " + known + ")");
+    }
+    asked.insert(item);
+  }
+  std::vector<std::string> v;
+  for (const auto& n : all)
+    if (asked.count(n)) v.push_back(n);
+  return v;
+}
 
 int default_jobs() { return std::max(1u, std::thread::hardware_concurrency()); }
 
@@ -117,19 +177,26 @@ void claim_folder(const std::string& out_dir, const nlohmann::ordered_json& meta
 // Stopped by a signal, it keeps every finished run and writes results that say how many are
 // missing (rows holds only finished runs).
 Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
-  const sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index, a.map_per_test);
+  const sim::ExperimentPlan plan =
+      sim::plan_experiment(name, a.scenes, a.runs, a.runs_scale, out_dir, a.seed_index, a.map_per_test, a.scene_seed);
   const int jobs = a.jobs > 0 ? a.jobs : default_jobs();
   auto [shard, shards] = a.shard.empty() ? std::pair{0, 1} : parse_shard(a.shard);
   const nlohmann::ordered_json meta = {{"experiment", name}, {"runs", a.runs}, {"runs_scale", a.runs_scale},
                                        {"scenes", a.scenes}, {"seed_index", a.seed_index}, {"shard", shard + 1},
                                        {"shards", shards}, {"total_runs", plan.runs.size()},
-                                       {"map_per_test", a.map_per_test}, {"plan", sim::plan_fingerprint(plan)},
+                                       {"map_per_test", a.map_per_test},
+                                       {"scene_seed", a.scene_seed ? nlohmann::json(*a.scene_seed) : nlohmann::json()},
+                                       {"plan", sim::plan_fingerprint(plan)},
                                        {"binary", sim::binary_fingerprint()}};
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
   claim_folder(out_dir, meta);
-  const std::string what = (a.seeds > 1 ? "seed " + std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) + " " : "") + name;
+  const std::string what = (a.seeds > 1 ? "seed " + (a.scene_seed ? std::to_string(*a.scene_seed) + " (" : "") +
+                                              std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) +
+                                              (a.scene_seed ? ") " : " ")
+                                        : "") +
+                           name;
   if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"), &stop::flag());
   if (stop::requested()) {
     std::fprintf(stderr, "animat experiment: stopped by a signal while building the maps; rerun the same command to resume\n");
@@ -178,10 +245,16 @@ void add_experiment_command(CLI::App& app, Action& run) {
   sub->add_option("--scenes", a->scenes, "folder of the scene files")->capture_default_str();
   sub->add_option("--shard", a->shard, "K/N: run only the K-th of N shares of the runs (combine with animat merge)");
   sub->add_flag("--map-per-test", a->map_per_test, "experiments 2 and 3: each test from its own map (its own mapping seed)");
-  sub->callback([a, &run] {
-    run = [a]() {
+  auto seed_text = std::make_shared<std::string>();
+  auto* seed_opt = sub->add_option("--scene-seed", *seed_text, "replace every scene's seed by S (as editing the scene files would)");
+  sub->callback([a, seed_text, seed_opt, &run] {
+    run = [a, seed_text, given = seed_opt->count() > 0]() {
       const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
       check_args(*a);
+      if (given) {
+        a->scene_seed = parse_seed(*seed_text);
+        if (!a->scene_seed) throw InputError("--scene-seed", "expected a seed (decimal digits, below 10^19), got '" + *seed_text + "'");
+      }
       const std::string out = a->out.empty() ? "out/" + a->name : a->out;
       const std::string md = run_one(*a, a->name, out).analysis.markdown;
       std::printf("%s\nanimat experiment: results in %s/ (runs.csv, results.json, results.md)\n", md.c_str(), out.c_str());
@@ -190,15 +263,17 @@ void add_experiment_command(CLI::App& app, Action& run) {
   });
 }
 
-// Output folder of one experiment at scene seed index k: DIR/NAME for k = 0, DIR/seed_K/NAME.
-std::string seed_dir(const std::string& out, int k, const std::string& name) {
-  return (k == 0 ? fs::path(out) / name : fs::path(out) / ("seed_" + std::to_string(k)) / name).string();
+// Output folder of one experiment at scene seed index k: DIR/NAME for k = 0, DIR/seed_K/NAME;
+// at an explicit scene seed S (--scene-seeds): DIR/scene_seed_S/NAME.
+std::string seed_dir(const std::string& out, const ExpArgs& a, const std::string& name) {
+  if (a.scene_seed) return (fs::path(out) / ("scene_seed_" + std::to_string(*a.scene_seed)) / name).string();
+  return (a.seed_index == 0 ? fs::path(out) / name : fs::path(out) / ("seed_" + std::to_string(a.seed_index)) / name).string();
 }
 
 // The outcome of one experiment already on disk (reproduce --report-only): its plan, the rows of
 // out_dir/runs.csv, and the analysis redone (results.json / results.md rewritten).
 Outcome load_one(const ExpArgs& a, const std::string& name, const std::string& out_dir) {
-  sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, 0, a.runs_scale, out_dir, a.seed_index, a.map_per_test);
+  sim::ExperimentPlan plan = sim::plan_experiment(name, a.scenes, 0, a.runs_scale, out_dir, a.seed_index, a.map_per_test, a.scene_seed);
   const std::string path = (fs::path(out_dir) / "runs.csv").string();
   std::ifstream f(path);
   if (!f) throw InputError(path, "cannot open (run `animat reproduce` with the same --out and --seeds first)");
@@ -217,7 +292,10 @@ void add_reproduce_command(CLI::App& app, Action& run) {
   auto a = std::make_shared<ExpArgs>();
   CLI::App* sub = app.add_subcommand("reproduce", "Run all five experiments and write one report");
   sub->add_option("--runs-scale", a->runs_scale, "multiply the paper's run counts by K")->capture_default_str();
-  sub->add_option("--seeds", a->seeds, "run every experiment at N scene seeds (the first: the scenes' own)")->capture_default_str();
+  auto* seeds = sub->add_option("--seeds", a->seeds, "run every experiment at N scene seeds (the first: the scenes' own)")->capture_default_str();
+  sub->add_option("--scene-seeds", a->scene_seeds, "run every experiment at these scene seeds instead, e.g. 101-132,140 (each replaces every scene's seed)")
+      ->excludes(seeds);
+  sub->add_option("--experiments", a->experiments, "only these experiments, e.g. exp2_new,exp3_tmaze (default: all five)");
   sub->add_flag("--map-per-test", a->map_per_test, "experiments 2 and 3: each test from its own map (its own mapping seed)");
   sub->add_option("--jobs", a->jobs, "worker threads (default: all cores)");
   sub->add_option("--out", a->out, "output directory")->default_str("out/reproduce");
@@ -228,17 +306,24 @@ void add_reproduce_command(CLI::App& app, Action& run) {
     run = [a, report_only]() {
       const stop::StopScope stop_scope;  // SIGINT/SIGTERM: finished runs kept, exit 130 / 143
       check_args(*a);
+      const std::vector<std::uint64_t> explicit_seeds = a->scene_seeds.empty() ? std::vector<std::uint64_t>{} : parse_scene_seeds(a->scene_seeds);
+      const std::vector<std::string> names = parse_experiments(a->experiments);
+      if (!explicit_seeds.empty()) a->seeds = static_cast<int>(explicit_seeds.size());
       const gfx::Module& figures = gfx::module();  // the report's charts (Cairo): loaded before any run
       const std::string out = a->out.empty() ? "out/reproduce" : a->out;
       std::ostringstream cmd;
-      cmd << "animat reproduce --runs-scale " << a->runs_scale << " --seeds " << a->seeds;
+      cmd << "animat reproduce --runs-scale " << a->runs_scale;
+      if (explicit_seeds.empty()) cmd << " --seeds " << a->seeds; else cmd << " --scene-seeds " << a->scene_seeds;
+      if (!a->experiments.empty()) cmd << " --experiments " << a->experiments;
       report::ReportInput in{cmd.str(), {}, std::nullopt};
       for (int k = 0; k < a->seeds && !stop::requested(); ++k) {
         ExpArgs ak = *a;
         ak.seed_index = k;
-        in.seeds.push_back({k, {}});
-        for (const auto& name : sim::experiment_names()) {
-          Outcome o = *report_only ? load_one(ak, name, seed_dir(out, k, name)) : run_one(ak, name, seed_dir(out, k, name));
+        if (!explicit_seeds.empty()) ak.scene_seed = explicit_seeds[static_cast<std::size_t>(k)];
+        in.seeds.push_back({k, ak.scene_seed, {}});
+        for (const auto& name : names) {
+          const std::string dir = seed_dir(out, ak, name);
+          Outcome o = *report_only ? load_one(ak, name, dir) : run_one(ak, name, dir);
           if (stop::requested()) break;  // an interrupted experiment's runs are not results
           if (k == 0 && name == "exp1") in.energy = energy_chart(o);
           in.seeds.back().experiments.push_back({name, std::move(o.plan), std::move(o.rows), std::move(o.analysis)});

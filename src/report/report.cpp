@@ -23,6 +23,12 @@ std::vector<const ExperimentOutcome*> across_seeds(const ReportInput& in, const 
   return v;
 }
 
+// How a seed is named in the tables: its index (0 = the scenes' own), or its explicit value.
+std::string seed_name(const SeedOutcome& s) {
+  return s.scene_seed ? std::to_string(*s.scene_seed) : std::to_string(s.seed_index);
+}
+std::string seed_title(const SeedOutcome& s) { return (s.scene_seed ? "scene seed " : "scene seed index ") + seed_name(s); }
+
 std::string value_text(double v, bool share) { return std::isfinite(v) ? fmt(v, share ? 2 : 1) : "-"; }
 
 std::string spread_text(const std::vector<double>& v, bool share) {
@@ -34,7 +40,11 @@ std::string spread_text(const std::vector<double>& v, bool share) {
 }
 
 void criteria_section(Report& r, const ReportInput& in) {
-  sim::Table t{{"experiment", "the paper's result", "scene seeds where ours shows it", "seed by seed (index: yes / no / -)"}, {}};
+  const bool named = !in.seeds.empty() && in.seeds.front().scene_seed;
+  sim::Table t{{"experiment", "the paper's result", "scene seeds where ours shows it",
+                std::string("seed by seed (") + (named ? "scene seed" : "index") + ": yes / no / -)"},
+               {}};
+  int pairs = 0, held = 0;
   for (const auto& c : paper_criteria()) {
     int yes = 0, asked = 0;
     std::string marks;
@@ -43,12 +53,14 @@ void criteria_section(Report& r, const ReportInput& in) {
       for (const auto& e : s.experiments)
         if (e.name == c.experiment) h = c.holds(e.analysis.results);
       if (h) ++asked, yes += *h;
-      marks += (marks.empty() ? "" : ", ") + std::to_string(s.seed_index) + ": " + (h ? (*h ? "yes" : "no") : "-");
+      marks += (marks.empty() ? "" : ", ") + seed_name(s) + ": " + (h ? (*h ? "yes" : "no") : "-");
     }
+    pairs += asked, held += yes;
     t.rows.push_back({c.experiment, c.text, std::to_string(yes) + " of " + std::to_string(asked), marks});
   }
   r.doc.heading(3, "The paper's qualitative results, seed by seed");
   r.doc.table(t);
+  r.doc.text(std::to_string(held) + " of " + std::to_string(pairs) + " (result, seed) pairs hold.");
 }
 
 std::string pooled_text(const Pooled& p) {
@@ -72,7 +84,7 @@ std::optional<double> paper_test_p(const ExperimentOutcome& o) {
 sim::Table summary_table(const ReportInput& in) {
   const bool many = in.seeds.size() > 1;
   const std::string n = std::to_string(in.seeds.size());
-  sim::Table t{{"experiment", "row", "measure", "paper", "ours, scene seed index 0 [95 % CI]", "vs paper"}, {}};
+  sim::Table t{{"experiment", "row", "measure", "paper", "ours, " + seed_title(in.seeds.front()) + " [95 % CI]", "vs paper"}, {}};
   if (many) t.header.insert(t.header.end(), {"pooled over " + n + " seeds [95 % CI]", "pooled vs paper", "spread over seeds: min to max (each seed)"});
   for (const auto& name : sim::experiment_names()) {
     const auto seeds = across_seeds(in, name);
@@ -122,7 +134,8 @@ Report build_report(const ReportInput& in) {
   r.doc.table(summary_table(in));
   if (in.seeds.size() > 1) criteria_section(r, in);
   const SeedOutcome& first = in.seeds.front();
-  r.doc.heading(2, "The paper's experiments at the scenes' own seeds (scene seed index " + std::to_string(first.seed_index) + ")");
+  r.doc.heading(2, first.scene_seed ? "The paper's experiments at " + seed_title(first)
+                                     : "The paper's experiments at the scenes' own seeds (" + seed_title(first) + ")");
   for (const auto& e : first.experiments) {
     r.doc.append(e.analysis.doc);
     const std::string stem = "figures/" + e.name;
@@ -135,9 +148,12 @@ Report build_report(const ReportInput& in) {
   }
   if (in.seeds.size() > 1) {
     r.doc.heading(2, "Robustness over " + std::to_string(in.seeds.size()) + " scene seeds");
-    r.doc.text("Scene seed index k > 0 replaces every scene's `seed` by one derived from it (sim::scene_seed), so each index builds "
-               "its own maps and draws its own runs; index 0 is the scenes' own seeds (the tables above). The pooled values and "
-               "the seed-by-seed results are in the summary at the top.");
+    r.doc.text(std::string(first.scene_seed ? "Each scene seed replaces every scene's `seed` (as editing the scene files would), so each "
+                                              "builds its own maps and draws its own runs; the tables above are the first seed's."
+                                            : "Scene seed index k > 0 replaces every scene's `seed` by one derived from it (sim::scene_seed), so "
+                                              "each index builds its own maps and draws its own runs; index 0 is the scenes' own seeds (the "
+                                              "tables above).") +
+               " The pooled values and the seed-by-seed results are in the summary at the top.");
     for (const auto& name : sim::experiment_names()) {
       const auto seeds = across_seeds(in, name);
       if (seeds.empty()) continue;

@@ -1,13 +1,15 @@
 // The reproduction report of `animat reproduce`: report.md and index.html (one Document, two
 // renderings) and the figures under figures/ (PNG + SVG + CSV each), from the outcomes of every
-// experiment at one or more scene seeds (sim::plan_experiment's seed_index). Seed index 0, the
-// scenes' own seeds, gives the main tables (paper beside ours, per-row tests, the paper's tests
+// experiment at one or more scene seeds (sim::plan_experiment's seed_index, or the explicit seeds
+// of `--scene-seeds`). Seed index 0, the scenes' own seeds (or the first explicit seed), gives the
+// main tables (paper beside ours, per-row tests, the paper's tests
 // on our data); with more seeds the report adds, per row, the pooled counts and the spread over
 // seeds (a table and a figure, one point per seed and the pooled value), and, per qualitative
 // result of the paper (issue 11's list, report/criteria.hpp), in how many seeds it appears.
 // Nothing here runs a simulation: the caller passes the rows (and an E/E_P trace for the
 // energy figure), so tests can feed small synthetic outcomes.
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +28,7 @@ struct ExperimentOutcome {
 
 struct SeedOutcome {
   int seed_index = 0;
+  std::optional<std::uint64_t> scene_seed;  // set: the scenes ran at this seed (`--scene-seeds`), not at an index
   std::vector<ExperimentOutcome> experiments;  // in sim::experiment_names() order; fewer if interrupted
 };
 

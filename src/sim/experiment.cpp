@@ -37,7 +37,7 @@ std::uint64_t run_seed(std::uint64_t scene_seed, const std::string& exp, int row
 int add_scene(ExperimentPlan& p, const std::string& dir, const std::string& file) {
   const std::string path = (fs::path(dir) / file).string();
   p.scenes.push_back(world::load_scene(path));
-  p.scenes.back().seed = scene_seed(p.scenes.back().seed, p.seed_index);
+  p.scenes.back().seed = p.scene_seed_value ? *p.scene_seed_value : scene_seed(p.scenes.back().seed, p.seed_index);
   p.scene_paths.push_back(path);
   return static_cast<int>(p.scenes.size()) - 1;
 }
@@ -99,10 +99,12 @@ std::uint64_t scene_seed(std::uint64_t own, int seed_index) {
 }
 
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
-                               double runs_scale, const std::string& out_dir, int seed_index, bool map_per_test) {
+                               double runs_scale, const std::string& out_dir, int seed_index, bool map_per_test,
+                               std::optional<std::uint64_t> scene_seed_value) {
   ExperimentPlan p;
   p.name = name;
   p.seed_index = seed_index;
+  p.scene_seed_value = scene_seed_value;
   p.map_per_test = map_per_test;
   if (name == "exp1") {
     const int sc = add_scene(p, scenes_dir, "exp1.json");

@@ -21,6 +21,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,7 @@ struct ExperimentPlan {
   std::vector<RunSpec> runs;
   std::vector<std::string> row_labels;
   int seed_index = 0;  // which of the scene seeds (see scene_seed)
+  std::optional<std::uint64_t> scene_seed_value;  // set: every scene's `seed` is this (--scene-seeds)
   bool map_per_test = false;  // every test of experiments 2 and 3 from its own map (own mapping seed)
 };
 
@@ -67,9 +69,11 @@ struct ExperimentPlan {
 // `seed`; k > 0 replaces it by scene_seed(seed, k): N indices give N maps and run sets
 // (`animat reproduce --seeds N`). map_per_test gives every test of experiments 2 and 3 a map
 // of its own (its own mapping seed) instead of one map per scene (`--map-per-test`).
+// scene_seed_value, when set, replaces every scene's `seed` by itself instead (as editing the
+// scene files would; `--scene-seeds`), whatever seed_index is.
 ExperimentPlan plan_experiment(const std::string& name, const std::string& scenes_dir, int runs_override,
                                double runs_scale, const std::string& out_dir, int seed_index = 0,
-                               bool map_per_test = false);
+                               bool map_per_test = false, std::optional<std::uint64_t> scene_seed_value = std::nullopt);
 // The k-th scene seed: the scene's own for k = 0, else derived from it (deterministic).
 std::uint64_t scene_seed(std::uint64_t own, int seed_index);
 
