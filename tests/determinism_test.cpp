@@ -27,7 +27,7 @@ using namespace animat::sim;
 namespace {
 
 constexpr long kTicks = 2000;  // 100 simulated seconds: the map grows, the loops select
-constexpr std::uint64_t kPinned = 0x6b5f90c1d8091941ull;  // session 10: Prox = min(1, run / 4)
+constexpr std::uint64_t kPinned = 0xb2ae313c038e36caull;  // session 15: the sonars' axis error in the scenes
 
 class Fnv1a {
  public:

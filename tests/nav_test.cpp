@@ -1054,10 +1054,19 @@ struct SceneRun {
 
 }  // namespace
 
-TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
-  // 20 min of Expl-driven exploration: coverage and localisation; then on to 2 h: the estimate
-  // stays bounded while dead reckoning drifts, and the map stops growing.
-  SceneRun run(11);
+namespace {
+
+// One 2-hour Expl-driven exploration of exp1 (the test driver, NavParams' defaults): coverage
+// after 20 min, the errors of the estimate, the most probable node and dead reckoning at 10-20
+// min and 100-120 min, and the map's growth over the last 30 min.
+struct ExplorationStats {
+  double covered = 0, worst_m = 0;  // share of reachable points within 1 m of a node; the farthest
+  double est = 0, node = 0, odo = 0, est_late = 0, odo_late = 0;  // median errors (m)
+  int late_growth = 0;
+};
+
+ExplorationStats explore_exp1(std::uint64_t seed) {
+  SceneRun run(seed);
   std::vector<double> en, ee, eo, ee_late, eo_late;
   double t_read = 0;
   std::vector<int> counts;
@@ -1074,29 +1083,49 @@ TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
   const FreeSpace fs(run.scene, 0.25, 0.2);
   const auto reach = fs.distances_from(run.start);
   int points = 0, covered = 0;
-  double worst = 0;
+  ExplorationStats st;
   for (int c = 0; c < fs.cells(); ++c) {
     if (!(reach[static_cast<std::size_t>(c)] < 1e300)) continue;
     const Vec2 q = fs.centre_of(c);
     double best = 1e9;
     for (const Vec2& n : run.node_places) best = std::min(best, std::hypot(n.x - q.x, n.y - q.y));
-    ++points, covered += best <= 1.0, worst = std::max(worst, best);
+    ++points, covered += best <= 1.0, st.worst_m = std::max(st.worst_m, best);
   }
   const int n20 = run.out().node_count;
   run.explore(6000.0, record);
-  std::printf("exp1: covered %d/%d reachable points after 20 min (worst %.2f m); median error 10-20 min: estimate "
+  st.covered = static_cast<double>(covered) / points;
+  st.est = median(ee), st.node = median(en), st.odo = median(eo), st.est_late = median(ee_late), st.odo_late = median(eo_late);
+  st.late_growth = run.out().node_count - counts[5400];
+  std::printf("exp1 seed %llu: covered %d/%d reachable points after 20 min (worst %.2f m); median error 10-20 min: estimate "
               "%.3f m, most probable node %.3f m, odometry %.3f m; 100-120 min: estimate %.3f m, odometry %.3f m; "
               "nodes at 10/20/60/90/120 min %d %d %d %d %d, %d loop closures\n",
-              covered, points, worst, median(ee), median(en), median(eo), median(ee_late), median(eo_late), counts[600],
-              n20, counts[3600], counts[5400], run.out().node_count, run.out().closures);
-  EXPECT_EQ(covered, points);
-  // Measured (printed above; src/nav/README.md): estimate 0.25 m at 10-20 min (dead reckoning
-  // alone 0.19 m), most probable node 0.36 m; 0.13 m at 100-120 min (dead reckoning 0.66 m).
-  EXPECT_LT(median(ee), 0.4);
-  EXPECT_LT(median(en), 0.6);    // + the node spacing
-  EXPECT_LT(median(ee_late), 0.4);  // bounded...
-  EXPECT_LT(median(ee_late), median(eo_late));  // ...while odometry drifts
-  EXPECT_LE(run.out().node_count - counts[5400], 5);  // the last 30 min add (almost) nothing
+              static_cast<unsigned long long>(seed), covered, points, st.worst_m, st.est, st.node, st.odo, st.est_late,
+              st.odo_late, counts[600], n20, counts[3600], counts[5400], run.out().node_count, run.out().closures);
+  return st;
+}
+
+}  // namespace
+
+TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
+  // 20 min of Expl-driven exploration: coverage and localisation; then on to 2 h: the estimate
+  // stays bounded while dead reckoning drifts, and the map stops growing. Over 8 seeds, as
+  // medians: at one seed each of these failed on some seed with either sonar (measured over
+  // seeds 11-18, session 15: without the sonar's axis error, full coverage at 5 of 8 seeds, the
+  // late estimate below dead reckoning at 6; with it, 6 and 7; src/nav/README.md).
+  std::vector<double> covered, worst, est, node, est_late, odo_late, growth;
+  for (std::uint64_t seed = 11; seed <= 18; ++seed) {
+    const ExplorationStats s = explore_exp1(seed);
+    covered.push_back(s.covered), worst.push_back(s.worst_m), est.push_back(s.est), node.push_back(s.node);
+    est_late.push_back(s.est_late), odo_late.push_back(s.odo_late), growth.push_back(s.late_growth);
+  }
+  EXPECT_GE(median(covered), 1.0);  // every reachable point within 1 m of a node on most seeds
+  EXPECT_LT(median(worst), 1.2);
+  EXPECT_GT(*std::min_element(covered.begin(), covered.end()), 0.8);  // no seed leaves a fifth of it unexplored
+  EXPECT_LT(median(est), 0.4);
+  EXPECT_LT(median(node), 0.6);  // + the node spacing
+  EXPECT_LT(median(est_late), 0.4);  // bounded...
+  EXPECT_LT(median(est_late), median(odo_late));  // ...while odometry drifts
+  EXPECT_LE(median(growth), 5);  // the last 30 min add (almost) nothing
 }
 
 TEST(NavScene, Exp1DisorientationAndGrowthWhileCirculating) {

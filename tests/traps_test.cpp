@@ -192,8 +192,9 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
   before.plan_danger_sigma_rad = 0.0;
   world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
-  then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7
-  then.sensors.prox_full_sectors = 7;
+  then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7, and sonars without
+  then.sensors.prox_full_sectors = 7;     // the axis error (the shipped scenes' since session 15)
+  then.noise.sonar_direction_rad = 0.0;
   EXPECT_GT(worst_estimate_error(then, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
   radius_only.lost_radius_m = ModelParams{}.nav.lost_radius_m;
@@ -203,12 +204,16 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
 
 namespace {
 
-// The true distance an exp1 condition-A run travels between from_s and to_s.
+// The true distance an exp1 condition-A run travels between from_s and to_s, with the sonars of
+// session 11, when the trap below was traced (no axis error: the shipped scenes have it since
+// session 15, and the same seed then makes another run).
 double distance_travelled(std::uint64_t seed, const nav::NavParams& nav, double from_s, double to_s) {
   SimParams p;
   p.run.seed = seed;
   p.model.nav = nav;
-  Simulation sim(shipped("exp1.json"), p);
+  world::Scene scene = shipped("exp1.json");
+  scene.noise.sonar_direction_rad = 0.0;
+  Simulation sim(scene, p);
   double d = 0.0, x = 0.0, y = 0.0;
   while (sim.state().t_s < to_s) {
     sim.tick();

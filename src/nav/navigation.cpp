@@ -51,6 +51,8 @@ void Navigation::set_map(TopoMap m) {
   frontier_dir_.clear();
   expl_dir_valid_ = false;
   ++version_;
+  if (params_.map_start_sigma_m > 0.0 && map_.size() > 0)
+    reset_pose(map_.nodes()[0].x_m, map_.nodes()[0].y_m, params_.map_start_sigma_m);
 }
 
 void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)); }

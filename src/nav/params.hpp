@@ -65,6 +65,10 @@ struct NavParams {
   double lost_after_s = 0.0;              // > 0: after this long with the most probable node's
   double lost_q_min = 8.0;                // match q above this, re-localise globally (lost)...
   double lost_radius_m = 0.0;             // ...among the nodes this near the estimate (0: all)
+  double map_start_sigma_m = 0.0;         // > 0: a loaded map (set_map) starts localised at its
+                                          // node 0, the mapping run's start and the tests', within
+                                          // this spread; 0: unknown until the first update
+                                          // localises globally from the perception
   double prune_relative = 1e-3;           // hypotheses below this fraction of the best are dropped
   int max_hypotheses = 32;                // at most this many anchors propagate
 

@@ -119,9 +119,10 @@ struct SalienceSpec {  // which appendix equations the control layer uses, and t
 
 struct NoiseParams {  // paper, "The animat": uniform errors within +-bound
   bool enabled = true;
-  // Extra random error of a sonar's axis (off by default: the paper's +-5 deg directional
-  // incertitude is the sonar's cone, SensorParams::sonar_cone_half_angle_rad).
-  double sonar_direction_rad = 0.0;
+  // Random error of a sonar's axis, uniform in +-bound: the paper's "directional incertitude of
+  // +-5 deg" is read as both this and the sonar's cone (SensorParams::sonar_cone_half_angle_rad);
+  // 0 until session 15 (src/sim/README.md, "The sonars' direction error").
+  double sonar_direction_rad = deg_to_rad(5.0);
   double sonar_distance_m = 0.10;
   double odometry_fraction = 0.05;
   double compass_rad = deg_to_rad(10.0);
