@@ -352,7 +352,7 @@ void expect_uniform(const Stats& s, double a, const char* what) {
 
 TEST(Noise, EverySensorWithinItsBoundWithTheStatedSpread) {
   json jn = box_scene();
-  jn["noise"] = {{"sonar_direction_deg", 5}};  // the optional axis error, off by default
+  jn["noise"] = {{"sonar_direction_deg", 5}};  // the axis error (the default since session 15)
   const Scene s = scene_of(jn);
   World w(s);
   w.set_pose({1.0, 2.0, 0.3});

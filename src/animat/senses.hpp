@@ -56,8 +56,9 @@
 // nearest one wins, as with a real sonar; computed exactly by clipping each wall to the
 // cone), plus an error uniform in +-0.10 m, clamped to [0, range]; nothing within the 5 m
 // range reads exactly 5 m. Resources are zones: sonars do not see them. An optional extra
-// random error of the axis (noise.sonar_direction_deg) is 0 by default. The paper's "+-"
-// errors are read as uniform within the bound.
+// random error of the axis (noise.sonar_direction_deg, +-5 deg by default since session 15: the
+// paper's incertitude read as both) turns the cone. The paper's "+-" errors are read as uniform
+// within the bound.
 // Odometry. The true path length since the previous read times (1 + e), e uniform in +-5 %.
 // Compass. The true heading plus an error uniform in +-10 deg, wrapped to (-pi, pi].
 // Random streams: one per sensor ("sonar", "odometry", "compass"), seeded from (seed, name)
