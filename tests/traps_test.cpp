@@ -193,7 +193,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.plan_danger_sigma_rad = 0.0;
   world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
   then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7, and sonars without
-  then.sensors.prox_full_sectors = 7;     // the axis error (the shipped scenes' since session 15)
+  then.sensors.prox_full_sectors = 7;     // the axis error (the scenes' default since session 15)
   then.noise.sonar_direction_rad = 0.0;
   EXPECT_GT(worst_estimate_error(then, before, 500.0), 5.0);  // the trap, reproduced
   nav::NavParams radius_only = before;
@@ -205,7 +205,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
 namespace {
 
 // The true distance an exp1 condition-A run travels between from_s and to_s, with the sonars of
-// session 11, when the trap below was traced (no axis error: the shipped scenes have it since
+// session 11, when the trap below was traced (no axis error: the scenes' default has it since
 // session 15, and the same seed then makes another run).
 double distance_travelled(std::uint64_t seed, const nav::NavParams& nav, double from_s, double to_s) {
   SimParams p;
