@@ -192,11 +192,12 @@ Outcome run_one(const ExpArgs& a, const std::string& name, const std::string& ou
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir)) throw InputError(out_dir, "cannot create the output directory");
   claim_folder(out_dir, meta);
-  const std::string what = (a.seeds > 1 ? "seed " + (a.scene_seed ? std::to_string(*a.scene_seed) + " (" : "") +
-                                              std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds) +
-                                              (a.scene_seed ? ") " : " ")
-                                        : "") +
-                           name;
+  // "seed 3/8 exp1", or with --scene-seeds "seed 103 (3/8) exp1".
+  std::string what = name;
+  if (a.seeds > 1) {
+    const std::string k = std::to_string(a.seed_index + 1) + "/" + std::to_string(a.seeds);
+    what = "seed " + (a.scene_seed ? std::to_string(*a.scene_seed) + " (" + k + ")" : k) + " " + name;
+  }
   if (!plan.mappings.empty()) sim::run_mappings(plan, jobs, progress_bar(what + " maps"), &stop::flag());
   if (stop::requested()) {
     std::fprintf(stderr, "animat experiment: stopped by a signal while building the maps; rerun the same command to resume\n");
