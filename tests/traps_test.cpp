@@ -28,10 +28,9 @@ world::Scene shipped(const std::string& file) {
   return world::load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + file);
 }
 
-// Runs a mapping simulation and returns how many links cross a wall, with their count.
-std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
-  const auto owned = mapping_simulation(scene, seed);
-  Simulation& sim = *owned;
+// Runs a simulation to duration_s and returns how many of its map's links cross a wall, with
+// their count.
+std::pair<int, int> crossing_links(Simulation& sim, const world::Scene& scene, double duration_s) {
   std::map<int, world::Vec2> born;  // node index -> true position at creation
   while (sim.state().t_s < duration_s) {
     sim.tick();
@@ -49,6 +48,12 @@ std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed
       }
   }
   return {crossings, static_cast<int>(links.size())};
+}
+
+// ...a mapping run of the scene.
+std::pair<int, int> crossing_links(const world::Scene& scene, std::uint64_t seed, double duration_s) {
+  const auto owned = mapping_simulation(scene, seed);
+  return crossing_links(*owned, scene, duration_s);
 }
 
 }  // namespace
@@ -116,6 +121,27 @@ TEST(MapLinks, NoLinkCrossesAWallInAnyShippedScene) {
     }
   }
   RecordProperty("links_checked", total);
+}
+
+// An exp 1 animat (condition A, run seed 15378213387034612978, session 15) died at 2272 s after
+// 900 s of pushing at the upper cross wall from the top room, 66 % of the time under the reflex:
+// its route ran along link 26-82 through that wall. Node 82 was made at 655.75 s in the top room,
+// 0.43 m above the wall; no checked link joined it, and link_isolated_to_anchor linked it to its
+// anchor, 26, in the corridor below (the animat had gone round). The fallback now takes only a
+// node either sonar sees free along the link (link_isolated_seen_free).
+TEST(MapLinks, TheExp1FallbackAcrossTheUpperCrossWallIsGone) {
+  const world::Scene scene = shipped("exp1.json");
+  auto crossings = [&](const nav::NavParams& nav) {
+    SimParams p;
+    p.run.seed = 15378213387034612978ull;
+    p.model.nav = nav;
+    Simulation sim(scene, p);
+    return crossing_links(sim, scene, 700.0).first;
+  };
+  nav::NavParams before = ModelParams{}.nav;
+  before.link_isolated_seen_free = false;
+  EXPECT_GE(crossings(before), 1);  // the trap, reproduced
+  EXPECT_EQ(crossings(ModelParams{}.nav), 0);
 }
 
 namespace {

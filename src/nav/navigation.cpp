@@ -94,6 +94,8 @@ const NavOutput& Navigation::update(const Perception& in) {
     return out_;
   }
   off_x_ += dx, off_y_ += dy;
+  if (anchor_ != path_anchor_) path_anchor_ = anchor_, path_m_ = 0.0;
+  path_m_ += std::abs(in.odometry_distance_m);
   const int nodes_before = map_.size();
   const std::size_t links_before = map_.links().size();
   if (map_.size() == 0) {  // the very first node: the start pose is the map's origin
@@ -300,6 +302,34 @@ bool Navigation::reachable_between(int i, int j) const {
   return free_m(j, dir + kPi) >= dist + params_.link_free_margin_m;
 }
 
+// A new node no checked link joins is linked to its anchor if the animat came from there (the
+// path since the anchor became the anchor within link_free_margin_m of the link's length) or
+// either node's sonar sees the link free; else to the nearest node within link_radius_m either
+// sonar sees free; else to none. An exp 1 animat died pushing at the upper cross wall along a
+// link to an anchor across it: the anchor had been adopted 0.78 m away and 0.16 m of travel
+// before (src/sim/README.md, "No trap").
+int Navigation::isolated_link_target(int from, int id) const {
+  const Node& n = map_.nodes()[static_cast<std::size_t>(id)];
+  auto dist = [&](int j) {
+    const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+    return std::hypot(o.x_m - n.x_m, o.y_m - n.y_m);
+  };
+  auto seen_free = [&](int j) {
+    const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+    const double dir = std::atan2(o.y_m - n.y_m, o.x_m - n.x_m), need = dist(j) + params_.link_free_margin_m;
+    return map_.node_sonar(id).chord_at(dir) >= need || map_.node_sonar(j).chord_at(dir + kPi) >= need;
+  };
+  const double path = path_anchor_ == from ? path_m_ : 0.0;
+  if (std::abs(path - dist(from)) <= params_.link_free_margin_m || seen_free(from)) return from;
+  int best = -1;
+  double best_d = params_.link_radius_m;
+  map_.for_each_within(n.x_m, n.y_m, params_.link_radius_m, [&](int j, double d) {
+    if (j == id || j == from || d >= best_d || !seen_free(j)) return;
+    best = j, best_d = d;
+  });
+  return best;
+}
+
 void Navigation::maybe_create(const Perception& in) {
   const Node& a = map_.nodes()[static_cast<std::size_t>(anchor_)];
   const double x = a.x_m + off_x_, y = a.y_m + off_y_;
@@ -330,8 +360,17 @@ void Navigation::maybe_create(const Perception& in) {
   });
   // A node no test joined (a doorway or a corner between its beams and the anchor's) keeps the
   // way the animat came: of 224 maps of the tests (seeds 101-132) only 118 had every goal node
-  // on a route from the start without it (src/sim/README.md, "No trap").
-  if (!linked && params_.link_isolated_to_anchor) map_.add_link(from, id, ox, oy);
+  // on a route from the start without it (src/sim/README.md, "No trap"). With
+  // link_isolated_seen_free, only a node it came from or a sonar sees free (isolated_link_target).
+  const int to = linked || !params_.link_isolated_to_anchor ? -1
+                 : params_.link_isolated_seen_free      ? isolated_link_target(from, id)
+                                                        : from;
+  if (to == from) {
+    map_.add_link(from, id, ox, oy);
+  } else if (to >= 0) {
+    const Node& o = map_.nodes()[static_cast<std::size_t>(to)];
+    map_.add_link(to, id, x - o.x_m, y - o.y_m);
+  }
   map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
   anchor_ = id;
   off_x_ = off_y_ = 0.0;

@@ -235,6 +235,12 @@ class Navigation {
   void remember_free(const Vec36& free_m, double x_m, double y_m);
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
+  // The node a new node no checked link joins is linked to (link_isolated_seen_free); -1: none.
+  int isolated_link_target(int from, int id) const;
+  // The odometric path travelled since path_anchor_ became the anchor: a link to the anchor is
+  // the way the animat came only if the path is about as long as the link.
+  int path_anchor_ = -1;
+  double path_m_ = 0.0;
   std::size_t frontier_cursor_ = 0;
   struct GoalField {
     std::vector<double> phi;  // path length to the place, from -decay ln w at its nodes

@@ -48,6 +48,9 @@ struct NavParams {
   bool link_isolated_to_anchor = false;  // ...except that a new node no checked link joins is
                                       // linked to its anchor (the way the animat came): the
                                       // tests' maps fell apart into pieces no route joined
+  bool link_isolated_seen_free = false;  // ...only if the animat came from it or either sonar
+                                      // sees the link free, else to the nearest node either sees
+                                      // free, else to none: an exp 1 anchor adopted across a wall
   bool link_sonar_chord = false;      // the dense-link test's free range along the link is the
                                       // chord through the two stored echoes either side of it
                                       // (SonarView::chord_at), not their interpolation

@@ -56,6 +56,7 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_keep_free_after_s = 10.0;   // ...on the spot
   p.frontier_sonar_min = true;    // no frontier seen past a wall corner (mapping runs stuck on one)
   p.link_isolated_to_anchor = true;  // no map in pieces (routes from the start to every goal)
+  p.link_isolated_seen_free = true;  // ...nor a link to an anchor across a wall (exp 1 deaths)
   p.expl_visited_m = 0.5;         // no novelty where the animat has been (exp1 deaths along a wall)
   p.plan_skip_passed = true;      // no plan pointing back at a node the animat has passed (T-maze)
   p.plan_danger_sigma_rad = 0.6;  // the danger inhibits the route past it, not 20 deg beside it
