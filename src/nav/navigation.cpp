@@ -45,6 +45,7 @@ void Navigation::set_map(TopoMap m) {
   p0_.clear();
   anchor_ = -1;
   off_x_ = off_y_ = 0.0;
+  path_anchor_ = -1;
   lost_ = map_.size() > 0;
   d_ = 0.0;
   frontier_cursor_ = 0;
@@ -73,6 +74,7 @@ void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {
   std::sort(p0_.begin(), p0_.end(), [](const Hyp& a, const Hyp& b) { return a.p > b.p; });
   if (static_cast<int>(p0_.size()) > params_.max_hypotheses) p0_.resize(static_cast<std::size_t>(params_.max_hypotheses));
   anchor_ = best;
+  path_anchor_ = -1;  // a placed pose: no path travelled from the anchor
   const Node& a = map_.nodes()[static_cast<std::size_t>(best)];
   off_x_ = x_m - a.x_m, off_y_ = y_m - a.y_m;
   lost_ = false;
@@ -307,7 +309,7 @@ bool Navigation::reachable_between(int i, int j) const {
 // either node's sonar sees the link free; else to the nearest node within link_radius_m either
 // sonar sees free; else to none. An exp 1 animat died pushing at the upper cross wall along a
 // link to an anchor across it: the anchor had been adopted 0.78 m away and 0.16 m of travel
-// before (src/sim/README.md, "No trap").
+// before (src/sim/README.md, "A new node's fallback link").
 int Navigation::isolated_link_target(int from, int id) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(id)];
   auto dist = [&](int j) {
