@@ -296,38 +296,41 @@ bool Navigation::reachable_between(int i, int j) const {
   const Node& b = map_.nodes()[static_cast<std::size_t>(j)];
   const double dist = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), dir = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
   if (dist > params_.link_radius_m) return false;
-  auto free_m = [&](int k, double d) {
-    const SonarView v = map_.node_sonar(k);
-    return params_.link_sonar_chord ? v.chord_at(d) : v.at(d);
-  };
-  if (free_m(i, dir) < dist + params_.link_free_margin_m) return false;
-  return free_m(j, dir + kPi) >= dist + params_.link_free_margin_m;
+  if (link_free_m(i, dir) < dist + params_.link_free_margin_m) return false;
+  return link_free_m(j, dir + kPi) >= dist + params_.link_free_margin_m;
+}
+
+double Navigation::link_free_m(int k, double dir_rad) const {
+  const SonarView v = map_.node_sonar(k);
+  return params_.link_sonar_chord ? v.chord_at(dir_rad) : v.at(dir_rad);
 }
 
 // A new node no checked link joins is linked to its anchor if the animat came from there (the
 // path since the anchor became the anchor within link_free_margin_m of the link's length) or
-// either node's sonar sees the link free; else to the nearest node within link_radius_m either
-// sonar sees free; else to none. An exp 1 animat died pushing at the upper cross wall along a
+// either node's sonar sees the link free; else to the nearest node either sonar sees free
+// (within 1.22 m, see below); else to none. An exp 1 animat died pushing at the upper cross wall along a
 // link to an anchor across it: the anchor had been adopted 0.78 m away and 0.16 m of travel
 // before (src/sim/README.md, "A new node's fallback link").
 int Navigation::isolated_link_target(int from, int id) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(id)];
-  auto dist = [&](int j) {
-    const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-    return std::hypot(o.x_m - n.x_m, o.y_m - n.y_m);
-  };
   auto seen_free = [&](int j) {
     const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-    const double dir = std::atan2(o.y_m - n.y_m, o.x_m - n.x_m), need = dist(j) + params_.link_free_margin_m;
-    return map_.node_sonar(id).chord_at(dir) >= need || map_.node_sonar(j).chord_at(dir + kPi) >= need;
+    const double dist = std::hypot(o.x_m - n.x_m, o.y_m - n.y_m);
+    const double dir = std::atan2(o.y_m - n.y_m, o.x_m - n.x_m), need = dist + params_.link_free_margin_m;
+    return link_free_m(id, dir) >= need || link_free_m(j, dir + kPi) >= need;
   };
+  const Node& a = map_.nodes()[static_cast<std::size_t>(from)];
+  const double to_anchor = std::hypot(a.x_m - n.x_m, a.y_m - n.y_m);
   const double path = path_anchor_ == from ? path_m_ : 0.0;
-  if (std::abs(path - dist(from)) <= params_.link_free_margin_m || seen_free(from)) return from;
+  if (std::abs(path - to_anchor) <= params_.link_free_margin_m || seen_free(from)) return from;
+  // for_each_within passes squared distances. The bound below compares them with link_radius_m
+  // itself, so the search reaches sqrt(1.5) = 1.22 m, not 1.5 m: a slip found in review, kept
+  // because every figure of session 16 was measured with it (src/sim/README.md).
   int best = -1;
-  double best_d = params_.link_radius_m;
-  map_.for_each_within(n.x_m, n.y_m, params_.link_radius_m, [&](int j, double d) {
-    if (j == id || j == from || d >= best_d || !seen_free(j)) return;
-    best = j, best_d = d;
+  double best_d2 = params_.link_radius_m;
+  map_.for_each_within(n.x_m, n.y_m, params_.link_radius_m, [&](int j, double d2) {
+    if (j == id || j == from || d2 >= best_d2 || !seen_free(j)) return;
+    best = j, best_d2 = d2;
   });
   return best;
 }

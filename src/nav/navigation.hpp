@@ -235,6 +235,7 @@ class Navigation {
   void remember_free(const Vec36& free_m, double x_m, double y_m);
   // Within link_radius_m and free for both nodes' sonars (the dense-link test).
   bool reachable_between(int i, int j) const;
+  double link_free_m(int k, double dir_rad) const;  // node k's free range for the link tests
   // The node a new node no checked link joins is linked to (link_isolated_seen_free); -1: none.
   int isolated_link_target(int from, int id) const;
   // The odometric path travelled since path_anchor_ became the anchor: a link to the anchor is
