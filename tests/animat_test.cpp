@@ -151,6 +151,48 @@ TEST(Camera, BothImagesCastTogetherEqualBruteForceBitForBit) {
   }
 }
 
+// Senses::read casts the images and sorts the sonars' walls again only when the place, the
+// segments or the walls changed: along reads that stay in place (turning), move, and remove or
+// restore a resource in place, each read equals a fresh Senses's read, bit for bit.
+TEST(Senses, ReadsKeptInPlaceEqualAFreshRead) {
+  RandomStream rng(13, "senses_kept_test");
+  for (const char* n : kShipped) {
+    const Scene s = shipped(n);
+    World w(s);
+    const FreeSpace fs(s);
+    Senses kept(s);
+    kept.set_noise(false);
+    Vec2 p{s.start.x_m, s.start.y_m};
+    for (int i = 0; i < 200; ++i) {
+      const double u = rng.uniform(0, 1);
+      if (u < 0.3) {  // a move
+        const Vec2 q{p.x + rng.uniform(-0.05, 0.05), p.y + rng.uniform(-0.05, 0.05)};
+        if (fs.free(q)) p = q;
+      } else if (u < 0.4 && !w.resources().empty()) {  // a resource removed or restored in place
+        const int r = static_cast<int>(rng.uniform(0, 1) * static_cast<double>(w.resources().size())) %
+                      static_cast<int>(w.resources().size());
+        w.set_removed(r, !w.resources()[static_cast<std::size_t>(r)].removed);
+      }
+      w.set_pose({p.x, p.y, rng.uniform(-kPi, kPi)});  // in place, another heading
+      Perception a, b;
+      kept.read(w, a);
+      Senses fresh(s);
+      fresh.set_noise(false);
+      fresh.reset_odometry(w);
+      fresh.read(w, b);
+      ASSERT_EQ(kept.camera_image().gray, fresh.camera_image().gray) << n << " read " << i;
+      ASSERT_EQ(kept.camera_image().resource, fresh.camera_image().resource) << n << " read " << i;
+      ASSERT_EQ(0, std::memcmp(kept.camera_image().distance_m.data(), fresh.camera_image().distance_m.data(),
+                               sizeof(double) * kCameraSectors))
+          << n << " read " << i;
+      ASSERT_EQ(0, std::memcmp(a.prox.data(), b.prox.data(), sizeof a.prox)) << n << " read " << i;
+      ASSERT_EQ(0, std::memcmp(a.mprox.data(), b.mprox.data(), sizeof a.mprox)) << n << " read " << i;
+      ASSERT_EQ(0, std::memcmp(a.sonar_m.data(), b.sonar_m.data(), sizeof a.sonar_m)) << n << " read " << i;
+      ASSERT_EQ(a.camera_gray, b.camera_gray) << n << " read " << i;
+    }
+  }
+}
+
 TEST(Camera, AResourceAtACorridorsEndIsSeenThoughItsSideWallIsNearerAtTheSectorsEdge) {
   // The T-maze at ratio 1.5, from the junction (a position an animat passed on its way left,
   // session 9's trace): the right branch's E (3.74 m) fills most of sector 1 (5..15 deg), whose

@@ -1,7 +1,10 @@
 #include "animat/senses.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace animat {
@@ -57,6 +60,26 @@ double wrap_2pi_near(double a) {
   if (a >= world::kTwoPi) a -= world::kTwoPi;
   if (a >= world::kTwoPi) a -= world::kTwoPi;
   return a;
+}
+
+// Whether two points have the same bits (== would take -0 for +0).
+bool same_bits(Vec2 a, Vec2 b) {
+  return std::bit_cast<std::uint64_t>(a.x) == std::bit_cast<std::uint64_t>(b.x) &&
+         std::bit_cast<std::uint64_t>(a.y) == std::bit_cast<std::uint64_t>(b.y);
+}
+
+// Whether two lists of segments have the same bits (VisualSegment has no padding).
+static_assert(sizeof(world::VisualSegment) == 4 * sizeof(double) + 2 * sizeof(int));
+bool same_bits(const std::vector<world::VisualSegment>& a, const std::vector<world::VisualSegment>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0);
+}
+
+// Whether `ends` holds the walls' end points, a then b of each, with the same bits.
+bool same_ends(const std::vector<world::Wall>& walls, const std::vector<Vec2>& ends) {
+  if (ends.size() != 2 * walls.size()) return false;
+  for (std::size_t i = 0; i < walls.size(); ++i)
+    if (!same_bits(walls[i].a, ends[2 * i]) || !same_bits(walls[i].b, ends[2 * i + 1])) return false;
+  return true;
 }
 
 // Sorts (distance, index) pairs by distance: few moves when they are nearly sorted already.
@@ -283,7 +306,18 @@ Senses::Senses(const world::Scene& scene, std::uint64_t seed)
 // The walls within range, nearest first, with the distance to their nearest point. The walls are
 // taken in the last read's order and re-sorted by insertion (the animat moves 2 cm a tick); the
 // order among equal distances does not matter, since each sonar takes the least distance.
+// At the last read's place, with the same walls and range, the list is the last read's (the
+// distances are the same, and re-sorting a sorted list moves nothing): kept as it is.
 void Senses::sort_walls(const std::vector<world::Wall>& walls, Vec2 p, double range_m) {
+  const bool walls_same = walls_valid_ && same_ends(walls, walls_ends_);
+  if (walls_same && same_bits(p, walls_place_) &&
+      std::bit_cast<std::uint64_t>(range_m) == std::bit_cast<std::uint64_t>(walls_range_))
+    return;
+  if (!walls_same) {
+    walls_ends_.clear();
+    for (const auto& w : walls) walls_ends_.push_back(w.a), walls_ends_.push_back(w.b);
+  }
+  walls_place_ = p, walls_range_ = range_m, walls_valid_ = true;
   if (wall_order_.size() != walls.size()) {
     wall_order_.resize(walls.size());
     for (std::size_t i = 0; i < walls.size(); ++i) wall_order_[i] = static_cast<int>(i);
@@ -322,7 +356,16 @@ void Senses::read(const world::World& w, Perception& out) {
   const Vec2 p{pose.x_m, pose.y_m};
   out.t_s = w.time_s();
 
-  Camera::capture_both(w.visual_segments(), p, camera_, image_, prox_camera_, prox_image_);
+  // The camera is world-stabilised: its images depend on the place and the segments only. The
+  // animat stands still in ~40 % of exp1's ticks (it turns in place, or reloads), and there the
+  // last read's images are this read's: cast only when the place or a segment changed, bit for bit.
+  const auto& segs = w.visual_segments();
+  const bool segs_same = image_valid_ && same_bits(segs, image_segments_);
+  if (!segs_same || !same_bits(p, image_place_)) {
+    if (!segs_same) image_segments_ = segs;
+    Camera::capture_both(segs, p, camera_, image_, prox_camera_, prox_image_);
+    image_place_ = p, image_valid_ = true;
+  }
   for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
   std::array<double, kCameraSectors> prox_gray;
   for (int k = 0; k < kCameraSectors; ++k) prox_gray[k] = prox_image_.gray[k];

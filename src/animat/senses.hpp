@@ -32,7 +32,10 @@
 // rays are intersected with it, keeping the nearest hit per ray; segments are cast nearest
 // first (the last read's order re-sorted), and a ray already nearer than a segment skips it.
 // The two images are cast together (Camera::capture_both): one order and one pair of end angles
-// per segment for both.
+// per segment for both. Senses::read casts them only when the place or a segment changed (bit
+// for bit) since its last read: the animat stands still in ~40 % of exp1's ticks (it turns in
+// place, or reloads), and the images depend on nothing else. The sonars' walls, likewise, are
+// sorted again only when the place or a wall changed.
 // The result is identical, bit for bit, to intersecting every ray with every segment
 // (camera_brute_force below, used by the tests), at a fraction of the cost.
 //
@@ -165,6 +168,15 @@ class Senses {
   double sonar_half_angle_rad_, sonar_sin_, sonar_cos_;
   std::vector<std::pair<double, int>> walls_near_;
   std::vector<int> wall_order_, walls_far_;  // the last read's order of all walls; scratch
+  // The place and the segments of the last capture (read() casts again only when either
+  // changed, bit for bit), and the place and walls of the last sort_walls.
+  world::Vec2 image_place_;
+  std::vector<world::VisualSegment> image_segments_;
+  bool image_valid_ = false;
+  world::Vec2 walls_place_;
+  double walls_range_ = 0;
+  std::vector<world::Vec2> walls_ends_;
+  bool walls_valid_ = false;
   void sort_walls(const std::vector<world::Wall>& walls, world::Vec2 p, double range_m);
   double sonar_truth(const std::vector<world::Wall>& walls, world::Vec2 p, double axis_rad, double range_m) const;
 };
