@@ -54,18 +54,36 @@ TEST(Angles, TheTwoWrapsKeepTheirIntervals) {
   EXPECT_DOUBLE_EQ(rad_to_deg(deg_to_rad(75.0)), 75.0);
 }
 
-TEST(Angles, FmodTwoPiIsStdFmodBitForBit) {
-  // Its fast paths (|a| < 4 pi) and the library call must agree in every bit, sign of 0 included.
-  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-  std::vector<double> as = {0.0, -0.0, kTwoPi, -kTwoPi, 2.0 * kTwoPi, -2.0 * kTwoPi, 1e300, -7e5};
-  for (double edge : {kTwoPi, 2.0 * kTwoPi, kPi})
-    for (double a : {edge, -edge})
-      as.insert(as.end(), {std::nextafter(a, 0.0), std::nextafter(a, 2.0 * a)});
+namespace {
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+// Angles for the wraps' fast paths: zeros, the edges +-e and their neighbours on both sides,
+// far ones, and 200,000 uniform in +-5 turns.
+std::vector<double> angles_around(std::initializer_list<double> edges) {
+  std::vector<double> as = {0.0, -0.0, 1e300, -7e5};
+  for (double edge : edges)
+    for (double a : {edge, -edge}) as.insert(as.end(), {a, std::nextafter(a, 0.0), std::nextafter(a, 2.0 * a)});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-5.0 * kTwoPi, 5.0 * kTwoPi);
   for (int i = 0; i < 200000; ++i) as.push_back(u(rng));
-  for (double a : as) ASSERT_EQ(bits(fmod_two_pi(a)), bits(std::fmod(a, kTwoPi))) << a;
+  return as;
+}
+}  // namespace
+
+TEST(Angles, FmodTwoPiIsStdFmodBitForBit) {
+  // Its fast paths (|a| < 4 pi) and the library call must agree in every bit, sign of 0 included.
+  for (double a : angles_around({kTwoPi, 2.0 * kTwoPi, kPi})) ASSERT_EQ(bits(fmod_two_pi(a)), bits(std::fmod(a, kTwoPi))) << a;
   EXPECT_TRUE(std::isnan(fmod_two_pi(INFINITY)));
+}
+
+TEST(Angles, WrapPiIsStdRemainderBitForBit) {
+  // Its fast paths (|a| < 3 pi) and the library call must agree in every bit, sign of 0 included.
+  auto reference = [](double a) {
+    a = std::remainder(a, kTwoPi);
+    return a <= -kPi ? a + kTwoPi : a;
+  };
+  for (double a : angles_around({kPi, kTwoPi, 3.0 * kPi, 2.0 * kTwoPi})) ASSERT_EQ(bits(wrap_pi(a)), bits(reference(a))) << a;
+  EXPECT_TRUE(std::isnan(wrap_pi(INFINITY)));
+  EXPECT_TRUE(std::isnan(wrap_pi(NAN)));
 }
 
 TEST(EventKind, EveryKindHasOneNameAndBack) {

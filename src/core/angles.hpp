@@ -17,9 +17,15 @@ inline constexpr double kTwoPi = 2.0 * kPi;
 inline constexpr double deg_to_rad(double d) { return d * (kPi / 180.0); }
 inline constexpr double rad_to_deg(double r) { return r * (180.0 / kPi); }
 
-// Into (-pi, pi] (world, senses, control, sim).
+// Into (-pi, pi] (world, senses, control, sim). std::remainder(a, 2 pi), bit for bit, without
+// the library call for |a| < 3 pi: remainder is a - n 2 pi, exactly, n the integer nearest
+// a / 2 pi (ties to even); that is a itself for |a| <= pi (n = 0; |a| = pi is a tie) and
+// +-(|a| - 2 pi) with a's sign for pi < |a| < 3 pi, a subtraction that is exact (Sterbenz:
+// pi <= |a| <= 4 pi), and a zero with a's sign at |a| = 2 pi, as remainder's. The sonars' axes
+// (heading + i 45 deg) are all that small.
 inline double wrap_pi(double a) {
-  a = std::remainder(a, kTwoPi);
+  const double m = std::abs(a);
+  if (!(m <= kPi)) a = m < 3.0 * kPi ? (a > 0 ? m - kTwoPi : -(m - kTwoPi)) : std::remainder(a, kTwoPi);
   return a <= -kPi ? a + kTwoPi : a;
 }
 
