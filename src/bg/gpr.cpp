@@ -120,11 +120,13 @@ ANIMAT_INLINE void clamp01(V& y) {
   y = zero > m ? zero : m;
 }
 #endif
-// {p[0], p[1], q[0], q[1]}: two channels of two vectors in one block.
+// {p[0], p[1], q[0], q[1]}: two channels of two vectors in one block. Concatenated by a shuffle:
+// the AVX2 copy then loads two halves and inserts one (3 instructions; v4d{a[0], a[1], b[0],
+// b[1]} took 5, the halves loaded by lanes).
 ANIMAT_INLINE void load_pairs(v4d& v, const double* p, const double* q) {
   v2d a, b;
   load(a, p), load(b, q);
-  v = v4d{a[0], a[1], b[0], b[1]};
+  v = __builtin_shufflevector(a, b, 0, 1, 2, 3);
 }
 
 // Unscaled circular lateral sums D_i = sum_j d(i,j) y_j of two output vectors at once (D1 and
