@@ -377,7 +377,8 @@ TEST(Step, PersistenceInsideTheStepEqualsSumThenStepBitForBit) {
     step_with_persistence(cm, fused, ed, ev, pr.dorsal_persistence, pr.ventral_persistence, fd, fv);
     ASSERT_TRUE((fd == sd).all() && (fv == sv).all()) << it;
   }
-  // A run of 50 steps in one call (the simulation's tick) equals 50 calls of one step.
+  // A run of 50 steps in one call (the simulation's tick) equals 50 calls of one step, the
+  // inputs (stored by the run's last step only) included.
   CoupledState one_by_one = fused, at_once = fused;
   Eigen::ArrayXd od, ov, ad, av;
   for (int it = 0; it < 50; ++it)
@@ -386,8 +387,10 @@ TEST(Step, PersistenceInsideTheStepEqualsSumThenStepBitForBit) {
   ASSERT_TRUE((od == ad).all() && (ov == av).all());
   for (int n = 0; n < kNucleusCount; ++n)
     ASSERT_TRUE((one_by_one.dorsal.y[n] == at_once.dorsal.y[n]).all() &&
+                (one_by_one.dorsal.input[n] == at_once.dorsal.input[n]).all() &&
                 (one_by_one.ventral.a[n] == at_once.ventral.a[n]).all() &&
-                (one_by_one.ventral.y[n] == at_once.ventral.y[n]).all())
+                (one_by_one.ventral.y[n] == at_once.ventral.y[n]).all() &&
+                (one_by_one.ventral.input[n] == at_once.ventral.input[n]).all())
         << kNucleusNames[n];
   for (int n = 0; n < kNucleusCount; ++n) {
     for (int k = 0; k < 2; ++k) ASSERT_EQ(fused.dorsal.y[n][k], ref.dorsal.y[n][k]) << kNucleusNames[n] << " " << k;

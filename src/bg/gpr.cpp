@@ -232,12 +232,14 @@ struct Pass {
 // through the nested select. Two instructions where GCC made the select four (two compares,
 // a blend, an and-not). kUnit (LoopModel::unit_weights(): the paper's slopes of 1 and
 // thresholds of 0) leaves out the products by 1 and the differences with 0, which change no
-// value (1 * x and x - 0 are x, bit for bit).
-template <int nu, bool kUnit, class V>
+// value (1 * x and x - 0 are x, bit for bit). kInputs: the input is stored (LoopState::input,
+// the last step's inputs); a run of steps stores them at its last step only, since no step reads
+// them (the striatal pass reads D1's and D2's lateral sums, which each step writes first).
+template <int nu, bool kUnit, bool kInputs, class V>
 ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
   constexpr bool kSlopeOne = kUnit && nu != VL && nu != TRN, kEpsZero = kUnit && (nu == TRN || nu == P);
   const Nucleus& u = c.u[nu];
-  store(u.in + i, input);
+  if constexpr (kInputs) store(u.in + i, input);
   V a0;
   load(a0, u.a + i);
   const V ai = a0 + (input - a0) * c.k;
@@ -255,38 +257,38 @@ ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
 // v8d), each group's inputs then its updates. Run in this order, every input reads outputs
 // of the previous step only: the thalamic group reads EP/SNr (updated by the pallidal group
 // after it), the pallidal group reads D1 and D2 (updated by the striatal group after it).
-template <class V, bool kUnit>
+template <class V, bool kUnit, bool kInputs>
 ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
   V yep, yvl, ytrn, yp;
   load(yep, c.u[EP].y + i), load(yvl, c.u[VL].y + i), load(ytrn, c.u[TRN].y + i), load(yp, c.u[P].y + i);
   const V in_vl = ANIMAT_W(c.w_p_vl, yp) - ANIMAT_W(c.w_ep_vl, yep) - c.w_trn_vl * (c.trn_sum - ytrn);
   const V in_trn = ANIMAT_W(c.w_vl_trn, yvl) + ANIMAT_W(c.w_p_trn, yp);
   const V in_p = ANIMAT_W(c.w_vl_p, yvl);
-  euler<VL, kUnit>(c, i, in_vl);
-  euler<TRN, kUnit>(c, i, in_trn);
-  euler<P, kUnit>(c, i, in_p);
+  euler<VL, kUnit, kInputs>(c, i, in_vl);
+  euler<TRN, kUnit, kInputs>(c, i, in_trn);
+  euler<P, kUnit, kInputs>(c, i, in_p);
 }
 // (-w) * y with w = 1 is -y for every finite y; only a NaN's sign bit could differ, and a NaN
 // stops the run (NonFiniteState).
-template <class V, bool kUnit>
+template <class V, bool kUnit, bool kInputs>
 ANIMAT_INLINE void pallidal_block(const Pass& c, int i) {  // STN, GP, EP/SNr
   V sv, yd1, yd2, ygp;
   load(sv, c.S + i), load(yd1, c.u[D1].y + i), load(yd2, c.u[D2].y + i), load(ygp, c.u[GP].y + i);
   const V in_stn = sv - ANIMAT_W(c.w_gp_stn, ygp);
   const V in_gp = (kUnit ? -yd2 : -c.w_d2_gp * yd2) + c.gp_common;
   const V in_ep = (kUnit ? -yd1 : -c.w_d1_ep * yd1) - c.w_gp_ep * ygp + c.ep_common;
-  euler<STN, kUnit>(c, i, in_stn);
-  euler<GP, kUnit>(c, i, in_gp);
-  euler<EP, kUnit>(c, i, in_ep);
+  euler<STN, kUnit, kInputs>(c, i, in_stn);
+  euler<GP, kUnit, kInputs>(c, i, in_gp);
+  euler<EP, kUnit, kInputs>(c, i, in_ep);
 }
-template <class V, bool kUnit>
+template <class V, bool kUnit, bool kInputs>
 ANIMAT_INLINE void striatal_block(const Pass& c, int i) {  // D1, D2
   V sv, l1, l2;
   load(sv, c.S + i), load(l1, c.u[D1].in + i), load(l2, c.u[D2].in + i);  // the lateral sums
   const V in_d1 = c.g1 * sv - c.lat * l1;
   const V in_d2 = c.g2 * sv - c.lat * l2;
-  euler<D1, kUnit>(c, i, in_d1);
-  euler<D2, kUnit>(c, i, in_d2);
+  euler<D1, kUnit, kInputs>(c, i, in_d1);
+  euler<D2, kUnit, kInputs>(c, i, in_d2);
 }
 #undef ANIMAT_W
 // The salience of this step from the previous step's y_P (with persistence). A pass of its own:
@@ -348,7 +350,7 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
 }
 
 // One step of a loop on its Pass (init_pass): the lateral sums, the STN and TRN sums, the passes.
-template <class Wide, bool kPersist, bool kUnit>
+template <class Wide, bool kPersist, bool kUnit, bool kInputs>
 ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
   auto& I = s.input;
   const GprParams& p = m.params();
@@ -369,16 +371,16 @@ ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double e
   c.trn_sum = trn_sum;
   if constexpr (kPersist)
     for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
 }
 
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
   Pass c;
   init_pass(c, m, s, S, kPersist);
-  step_pass<Wide, kPersist, kUnit>(m, s, c, extra_ep_input);
+  step_pass<Wide, kPersist, kUnit, true>(m, s, c, extra_ep_input);
 }
 
 // The dorsal STN sum of the previous step as Eigen's sum() gives it: for one or two channels a
@@ -390,7 +392,7 @@ ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
 
 // The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
 // on, and feeds the ventral EP/SNr.
-// `steps` of them, each loop's Pass set once.
+// `steps` of them, each loop's Pass set once; the inputs stored at the last (euler).
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
                                 const Salience& ventral, int steps) {
@@ -398,11 +400,15 @@ ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Sa
   init_pass(cd, m.dorsal, s.dorsal, dorsal, kPersist);
   init_pass(cv, m.ventral, s.ventral, ventral, kPersist);
   const double w_trans_stn = m.ventral.params().w_trans_stn;
-  for (int k = 0; k < steps; ++k) {
+  for (int k = 1; k < steps; ++k) {
     const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-    step_pass<Wide, kPersist, kUnit>(m.dorsal, s.dorsal, cd, 0.0);
-    step_pass<Wide, kPersist, kUnit>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+    step_pass<Wide, kPersist, kUnit, false>(m.dorsal, s.dorsal, cd, 0.0);
+    step_pass<Wide, kPersist, kUnit, false>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
   }
+  if (steps < 1) return;
+  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
+  step_pass<Wide, kPersist, kUnit, true>(m.dorsal, s.dorsal, cd, 0.0);
+  step_pass<Wide, kPersist, kUnit, true>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
