@@ -365,8 +365,9 @@ ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double e
     lateral_sum(m, s.y[D2], I[D2]);
   }
   double stn_sum = 0.0, trn_sum = 0.0;
-  for (int i = 0; i < n; ++i) stn_sum += c.u[STN].y[i];
-  for (int i = 0; i < n; ++i) trn_sum += c.u[TRN].y[i];
+  // Each sum in channel order; the two in one loop, two independent chains.
+  const double *y_stn = c.u[STN].y, *y_trn = c.u[TRN].y;
+  for (int i = 0; i < n; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
   c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
   c.trn_sum = trn_sum;
   if constexpr (kPersist)
