@@ -159,10 +159,12 @@ ANIMAT_INLINE void circular_pair(int n, const double* dist2, const double* ya, c
   const v2d total = {t[0] + t[1], t[2] + t[3]};
   v2d dfirst = {d[0] + d[1], d[2] + d[3]}, w = {w4[0] + w4[1], w4[2] + w4[3]};
   v2d dsecond = static_cast<double>(half) * total - dfirst;  // D_{N/2} = (N/2) T - D_0
-  for (int i = 0;; ++i) {
+  // Unrolled by 4: a quarter of the loop's counting and branching (the same operations, in order).
+  int i = 0;
+#pragma GCC unroll 4
+  for (; i + 1 < half; ++i) {
     oa[i] = dfirst[0], ob[i] = dfirst[1];
     oa[i + half] = dsecond[0], ob[i + half] = dsecond[1];
-    if (i + 1 == half) break;
     // Second half's window is the complement of the first's: A_{i+N/2} = T - A_i, so its
     // increment is the first's negated (exactly: fl(2w - T) = -fl(T - 2w)).
     const v2d step = total - 2.0 * w;
@@ -171,6 +173,8 @@ ANIMAT_INLINE void circular_pair(int n, const double* dist2, const double* ya, c
     // Slide the window from (i+1 .. i+half) to (i+2 .. i+half+1); i + half + 1 < n here.
     w += v2d{ya[i + half + 1], yb[i + half + 1]} - v2d{ya[i + 1], yb[i + 1]};
   }
+  oa[i] = dfirst[0], ob[i] = dfirst[1];
+  oa[i + half] = dsecond[0], ob[i + half] = dsecond[1];
 }
 
 }  // namespace
