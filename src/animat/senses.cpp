@@ -6,6 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace animat {
 
@@ -38,6 +41,46 @@ void sectors_from_rays(const std::vector<world::VisualSegment>& segs, int n, con
     out.gray[k] = which < 0 ? 0 : segs[static_cast<std::size_t>(which)].gray;
     out.resource[k] = which < 0 ? -1 : segs[static_cast<std::size_t>(which)].resource;
   }
+}
+
+// sectors_from_rays for a capture: the same least distance and segment per sector, for the
+// shipped cameras' N rays per sector without the loop over a run-time count. N = 1 (Prox's): the
+// ray itself. N = 8 (the map's), on SSE2, two rays at a time: the least distance by minpd (exact;
+// no distance is NaN, and which of two zeros it returns does not matter), then the first ray
+// equal to it, which is the ray the scalar loop's strict < keeps, and its distance.
+template <int N>
+void sectors_of_capture(const std::vector<world::VisualSegment>& segs, const std::vector<double>& t,
+                        const std::vector<int>& seg, CameraImage& out) {
+  for (int k = 0; k < kCameraSectors; ++k) {
+    const double* tk = t.data() + static_cast<std::size_t>(k * N);
+    int j = 0;
+    if constexpr (N > 1) {
+      __m128d m2 = _mm_min_pd(_mm_loadu_pd(tk), _mm_loadu_pd(tk + 2));
+      m2 = _mm_min_pd(m2, _mm_min_pd(_mm_loadu_pd(tk + 4), _mm_loadu_pd(tk + 6)));
+      const __m128d mm = _mm_min_pd(m2, _mm_unpackhi_pd(m2, m2));
+      const __m128d m = _mm_unpacklo_pd(mm, mm);
+      const int lo = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(tk), m)) |
+                     _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(tk + 2), m)) << 2;
+      const int hi = _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(tk + 4), m)) |
+                     _mm_movemask_pd(_mm_cmpeq_pd(_mm_loadu_pd(tk + 6), m)) << 2;
+      j = __builtin_ctz(lo | hi << 4);  // the first ray at the least distance (one of the 8 is)
+    }
+    if (!(tk[j] < kInf)) {  // no ray of the sector hit (all at infinity; j = 0 then)
+      out.distance_m[k] = kInf, out.gray[k] = 0, out.resource[k] = -1;
+      continue;
+    }
+    const auto& sg = segs[static_cast<std::size_t>(seg[static_cast<std::size_t>(k * N + j)])];
+    out.distance_m[k] = tk[j], out.gray[k] = sg.gray, out.resource[k] = sg.resource;
+  }
+}
+
+void sectors_of_capture(const std::vector<world::VisualSegment>& segs, int n, const std::vector<double>& t,
+                        const std::vector<int>& seg, CameraImage& out) {
+  if (n == 1) return sectors_of_capture<1>(segs, t, seg, out);
+#if defined(__SSE2__)
+  if (n == 8) return sectors_of_capture<8>(segs, t, seg, out);
+#endif
+  sectors_from_rays(segs, n, t, seg, out);
 }
 
 // atan2 to within 1.2e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], folded to the four
@@ -190,7 +233,7 @@ void Camera::capture_all(const std::vector<world::VisualSegment>& segs, Vec2 p, 
     const world::RayFan fan(p, a, b);
     for (int k = 0; k < count; ++k) cams[k]->cast_segment(si, dist, start, sweep, fan);
   }
-  for (int c = 0; c < count; ++c) sectors_from_rays(segs, cams[c]->n_, cams[c]->t_, cams[c]->seg_, *outs[c]);
+  for (int c = 0; c < count; ++c) sectors_of_capture(segs, cams[c]->n_, cams[c]->t_, cams[c]->seg_, *outs[c]);
 }
 
 void Camera::capture(const std::vector<world::VisualSegment>& segs, Vec2 p, CameraImage& out) {
