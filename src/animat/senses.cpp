@@ -199,22 +199,28 @@ inline void Camera::cast_segment(int si, double dist, double start, double sweep
   const double bound = dist - 1e-6;
   // Ray indices wrap around the circle (-2 <= first < 2R); a range wider than it, each ray once.
   const int count = std::min(last - first + 1, R);
+  const world::RayFan rays = fan;  // (a local copy: the stores into t do not make its terms reload)
   auto keep = [&](int r, double h) {
     if (h >= 0.0 && (h < t[r] || (h == t[r] && si < seg[r]))) t[r] = h, seg[r] = si;
   };
-  auto next = [R](int r) { return r + 1 == R ? 0 : r + 1; };
-  int r = first < 0 ? first + R : first >= R ? first - R : first;
-  int k = 0;
-  for (; k + 1 < count; k += 2, r = next(next(r))) {  // two rays at a time (RayFan::hit2)
-    const int r2 = next(r);
-    const bool skip1 = t[r] < bound, skip2 = t[r2] < bound;
-    if (skip1 && skip2) continue;
-    double h1, h2;
-    fan.hit2(dirs[r], dirs[r2], h1, h2);
-    if (!skip1) keep(r, h1);
-    if (!skip2) keep(r2, h2);
-  }
-  if (k < count && !(t[r] < bound)) keep(r, fan.hit(dirs[r]));
+  // Rays r .. end - 1, two at a time (RayFan::hit2, whose lanes compute what hit() does, so
+  // which rays go in a pair does not matter); each ray's nearest hit depends on that ray alone.
+  auto cast = [&](int r, int end) {
+    for (; r + 1 < end; r += 2) {
+      const bool skip1 = t[r] < bound, skip2 = t[r + 1] < bound;
+      if (skip1 && skip2) continue;
+      double h1, h2;
+      rays.hit2(dirs[r], dirs[r + 1], h1, h2);
+      if (!skip1) keep(r, h1);
+      if (!skip2) keep(r + 1, h2);
+    }
+    if (r < end && !(t[r] < bound)) keep(r, rays.hit(dirs[r]));
+  };
+  // The range in at most two pieces without a wrap: from `first` to the circle's end, then on from 0.
+  const int r0 = first < 0 ? first + R : first >= R ? first - R : first;
+  const int end0 = std::min(R, r0 + count);
+  cast(r0, end0);
+  cast(0, count - (end0 - r0));
 }
 
 void Camera::capture_all(const std::vector<world::VisualSegment>& segs, Vec2 p, Camera* const* cams,
