@@ -418,7 +418,12 @@ void Senses::read(const world::World& w, Perception& out) {
   for (int k = 0; k < kCameraSectors; ++k) out.camera_gray[k] = image_.gray[k];
   std::array<double, kCameraSectors> prox_gray;
   for (int k = 0; k < kCameraSectors; ++k) prox_gray[k] = prox_image_.gray[k];
-  compute_prox(prox_gray, sensor_params_.prox_full_sectors, out);
+  if (prox_valid_ && prox_gray == prox_gray_) {  // the same grays (small integers): the same Prox
+    out.prox = prox_, out.mprox = mprox_;
+  } else {
+    compute_prox(prox_gray, sensor_params_.prox_full_sectors, out);
+    prox_gray_ = prox_gray, prox_ = out.prox, mprox_ = out.mprox, prox_valid_ = true;
+  }
   for (int type = 0; type < kResourceTypes; ++type)
     out.usable[type] = w.usable_resource(static_cast<ResourceType>(type)) >= 0;
 

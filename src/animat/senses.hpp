@@ -35,7 +35,8 @@
 // per segment for both. Senses::read casts them only when the place or a segment changed (bit
 // for bit) since its last read: the animat stands still in ~40 % of exp1's ticks (it turns in
 // place, or reloads), and the images depend on nothing else. The sonars' walls, likewise, are
-// sorted again only when the place or a wall changed.
+// sorted again only when the place or a wall changed, and Prox is computed again only when a gray
+// of its image changed.
 // The result is identical, bit for bit, to intersecting every ray with every segment
 // (camera_brute_force below, used by the tests), at a fraction of the cost.
 //
@@ -173,6 +174,12 @@ class Senses {
   world::Vec2 image_place_;
   std::vector<world::VisualSegment> image_segments_;
   bool image_valid_ = false;
+  // Prox and mProx of the last read and the Prox image's grays they were computed from: computed
+  // again only when a gray changed (the animat moves 2 cm a tick; the 36 rays' grays seldom change).
+  std::array<double, kCameraSectors> prox_gray_{};
+  std::array<std::array<double, kCameraSectors>, kResourceTypes> prox_{};
+  std::array<double, kResourceTypes> mprox_{};
+  bool prox_valid_ = false;
   world::Vec2 walls_place_;
   double walls_range_ = 0;
   std::vector<world::Vec2> walls_ends_;
