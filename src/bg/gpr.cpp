@@ -354,11 +354,11 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
 }
 
 // One step of a loop on its Pass (init_pass): the lateral sums, the STN and TRN sums, the passes.
-template <class Wide, bool kPersist, bool kUnit, bool kInputs>
+template <class Wide, bool kPersist, bool kUnit, bool kInputs, int kN = 0>
 ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
   auto& I = s.input;
   const GprParams& p = m.params();
-  const int n = m.channels();
+  const int n = kN > 0 ? kN : m.channels();  // kN > 0: the loop's channels, a constant
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
     circular_pair(n, m.circle_distance_pairs().data(), c.u[D1].y, c.u[D2].y, c.u[D1].in, c.u[D2].in);
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
@@ -398,22 +398,31 @@ ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
 // The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
 // on, and feeds the ventral EP/SNr.
 // `steps` of them, each loop's Pass set once; the inputs stored at the last (euler).
+template <class Wide, bool kPersist, bool kUnit, int kDorsalN>
+ANIMAT_INLINE void coupled_steps(const CoupledModel& m, CoupledState& s, Pass& cd, Pass& cv, int steps) {
+  const double w_trans_stn = m.ventral.params().w_trans_stn;
+  for (int k = 1; k < steps; ++k) {
+    const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
+    step_pass<Wide, kPersist, kUnit, false, kDorsalN>(m.dorsal, s.dorsal, cd, 0.0);
+    step_pass<Wide, kPersist, kUnit, false>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+  }
+  if (steps < 1) return;
+  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
+  step_pass<Wide, kPersist, kUnit, true, kDorsalN>(m.dorsal, s.dorsal, cd, 0.0);
+  step_pass<Wide, kPersist, kUnit, true>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+}
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
                                 const Salience& ventral, int steps) {
   Pass cd, cv;
   init_pass(cd, m.dorsal, s.dorsal, dorsal, kPersist);
   init_pass(cv, m.ventral, s.ventral, ventral, kPersist);
-  const double w_trans_stn = m.ventral.params().w_trans_stn;
-  for (int k = 1; k < steps; ++k) {
-    const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-    step_pass<Wide, kPersist, kUnit, false>(m.dorsal, s.dorsal, cd, 0.0);
-    step_pass<Wide, kPersist, kUnit, false>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
-  }
-  if (steps < 1) return;
-  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-  step_pass<Wide, kPersist, kUnit, true>(m.dorsal, s.dorsal, cd, 0.0);
-  step_pass<Wide, kPersist, kUnit, true>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+  // The dorsal loop's 2 channels (the simulation's) as a constant: its passes and sums without
+  // the run-time count's tests and tails.
+  if (m.dorsal.channels() == 2)
+    coupled_steps<Wide, kPersist, kUnit, 2>(m, s, cd, cv, steps);
+  else
+    coupled_steps<Wide, kPersist, kUnit, 0>(m, s, cd, cv, steps);
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
