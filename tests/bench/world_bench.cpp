@@ -2,7 +2,8 @@
 // What the simulation pays per world tick: one World::step (Box2D) plus one full sensor read
 // (camera + Prox + sonars + odometry + compass), with the reflex, in each shipped scene, under
 // random commanded headings as in the reflex test. Also the camera alone, raster versus brute
-// force. Target: a few microseconds per tick (4 simulated hours at 20 Hz is 288,000 ticks).
+// force; reads in place (turning), and wrap_pi. Target: a few microseconds per tick (4 simulated
+// hours at 20 Hz is 288,000 ticks).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -75,3 +76,32 @@ static void BM_Camera(benchmark::State& state) {
   state.SetLabel(brute ? "brute force" : "raster");
 }
 BENCHMARK(BM_Camera)->Arg(0)->Arg(1);
+
+// Reads at one place, turning (the animat stands still in ~40 % of exp1's ticks): Senses::read
+// casts the camera, sorts the sonars' walls and computes Prox again only when the place, a
+// segment or a gray changed, so this is the sonars, the noise and the checks.
+static void BM_SenseTurningInPlace(benchmark::State& state) {
+  const Scene s = scene(0);
+  World w(s);
+  Senses senses(s);
+  Perception p;
+  double heading = 0;
+  for (auto _ : state) {
+    heading = wrap_pi(heading + 0.1);
+    w.set_pose({1.5, 4.5, heading});
+    senses.read(w, p);
+    benchmark::DoNotOptimize(p.camera_gray.data());
+  }
+}
+BENCHMARK(BM_SenseTurningInPlace);
+
+// wrap_pi on the senses' and the control's angles (within 3 pi: no library call).
+static void BM_WrapPi(benchmark::State& state) {
+  double a = -2.9 * kPi, sum = 0;
+  for (auto _ : state) {
+    sum += wrap_pi(a);
+    a = a > 2.9 * kPi ? -2.9 * kPi : a + 0.37;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_WrapPi);
