@@ -151,17 +151,18 @@ TEST(Camera, BothImagesCastTogetherEqualBruteForceBitForBit) {
   }
 }
 
-// Senses::read casts the images and sorts the sonars' walls again only when the place, the
-// segments or the walls changed: along reads that stay in place (turning), move, and remove or
-// restore a resource in place, each read equals a fresh Senses's read, bit for bit.
+// Senses::read casts the images, sorts the sonars' walls and computes Prox again only when the
+// place, a segment, a wall or a gray of Prox's image changed: along reads that stay in place
+// (turning), move, and remove or restore a resource in place, each read equals a fresh Senses's
+// read, bit for bit.
 TEST(Senses, ReadsKeptInPlaceEqualAFreshRead) {
-  RandomStream rng(13, "senses_kept_test");
   for (const char* n : kShipped) {
     const Scene s = shipped(n);
-    World w(s);
-    const FreeSpace fs(s);
     Senses kept(s);
     kept.set_noise(false);
+    RandomStream rng(13, std::string("senses_kept_test ") + n);
+    World w(s);
+    const FreeSpace fs(s);
     Vec2 p{s.start.x_m, s.start.y_m};
     for (int i = 0; i < 200; ++i) {
       const double u = rng.uniform(0, 1);
