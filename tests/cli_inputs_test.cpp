@@ -67,6 +67,12 @@ TEST(Inputs, NoOutputFolderLeftAfterABadOutputPath) {
                      "--map-out");
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
   EXPECT_FALSE(fs::exists(out));
+  // ...but a map inside a new --out folder is written there (the run creates the folder).
+  const RunResult inside = run_animat(run + " --map-out " + q(out / "m.json"), d);
+  EXPECT_EQ(inside.exit_code, 0) << inside.err;
+  EXPECT_TRUE(fs::exists(out / "m.json"));
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  fs::remove_all(out);
   // A script's screenshot and record paths are checked before the first tick.
   for (const std::string& line : {"at 1 screenshot " + (d / "missing" / "s.png").string(),
                                  "at 1 record start " + (d / "missing" / "r.mp4").string()}) {

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "core/csv.hpp"
@@ -53,6 +54,15 @@ void add_run_options(CLI::App* sub, RunArgs& a) {
   sub->add_flag("--stop-on-reload-ep", a.stop_on_reload_ep, "end the run when ReloadE_P is activated (experiments 2, 3)");
 }
 
+namespace {
+bool map_goes_into_out(const std::string& map_out, const std::string& out) {
+  namespace fs = std::filesystem;
+  auto dir = [](const fs::path& p) { return (p / "").lexically_normal(); };
+  const fs::path parent = fs::path(map_out).parent_path();
+  return !parent.empty() && !out.empty() && dir(parent) == dir(fs::path(out));
+}
+}  // namespace
+
 RunSetup make_run_setup(const RunArgs& a) {
   RunSetup r;
   r.params.run.condition = parse_condition(a.condition);
@@ -61,7 +71,8 @@ RunSetup make_run_setup(const RunArgs& a) {
   if (const auto e = world::override_error(a.overrides)) throw InputError(e->field->option, e->message);
   r.params.run.tick_s = parse_duration_s(a.tick, "--tick");
   if (const std::string e = sim::step_error(r.params.run.tick_s, r.params.run.bg_dt_s); !e.empty()) throw InputError("--tick", e);
-  if (!a.map_out.empty()) check_output_file(a.map_out, "--map-out");  // before the run, not after it
+  // Before the run, not after it; a map inside --out is fine, since the run creates --out first.
+  if (!a.map_out.empty() && !map_goes_into_out(a.map_out, a.out)) check_output_file(a.map_out, "--map-out");
   r.scene = world::load_scene(a.scene);
   r.params.run.seed = a.seed.empty() ? r.scene.seed : parse_seed(a.seed);
   r.params.run.map_in = a.map_in;
