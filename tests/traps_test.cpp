@@ -265,3 +265,34 @@ TEST(ExplTraps, TheExp1StandOnTheSpotIsGone) {
   EXPECT_LT(distance_travelled(kSeed, before, 1200.0, 1300.0), 0.5);  // the trap, reproduced
   EXPECT_GT(distance_travelled(kSeed, ModelParams{}.nav, 1200.0, 1300.0), 10.0);
 }
+
+namespace {
+
+// The least true x the animat reached in a mapping run of exp 3.1's scene at scene seed
+// `scene_seed` (as `animat reproduce --scene-seeds` builds its map).
+double least_x_while_mapping(int scene_seed, const nav::NavParams& nav, double duration_s) {
+  world::Scene scene = shipped("exp3_danger.json");
+  scene.seed = static_cast<std::uint64_t>(scene_seed);
+  const auto owned = mapping_simulation(scene, mapping_seed(scene), nav);
+  double least = owned->state().pose.x_m;
+  while (owned->state().t_s < duration_s) {
+    owned->tick();
+    least = std::min(least, owned->state().pose.x_m);
+  }
+  return least;
+}
+
+}  // namespace
+
+// Exp 3.1's mapping run at scene seed 224 never entered the danger corridor (x < 4) and stood
+// in the E_P2 room from 400 s to its end at 1200 s, random-walking: no node was a frontier. From
+// the start room the corridor's 1.2 m mouth was seen down one beam, its neighbours 45 deg
+// either side on the walls, and the frontier test read the lesser of the two beams either side
+// of each direction. With each stored beam also read along its own axis
+// (frontier_sonar_axes) the run maps the E_P1 room (x < 2).
+TEST(ExplTraps, ACorridorSeenDownOneBeamIsAFrontier) {
+  nav::NavParams before = ModelParams{}.nav;
+  before.frontier_sonar_axes = false;
+  EXPECT_GT(least_x_while_mapping(224, before, 1200.0), 4.0);  // the trap, reproduced
+  EXPECT_LT(least_x_while_mapping(224, ModelParams{}.nav, 1200.0), 2.0);
+}

@@ -469,6 +469,14 @@ bool Navigation::novel_direction_from_node(int i) const {
         return true;
       }
   }
+  if (!params_.frontier_sonar_axes) return false;
+  for (std::size_t b = 0; b < kSonars; ++b) {
+    const double dir = sonar.heading_rad + static_cast<double>(b) * kTwoPi / kSonars;
+    const double reach = std::min(params_.expl_range_m, sonar.range_m[b] - params_.expl_clearance_m);
+    const double c = std::cos(dir), s = std::sin(dir);
+    for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
+      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
+  }
   return false;
 }
 

@@ -116,6 +116,10 @@ struct NavParams {
   // false: the two nearest beams interpolated; true: the lesser of the two (a wall corner
   // between two beams does not open onto the walled-off space behind it).
   bool frontier_sonar_min = false;
+  // true: also along each stored beam's own axis, as far as that beam read (a measurement, not
+  // an interpolation): with the lesser of two beams 45 deg apart, a 1.2 m corridor's mouth seen
+  // from 0.5 m (one beam down it, its neighbours on the walls) was never a frontier.
+  bool frontier_sonar_axes = false;
   double expl_random_height = 0.5;    // height of the random-walk bump without a map (condition B)
   double expl_random_height_mapped = 0.5;  // ...and with a map that has no frontier left
   double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk

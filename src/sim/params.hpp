@@ -55,6 +55,7 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_keep_free_memory_s = 5.0;   // ...nor to a beam grazing a wall end as the body turns
   p.expl_keep_free_after_s = 10.0;   // ...on the spot
   p.frontier_sonar_min = true;    // no frontier seen past a wall corner (mapping runs stuck on one)
+  p.frontier_sonar_axes = true;  // ...nor a corridor seen down one beam left unmapped (exp 3.1 maps)
   p.link_isolated_to_anchor = true;  // no map in pieces (routes from the start to every goal)
   p.link_isolated_seen_free = true;  // ...nor a link to an anchor across a wall (exp 1 deaths)
   p.expl_visited_m = 0.5;         // no novelty where the animat has been (exp1 deaths along a wall)
