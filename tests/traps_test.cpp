@@ -138,9 +138,13 @@ TEST(MapLinks, TheExp1FallbackAcrossTheUpperCrossWallIsGone) {
     Simulation sim(scene, p);
     return crossing_links(sim, scene, 700.0).first;
   };
-  nav::NavParams before = ModelParams{}.nav;
+  // Traced before frontier_sonar_axes (session 17), which takes this run elsewhere.
+  nav::NavParams traced = ModelParams{}.nav;
+  traced.frontier_sonar_axes = false;
+  nav::NavParams before = traced;
   before.link_isolated_seen_free = false;
   EXPECT_GE(crossings(before), 1);  // the trap, reproduced
+  EXPECT_EQ(crossings(traced), 0);
   EXPECT_EQ(crossings(ModelParams{}.nav), 0);
 }
 
@@ -260,9 +264,13 @@ double distance_travelled(std::uint64_t seed, const nav::NavParams& nav, double 
 // (expl_keep_free_memory_s) it moves on.
 TEST(ExplTraps, TheExp1StandOnTheSpotIsGone) {
   constexpr std::uint64_t kSeed = 10233933144313515736ull;
-  nav::NavParams before = ModelParams{}.nav;
+  // Traced before frontier_sonar_axes (session 17), which takes this run elsewhere.
+  nav::NavParams traced = ModelParams{}.nav;
+  traced.frontier_sonar_axes = false;
+  nav::NavParams before = traced;
   before.expl_keep_free_memory_s = 0.0;
   EXPECT_LT(distance_travelled(kSeed, before, 1200.0, 1300.0), 0.5);  // the trap, reproduced
+  EXPECT_GT(distance_travelled(kSeed, traced, 1200.0, 1300.0), 10.0);
   EXPECT_GT(distance_travelled(kSeed, ModelParams{}.nav, 1200.0, 1300.0), 10.0);
 }
 
