@@ -455,27 +455,29 @@ const FrontierDirs kFrontierDirs;
 bool Navigation::novel_direction_from_node(int i) const {
   const Node& n = map_.nodes()[static_cast<std::size_t>(i)];
   const SonarView sonar = map_.node_sonar(i);
+  // A point every expl_step_m along (c, s), up to the free range less the clearance (at most
+  // expl_range_m), lies expl_novel_full_m from every node.
+  auto novel_along = [&](double c, double s, double free_m) {
+    const double reach = std::min(params_.expl_range_m, free_m - params_.expl_clearance_m);
+    for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
+      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
+    return false;
+  };
   frontier_dir_.resize(static_cast<std::size_t>(map_.size()), 0);
   int& first = frontier_dir_[static_cast<std::size_t>(i)];
   for (int j = 0; j < kFrontierDirections; ++j) {
     const auto k = static_cast<std::size_t>((first + j) % kFrontierDirections);
     const double dir = kFrontierDirs.dir[k];
     const double free_m = params_.frontier_sonar_min ? sonar.min_at(dir) : sonar.at(dir);
-    const double reach = std::min(params_.expl_range_m, free_m - params_.expl_clearance_m);
-    const double c = kFrontierDirs.c[k], s = kFrontierDirs.s[k];
-    for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
-      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) {
-        first = static_cast<int>(k);
-        return true;
-      }
+    if (novel_along(kFrontierDirs.c[k], kFrontierDirs.s[k], free_m)) {
+      first = static_cast<int>(k);
+      return true;
+    }
   }
   if (!params_.frontier_sonar_axes) return false;
   for (std::size_t b = 0; b < kSonars; ++b) {
     const double dir = sonar.heading_rad + static_cast<double>(b) * kTwoPi / kSonars;
-    const double reach = std::min(params_.expl_range_m, sonar.range_m[b] - params_.expl_clearance_m);
-    const double c = std::cos(dir), s = std::sin(dir);
-    for (double r = params_.expl_step_m; r <= reach; r += params_.expl_step_m)
-      if (!map_.any_within(n.x_m + r * c, n.y_m + r * s, params_.expl_novel_full_m)) return true;
+    if (novel_along(std::cos(dir), std::sin(dir), sonar.range_m[b])) return true;
   }
   return false;
 }
