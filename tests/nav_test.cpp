@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <numeric>
@@ -972,13 +973,19 @@ struct SceneRun {
   TruePaths truth;
   std::vector<Vec2> node_places;  // true position where each node was made
   int step_count = 0;
-  explicit SceneRun(uint64_t seed)
-      : scene(exp1()), w(scene), senses(scene, seed), nav(NavParams{}, seed), start(w.position()), truth(scene) {
+  // With `shadow`, a second Navigation reads every perception too, its caches dropped first.
+  Navigation* shadow = nullptr;
+  explicit SceneRun(uint64_t seed, const NavParams& params = NavParams{}, Navigation* shadow_nav = nullptr)
+      : scene(exp1()), w(scene), senses(scene, seed), nav(params, seed), start(w.position()), truth(scene),
+        shadow(shadow_nav) {
     senses.read(w, p);
     after_read(nav.update(p));
   }
   void after_read(const NavOutput& o) {
     if (o.created) node_places.push_back(w.position());
+    if (!shadow) return;
+    shadow->forget_caches();
+    shadow->update(p);
   }
   // One world step toward `heading` (translate) or standing still; returns true when a
   // navigation update happened.
@@ -1105,6 +1112,43 @@ ExplorationStats explore_exp1(std::uint64_t seed) {
 }
 
 }  // namespace
+
+// The caches the update keeps only to save work (forget_caches) change no bit: 10 min of exp1
+// exploration under the simulation's Expl and frontier choices, beside a Navigation that drops
+// them before every update.
+TEST(NavScene, CachesKeptEqualAFreshUpdate) {
+  NavParams params;
+  params.expl_focus = true;
+  params.expl_local_keep_min = 0.05;
+  params.expl_keep_reach_margin_m = 0.25;
+  params.expl_keep_free_memory_s = 5.0;
+  params.expl_keep_free_after_s = 10.0;
+  params.expl_visited_m = 0.5;
+  params.frontier_sonar_min = true;
+  params.frontier_sonar_axes = true;
+  params.links_checked = true;
+  Navigation fresh(params, 3);
+  SceneRun run(3, params, &fresh);
+  int frontier_reads = 0, reads = 0;
+  run.explore(600.0, [&](const NavOutput& o) {
+    const NavOutput& f = fresh.output();
+    ++reads;
+    ASSERT_EQ(o.node_count, f.node_count) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.expl.data(), f.expl.data(), sizeof(Vec36))) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.bka.data(), f.bka.data(), sizeof(Vec36))) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.p.data(), f.p.data(), sizeof(o.p))) << "read " << reads;
+    ASSERT_EQ(o.x_m, f.x_m) << "read " << reads;
+    ASSERT_EQ(o.y_m, f.y_m) << "read " << reads;
+    for (int i = 0; i < o.node_count; ++i) {
+      const bool a = run.nav.map().nodes()[static_cast<std::size_t>(i)].frontier;
+      ASSERT_EQ(a, fresh.map().nodes()[static_cast<std::size_t>(i)].frontier) << "node " << i << ", read " << reads;
+      frontier_reads += a;
+    }
+  });
+  std::printf("%d reads, %d nodes, %d frontier flags read true\n", reads, run.out().node_count, frontier_reads);
+  EXPECT_GT(run.out().node_count, 30);
+  EXPECT_GT(frontier_reads, 1000);  // frontiers stayed frontiers (re-tested, or skipped) for a while
+}
 
 TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {
   // 20 min of Expl-driven exploration: coverage and localisation; then on to 2 h: the estimate

@@ -193,6 +193,7 @@ void TopoMap::rebuild_grid() {
 }
 
 void TopoMap::rebuild_all_grid() {
+  ++geometry_version_;
   if (nodes_.empty()) {
     anx_ = any_ = 0;
     return;

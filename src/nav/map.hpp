@@ -121,6 +121,9 @@ class TopoMap {
   double nearest_distance(double x_m, double y_m, double cap_m) const;
 
   void rebuild_grid();
+  // Bumped at every rebuild of the all-nodes grid (a node added, positions moved, a map read):
+  // while it is unchanged, any_within and nearest_distance give the same answers.
+  uint64_t geometry_version() const { return geometry_version_; }
 
   // Versioned file I/O. save() writes through AtomicFile; load() throws InputError naming the
   // file and the key path; on error the map is unchanged.
@@ -148,6 +151,7 @@ class TopoMap {
   int anx_ = 0, any_ = 0;
   std::vector<int> all_start_;
   std::vector<std::array<double, 2>> all_xy_;
+  uint64_t geometry_version_ = 0;
   void rebuild_all_grid();
   // Calls f(squared distance) for the nodes of the cells that hold every node within r_m of
   // (x, y) (and a few more), until f returns true; returns whether it did.

@@ -50,6 +50,7 @@ void Navigation::set_map(TopoMap m) {
   d_ = 0.0;
   frontier_cursor_ = 0;
   frontier_dir_.clear();
+  forget_caches();
   expl_dir_valid_ = false;
   ++version_;
   if (params_.map_start_sigma_m > 0.0 && map_.size() > 0)
@@ -57,6 +58,8 @@ void Navigation::set_map(TopoMap m) {
 }
 
 void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)); }
+
+void Navigation::forget_caches() { frontier_geometry_.clear(); }
 
 void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {
   if (map_.size() == 0) return;
@@ -376,7 +379,7 @@ void Navigation::maybe_create(const Perception& in) {
     const Node& o = map_.nodes()[static_cast<std::size_t>(to)];
     map_.add_link(to, id, x - o.x_m, y - o.y_m);
   }
-  map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = novel_direction_from_node(id);
+  map_.nodes_mut()[static_cast<std::size_t>(id)].frontier = frontier_test(id);
   anchor_ = id;
   off_x_ = off_y_ = 0.0;
   p0_ = {{id, 1.0}};
@@ -482,14 +485,23 @@ bool Navigation::novel_direction_from_node(int i) const {
   return false;
 }
 
+bool Navigation::frontier_test(int i) {
+  const bool novel = novel_direction_from_node(i);
+  frontier_geometry_.resize(static_cast<std::size_t>(map_.size()), kNoGeometry);
+  frontier_geometry_[static_cast<std::size_t>(i)] = novel ? map_.geometry_version() : kNoGeometry;
+  return novel;
+}
+
 void Navigation::refresh_frontiers() {
   const auto n = static_cast<std::size_t>(map_.size());
   if (n == 0) return;
+  frontier_geometry_.resize(n, kNoGeometry);
   for (int k = 0; k < params_.frontier_refresh_per_update && k < static_cast<int>(n); ++k) {
     frontier_cursor_ %= n;
-    const int i = static_cast<int>(frontier_cursor_++);
-    if (map_.nodes()[static_cast<std::size_t>(i)].frontier)  // only frontiers can stop being one
-      map_.nodes_mut()[static_cast<std::size_t>(i)].frontier = novel_direction_from_node(i);
+    const auto i = frontier_cursor_++;
+    // Only frontiers can stop being one, and not on the geometry their last test ran on.
+    if (map_.nodes()[i].frontier && frontier_geometry_[i] != map_.geometry_version())
+      map_.nodes_mut()[i].frontier = frontier_test(static_cast<int>(i));
   }
 }
 

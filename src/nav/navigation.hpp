@@ -158,6 +158,9 @@ class Navigation {
   void set_map(TopoMap m);
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
   void reset_pose(double x_m, double y_m, double sigma_m);
+  // Drops what the update keeps only to save work (the frontier tests' geometry): the next
+  // update computes it afresh, to the same bits (tests compare a run that drops it each update).
+  void forget_caches();
 
  private:
   struct Hyp {
@@ -182,6 +185,13 @@ class Navigation {
   // test starts there (its answer, whether any point of any direction is novel, is the same in
   // any order, and a frontier that stays one is then confirmed by its first direction).
   mutable std::vector<int> frontier_dir_;
+  // Per node, the map geometry (TopoMap::geometry_version) its last test found it a frontier on
+  // (kNoGeometry: none): the test reads only the node's stored sonars and the nodes' positions,
+  // so while the geometry is unchanged it would find the same direction again, and
+  // refresh_frontiers skips it.
+  static constexpr uint64_t kNoGeometry = ~uint64_t{0};
+  std::vector<uint64_t> frontier_geometry_;
+  bool frontier_test(int i);  // novel_direction_from_node, with the geometry recorded
   void dijkstra(int source, std::vector<double>& dist, std::vector<int>& prev) const;
   void shortest_paths(std::span<const std::pair<double, int>> seeds, std::vector<double>& dist,
                       std::vector<int>& prev) const;

@@ -204,8 +204,12 @@ void Navigation::expl_vector(const Perception& in, double dt_s, double x, double
   // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
   expl_dir_valid_ = false;  // a new local focus is chosen afresh
   map_.nodes_mut()[static_cast<std::size_t>(anchor_)].frontier = false;
-  paths_from_anchor();
-  const int best = nearest_on_paths(dist_, [&](int g) { return map_.nodes()[static_cast<std::size_t>(g)].frontier; });
+  const auto& nodes = map_.nodes();
+  int best = -1;  // no frontier (a map explored to its walls): no paths to search
+  if (std::any_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.frontier; })) {
+    paths_from_anchor();
+    best = nearest_on_paths(dist_, [&](int g) { return nodes[static_cast<std::size_t>(g)].frontier; });
+  }
   if (best >= 0) {
     bool ok = false;
     const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);

@@ -4,12 +4,17 @@
 // 8 grid neighbours; the animat then drives a circle through the map with the paper's noise.
 // Two cases: "steady" (known map, no resource in reach: the planning cache stays valid, the
 // usual case) and "learning" (a resource usable at every read: associations change, so the
-// three goal fields are recomputed at every update: the worst case).
+// three goal fields are recomputed at every update: the worst case). A third, "frontiers", runs
+// the simulation's NavParams on a map of the arena's lower half whose nodes start as frontiers:
+// those of its top row stay frontiers (their sonars see the unmapped upper half), and the
+// update re-tests frontier_refresh_per_update of them in turn, and looks for local novelty.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "nav/navigation.hpp"
+#include "sim/params.hpp"
 #include "../nav_synth.hpp"
 
 using namespace animat;
@@ -22,7 +27,8 @@ struct Setup {
   std::vector<Perception> reads;
 };
 
-Setup make(int side) {
+// rows < side: only the lower `rows` rows of nodes, every one marked a frontier.
+Setup make(int side, int rows) {
   const double spacing = 0.5, size = spacing * (side + 1);
   synth::World w;
   w.rng.seed(3);
@@ -34,7 +40,7 @@ Setup make(int side) {
   Setup s;
   w.noise = false;
   const double x0 = spacing, y0 = spacing;  // map frame origin = first node
-  for (int j = 0; j < side; ++j)
+  for (int j = 0; j < rows; ++j)
     for (int i = 0; i < side; ++i) {
       w.x = spacing * (i + 1), w.y = spacing * (j + 1), w.heading = 0.0;
       const Perception p = w.sense(0.0);
@@ -43,13 +49,14 @@ Setup make(int side) {
       n.x_m = w.x - x0, n.y_m = w.y - y0;
       if (i >= side - 2 && j >= side - 2) n.assoc[static_cast<std::size_t>(ResourceType::E)] = 1.0;
       if (i < 2 && j >= side - 2) n.assoc[static_cast<std::size_t>(ResourceType::Ep)] = 1.0;
+      n.frontier = rows < side;
       s.map.add_node(n);
     }
-  for (int j = 0; j < side; ++j)
+  for (int j = 0; j < rows; ++j)
     for (int i = 0; i < side; ++i)
       for (auto [di, dj] : {std::pair{1, 0}, {0, 1}, {1, 1}, {1, -1}}) {
         const int a = i + di, b = j + dj;
-        if (a < 0 || b < 0 || a >= side || b >= side) continue;
+        if (a < 0 || b < 0 || a >= side || b >= rows) continue;
         s.map.add_link(j * side + i, b * side + a, di * spacing, dj * spacing);
       }
   s.map.rebuild_grid();
@@ -66,10 +73,10 @@ Setup make(int side) {
   return s;
 }
 
-void run(benchmark::State& state, bool learning) {
+void run(benchmark::State& state, bool learning, bool frontiers = false) {
   const int side = static_cast<int>(state.range(0));
-  const Setup s = make(side);
-  Navigation nav(NavParams{}, 1);
+  const Setup s = make(side, frontiers ? side / 2 : side);
+  Navigation nav(frontiers ? sim::simulation_nav_params() : NavParams{}, 1);
   nav.set_map(s.map);
   const double size = 0.5 * (side + 1);
   nav.reset_pose(size / 2 + size / 6 - 0.5, size / 4 - 0.5, 0.3);
@@ -85,13 +92,18 @@ void run(benchmark::State& state, bool learning) {
   }
   state.counters["nodes"] = nav.map().size();
   state.counters["links"] = static_cast<double>(nav.map().links().size());
+  const auto& nodes = nav.map().nodes();
+  state.counters["frontiers"] = static_cast<double>(std::count_if(nodes.begin(), nodes.end(), [](const Node& n) { return n.frontier; }));
 }
 
 void BM_NavUpdateSteady(benchmark::State& state) { run(state, false); }
 void BM_NavUpdateLearning(benchmark::State& state) { run(state, true); }
+void BM_NavUpdateFrontiers(benchmark::State& state) { run(state, false, true); }
 
 }  // namespace
 
 // side 10 -> 100 nodes, side 32 -> 1,024 nodes (a 16.5 m square).
 BENCHMARK(BM_NavUpdateSteady)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NavUpdateLearning)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
+// side 10: 50 nodes (5 rows), side 32: 512 (16 rows).
+BENCHMARK(BM_NavUpdateFrontiers)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
