@@ -214,7 +214,7 @@ TEST(NavMatch, SamePlaceMatchesWhateverTheHeading) {
 // add_node, while for_each_within's grid lags behind by the nodes added since; all three must
 // agree with a scan of every node, at query points inside, on the edges of and outside the
 // nodes' bounding box (past its last column and row too), after every node added and after a
-// rebuild.
+// rebuild. nearest_d2 gives nearest_distance's square and the nearest node's position.
 TEST(NavMap, GridQueriesAgreeWithAScanOfEveryNode) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(-1.0, 6.0), query(-3.0, 8.0), radius(0.05, 2.0);
@@ -232,6 +232,14 @@ TEST(NavMap, GridQueriesAgreeWithAScanOfEveryNode) {
       }
       ASSERT_EQ(m.any_within(x, y, r), any) << m.size() << " nodes, at " << x << ", " << y << " r " << r;
       ASSERT_EQ(m.nearest_distance(x, y, r), std::sqrt(best2)) << m.size() << " nodes";
+      std::array<double, 2> at{std::nan(""), std::nan("")};  // nearest_d2: the same square, and where
+      ASSERT_EQ(m.nearest_d2(x, y, r, at), best2) << m.size() << " nodes";
+      if (best2 < r * r) {  // a node nearer than r: `at` is one at that distance
+        const double dx = at[0] - x, dy = at[1] - y;
+        ASSERT_EQ(dx * dx + dy * dy, best2) << m.size() << " nodes";
+      } else {
+        ASSERT_TRUE(std::isnan(at[0]) && std::isnan(at[1])) << m.size() << " nodes";
+      }
       std::vector<int> seen;
       m.for_each_within(x, y, r, [&](int i, double) { seen.push_back(i); });
       std::sort(seen.begin(), seen.end());
@@ -1114,40 +1122,43 @@ ExplorationStats explore_exp1(std::uint64_t seed) {
 }  // namespace
 
 // The caches the update keeps only to save work (forget_caches) change no bit: 10 min of exp1
-// exploration under the simulation's Expl and frontier choices, beside a Navigation that drops
-// them before every update.
+// exploration under the simulation's Expl and frontier choices, with and without the visited
+// grid, beside a Navigation that drops them before every update.
 TEST(NavScene, CachesKeptEqualAFreshUpdate) {
-  NavParams params;
-  params.expl_focus = true;
-  params.expl_local_keep_min = 0.05;
-  params.expl_keep_reach_margin_m = 0.25;
-  params.expl_keep_free_memory_s = 5.0;
-  params.expl_keep_free_after_s = 10.0;
-  params.expl_visited_m = 0.5;
-  params.frontier_sonar_min = true;
-  params.frontier_sonar_axes = true;
-  params.links_checked = true;
-  Navigation fresh(params, 3);
-  SceneRun run(3, params, &fresh);
-  int frontier_reads = 0, reads = 0;
-  run.explore(600.0, [&](const NavOutput& o) {
-    const NavOutput& f = fresh.output();
-    ++reads;
-    ASSERT_EQ(o.node_count, f.node_count) << "read " << reads;
-    ASSERT_EQ(0, std::memcmp(o.expl.data(), f.expl.data(), sizeof(Vec36))) << "read " << reads;
-    ASSERT_EQ(0, std::memcmp(o.bka.data(), f.bka.data(), sizeof(Vec36))) << "read " << reads;
-    ASSERT_EQ(0, std::memcmp(o.p.data(), f.p.data(), sizeof(o.p))) << "read " << reads;
-    ASSERT_EQ(o.x_m, f.x_m) << "read " << reads;
-    ASSERT_EQ(o.y_m, f.y_m) << "read " << reads;
-    for (int i = 0; i < o.node_count; ++i) {
-      const bool a = run.nav.map().nodes()[static_cast<std::size_t>(i)].frontier;
-      ASSERT_EQ(a, fresh.map().nodes()[static_cast<std::size_t>(i)].frontier) << "node " << i << ", read " << reads;
-      frontier_reads += a;
-    }
-  });
-  std::printf("%d reads, %d nodes, %d frontier flags read true\n", reads, run.out().node_count, frontier_reads);
-  EXPECT_GT(run.out().node_count, 30);
-  EXPECT_GT(frontier_reads, 1000);  // frontiers stayed frontiers (re-tested, or skipped) for a while
+  for (const double visited : {0.5, 0.0}) {
+    NavParams params;
+    params.expl_focus = true;
+    params.expl_local_keep_min = 0.05;
+    params.expl_keep_reach_margin_m = 0.25;
+    params.expl_keep_free_memory_s = 5.0;
+    params.expl_keep_free_after_s = 10.0;
+    params.expl_visited_m = visited;
+    params.frontier_sonar_min = true;
+    params.frontier_sonar_axes = true;
+    params.links_checked = true;
+    Navigation fresh(params, 3);
+    SceneRun run(3, params, &fresh);
+    int frontier_reads = 0, reads = 0;
+    run.explore(600.0, [&](const NavOutput& o) {
+      const NavOutput& f = fresh.output();
+      ++reads;
+      ASSERT_EQ(o.node_count, f.node_count) << "read " << reads;
+      ASSERT_EQ(0, std::memcmp(o.expl.data(), f.expl.data(), sizeof(Vec36))) << "read " << reads;
+      ASSERT_EQ(0, std::memcmp(o.bka.data(), f.bka.data(), sizeof(Vec36))) << "read " << reads;
+      ASSERT_EQ(0, std::memcmp(o.p.data(), f.p.data(), sizeof(o.p))) << "read " << reads;
+      ASSERT_EQ(o.x_m, f.x_m) << "read " << reads;
+      ASSERT_EQ(o.y_m, f.y_m) << "read " << reads;
+      for (int i = 0; i < o.node_count; ++i) {
+        const bool a = run.nav.map().nodes()[static_cast<std::size_t>(i)].frontier;
+        ASSERT_EQ(a, fresh.map().nodes()[static_cast<std::size_t>(i)].frontier) << "node " << i << ", read " << reads;
+        frontier_reads += a;
+      }
+    });
+    std::printf("visited %.1f m: %d reads, %d nodes, %d frontier flags read true\n", visited, reads,
+                run.out().node_count, frontier_reads);
+    EXPECT_GT(run.out().node_count, 30);
+    EXPECT_GT(frontier_reads, 1000);  // frontiers stayed frontiers (re-tested, or skipped) for a while
+  }
 }
 
 TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {

@@ -12,6 +12,7 @@ namespace animat::nav::detail {
 
 inline constexpr double kSectorRad = kTwoPi / kCameraSectors;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Gaussian position kernels (prediction, seeding at a pose) are cut at this many sigmas.
 inline constexpr double kKernelCutSigmas = 3.0;
 // A node nearer than this to the animat is under it: it gives no direction to head for.

@@ -233,7 +233,7 @@ bool TopoMap::scan_all(double x_m, double y_m, double r_m, F&& f) const {
     const auto k1 = static_cast<std::size_t>(all_start_[row + static_cast<std::size_t>(cx1) + 1]);
     for (std::size_t k = k0; k < k1; ++k) {  // the row's cells cx0..cx1 are contiguous
       const double dx = all_xy_[k][0] - x_m, dy = all_xy_[k][1] - y_m;
-      if (f(dx * dx + dy * dy)) return true;
+      if (f(dx * dx + dy * dy, all_xy_[k])) return true;
     }
   }
   return false;
@@ -241,16 +241,21 @@ bool TopoMap::scan_all(double x_m, double y_m, double r_m, F&& f) const {
 
 bool TopoMap::any_within(double x_m, double y_m, double r_m) const {
   const double r2 = r_m * r_m;
-  return scan_all(x_m, y_m, r_m, [r2](double d2) { return d2 <= r2; });
+  return scan_all(x_m, y_m, r_m, [r2](double d2, const std::array<double, 2>&) { return d2 <= r2; });
 }
 
 double TopoMap::nearest_distance(double x_m, double y_m, double cap_m) const {
+  std::array<double, 2> at{};
+  return std::sqrt(nearest_d2(x_m, y_m, cap_m, at));
+}
+
+double TopoMap::nearest_d2(double x_m, double y_m, double cap_m, std::array<double, 2>& at) const {
   double best2 = cap_m * cap_m;
-  scan_all(x_m, y_m, cap_m, [&best2](double d2) {
-    best2 = std::min(best2, d2);
+  scan_all(x_m, y_m, cap_m, [&](double d2, const std::array<double, 2>& xy) {
+    if (d2 < best2) best2 = d2, at = xy;  // std::min(best2, d2) as before, and where
     return false;
   });
-  return std::sqrt(best2);
+  return best2;
 }
 
 // ---- File format ------------------------------------------------------------------------------

@@ -119,6 +119,9 @@ class TopoMap {
   bool any_within(double x_m, double y_m, double r_m) const;
   // Distance to the nearest node, capped at cap_m (returns cap_m if none is nearer).
   double nearest_distance(double x_m, double y_m, double cap_m) const;
+  // Its square (the least of cap_m^2 and the nodes' squared distances, as computed by
+  // any_within), and the nearest node's position in `at` (unchanged if none is nearer than cap_m).
+  double nearest_d2(double x_m, double y_m, double cap_m, std::array<double, 2>& at) const;
 
   void rebuild_grid();
   // Bumped at every rebuild of the all-nodes grid (a node added, positions moved, a map read):
@@ -153,8 +156,8 @@ class TopoMap {
   std::vector<std::array<double, 2>> all_xy_;
   uint64_t geometry_version_ = 0;
   void rebuild_all_grid();
-  // Calls f(squared distance) for the nodes of the cells that hold every node within r_m of
-  // (x, y) (and a few more), until f returns true; returns whether it did.
+  // Calls f(squared distance, position) for the nodes of the cells that hold every node within
+  // r_m of (x, y) (and a few more), until f returns true; returns whether it did.
   template <class F>
   bool scan_all(double x_m, double y_m, double r_m, F&& f) const;
   std::vector<double> relax_x_, relax_y_;

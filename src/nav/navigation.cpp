@@ -59,7 +59,10 @@ void Navigation::set_map(TopoMap m) {
 
 void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)); }
 
-void Navigation::forget_caches() { frontier_geometry_.clear(); }
+void Navigation::forget_caches() {
+  frontier_geometry_.clear();
+  novelty_points_ = {};
+}
 
 void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {
   if (map_.size() == 0) return;

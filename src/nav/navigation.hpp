@@ -158,7 +158,8 @@ class Navigation {
   void set_map(TopoMap m);
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
   void reset_pose(double x_m, double y_m, double sigma_m);
-  // Drops what the update keeps only to save work (the frontier tests' geometry): the next
+  // Drops what the update keeps only to save work (the frontier tests' geometry, the local
+  // novelty's points): the next
   // update computes it afresh, to the same bits (tests compare a run that drops it each update).
   void forget_caches();
 
@@ -203,6 +204,24 @@ class Navigation {
   void paths_from_anchor();
   void bka_vector(double x, double y, const SonarView& sonar);
   Vec36 local_novelty(double x, double y, const Vec36& free_m, int kept_k = -1) const;
+  double point_novelty(double x_m, double y_m, std::array<double, 2>& near) const;
+  // local_novelty's sample points' novelties, per direction the first `known` of its points
+  // (its loop visits a direction's points in order), for the estimate, map geometry and visited
+  // grid they were computed on: the estimate stands still while the body turns on the spot, and
+  // the points are then the same. And per sample point the position of
+  // the node last found nearest it, kept while the geometry is unchanged: the points move a few
+  // cm per update, and a node within expl_novel_min_m of a point mostly stays so.
+  struct NoveltyPoints {
+    double x_m = std::numeric_limits<double>::quiet_NaN(), y_m = 0.0;
+    uint64_t geometry = 0, visited = 0;
+    std::size_t per_dir = 0;  // points per direction, up to expl_range_m
+    std::array<std::size_t, kCameraSectors> known{};
+    std::vector<double> value;  // per direction, per_dir points
+    uint64_t near_geometry = kNoGeometry;
+    std::vector<std::array<double, 2>> near;  // as `value`; NaN: none
+  };
+  mutable NoveltyPoints novelty_points_;
+  NoveltyPoints& novelty_points_at(double x_m, double y_m) const;  // kept, or reset for (x_m, y_m)
   int focus_channel(const Vec36& raw, double raw_max) const;
   void expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar);
   void add_bump(Vec36& v, double dir_rad, double height) const;

@@ -99,14 +99,54 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
   }
 }
 
+// One sample point's novelty: 0 within expl_novel_min_m of a node or, with expl_visited_m, where
+// the estimate has been; 1 beyond expl_novel_full_m. `near`: the position of the node found
+// nearest this sample point before (on the current geometry; NaN: none), tried first.
+inline double Navigation::point_novelty(double x_m, double y_m, std::array<double, 2>& near) const {
+  if (params_.expl_visited_m > 0.0 && map_.visited().marked(x_m, y_m)) return 0.0;  // been there
+  const double min = params_.expl_novel_min_m, full = params_.expl_novel_full_m, r2 = min * min;
+  double dn = 0.0;
+  if (min >= 0.0 && full > min && full * full > r2) {
+    // Mapped (any_within(x, y, min)) when `near` or the nearest node within `full` (a scan that
+    // reaches every node within `min`) is within `min`; else that node's distance.
+    const double dx = near[0] - x_m, dy = near[1] - y_m;
+    if (dx * dx + dy * dy <= r2) return 0.0;
+    const double d2 = map_.nearest_d2(x_m, y_m, full, near);
+    if (d2 <= r2) return 0.0;
+    dn = std::sqrt(d2);
+  } else {
+    if (map_.any_within(x_m, y_m, min)) return 0.0;  // mapped
+    dn = map_.nearest_distance(x_m, y_m, full);
+  }
+  return std::clamp((dn - min) / (full - min), 0.0, 1.0);
+}
+
+Navigation::NoveltyPoints& Navigation::novelty_points_at(double x_m, double y_m) const {
+  NoveltyPoints& p = novelty_points_;
+  const uint64_t geometry = map_.geometry_version(), visited = map_.visited().version();
+  if (p.x_m == x_m && p.y_m == y_m && p.geometry == geometry && p.visited == visited) return p;
+  if (p.value.empty()) {  // the points of local_novelty's loop, r from expl_step_m to expl_range_m
+    for (double r = params_.expl_step_m; r <= params_.expl_range_m; r += params_.expl_step_m) ++p.per_dir;
+    p.value.resize(kCameraSectors * p.per_dir);
+    p.near.resize(p.value.size());
+  }
+  if (p.near_geometry != geometry) {  // nodes moved or were added: the positions are stale
+    p.near_geometry = geometry;
+    std::fill(p.near.begin(), p.near.end(), std::array{kNaN, kNaN});
+  }
+  p.x_m = x_m, p.y_m = y_m, p.geometry = geometry, p.visited = visited;
+  p.known.fill(0);
+  return p;
+}
+
 // Local novelty along each direction, up to the obstacle the sonars see: per direction, the
-// most novel sample point (0 within expl_novel_min_m of a node or, with expl_visited_m, where the
-// estimate has been; 1 beyond expl_novel_full_m).
+// most novel sample point (point_novelty; the points are kept in novelty_points_ while the
+// estimate, the map's geometry and the visited grid stay as they were).
 // free_m: the sonars' free range along each direction. Direction kept_k (the kept focus, or -1)
 // looks expl_keep_reach_margin_m further, and with expl_keep_free_memory_s as far as remembered.
 Vec36 Navigation::local_novelty(double x, double y, const Vec36& free_m, int kept_k) const {
   Vec36 raw{};
-  const double span = params_.expl_novel_full_m - params_.expl_novel_min_m;
+  NoveltyPoints& points = novelty_points_at(x, y);
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const bool kept = static_cast<int>(k) == kept_k;
     const double margin = kept ? params_.expl_keep_reach_margin_m : 0.0;
@@ -116,11 +156,13 @@ Vec36 Navigation::local_novelty(double x, double y, const Vec36& free_m, int kep
     const double reach = std::min(params_.expl_range_m, free - params_.expl_clearance_m + margin);
     const double c = kSectorTrig.c[k], s = kSectorTrig.s[k];
     double best = 0.0;
-    for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m) {
-      if (params_.expl_visited_m > 0.0 && map_.visited().marked(x + r * c, y + r * s)) continue;  // been there
-      if (map_.any_within(x + r * c, y + r * s, params_.expl_novel_min_m)) continue;  // mapped: novelty 0
-      const double dn = map_.nearest_distance(x + r * c, y + r * s, params_.expl_novel_full_m);
-      best = std::max(best, std::clamp((dn - params_.expl_novel_min_m) / span, 0.0, 1.0));
+    double* value = points.value.data() + k * points.per_dir;  // r <= reach <= expl_range_m
+    std::size_t& known = points.known[k];
+    std::array<double, 2>* near = points.near.data() + k * points.per_dir;
+    std::size_t i = 0;
+    for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m, ++i) {
+      if (i == known) value[i] = point_novelty(x + r * c, y + r * s, near[i]), ++known;  // not kept yet
+      best = std::max(best, value[i]);  // best >= 0: a point of novelty 0 leaves it as it was
     }
     raw[k] = best;
   }

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace animat::nav {
@@ -34,15 +35,18 @@ class VisitedGrid {
         if (i < 0 || j < 0 || i >= kCells || j >= kCells || cells_[index(i, j)] != 0) continue;
         const double dx = centre(i) - x_m, dy = centre(j) - y_m, d2 = dx * dx + dy * dy;
         if (d2 > r2 * (1.0 + 1e-9)) continue;
-        if (d2 < r2 * (1.0 - 1e-9) || std::hypot(dx, dy) <= radius_m) cells_[index(i, j)] = 1;
+        if (d2 < r2 * (1.0 - 1e-9) || std::hypot(dx, dy) <= radius_m) cells_[index(i, j)] = 1, ++version_;
       }
   }
+  // Bumped whenever a cell is marked or the grid cleared: while it is unchanged, marked() gives
+  // the same answers.
+  uint64_t version() const { return version_; }
   bool marked(double x_m, double y_m) const {
     if (cells_.empty()) return false;
     const int i = cell(x_m), j = cell(y_m);
     return i >= 0 && j >= 0 && i < kCells && j < kCells && cells_[index(i, j)] != 0;
   }
-  void clear() { cells_.clear(); }
+  void clear() { cells_.clear(), ++version_; }
 
   // Cells as signed indices (cell i spans [i, i + 1) * kCellM), marked ones in index order.
   std::vector<std::array<int, 2>> marked_cells() const {
@@ -57,6 +61,7 @@ class VisitedGrid {
   void mark_cell(int i, int j) {  // signed indices in [-kCells / 2, kCells / 2)
     if (cells_.empty()) cells_.assign(static_cast<std::size_t>(kCells) * kCells, 0);
     cells_[index(i + kCells / 2, j + kCells / 2)] = 1;
+    ++version_;
   }
 
  private:
@@ -70,6 +75,7 @@ class VisitedGrid {
   static double centre(int i) { return (i - kCells / 2 + 0.5) * kCellM; }
   static std::size_t index(int i, int j) { return static_cast<std::size_t>(j) * kCells + static_cast<std::size_t>(i); }
   std::vector<unsigned char> cells_;
+  uint64_t version_ = 0;
 };
 
 }  // namespace animat::nav
