@@ -34,10 +34,6 @@ void Navigation::refresh_link_lengths() const {
   }
 }
 
-bool Navigation::known(int i) const {
-  return t_s_ - map_.nodes()[static_cast<std::size_t>(i)].created_s >= params_.known_age_s;
-}
-
 void Navigation::set_map(TopoMap m) {
   map_ = std::move(m);
   for (Node& n : map_.nodes_mut()) n.created_s = -kInf;
@@ -62,6 +58,7 @@ void Navigation::load_map(const std::string& path) { set_map(TopoMap::load(path)
 void Navigation::forget_caches() {
   frontier_geometry_.clear();
   novelty_points_ = {};
+  expl_bump_ = bka_bump_ = {};
 }
 
 void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {

@@ -159,7 +159,7 @@ class Navigation {
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
   void reset_pose(double x_m, double y_m, double sigma_m);
   // Drops what the update keeps only to save work (the frontier tests' geometry, the local
-  // novelty's points): the next
+  // novelty's points, the kept bumps): the next
   // update computes it afresh, to the same bits (tests compare a run that drops it each update).
   void forget_caches();
 
@@ -227,14 +227,18 @@ class Navigation {
   void add_bump(Vec36& v, double dir_rad, double height) const;
   void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad) const;
   // A bump's values per sector with what they were computed for: Expl's focus keeps its
-  // direction for many updates, and its bump (36 exp) is then computed once.
+  // direction for many updates, and its bump (36 exp) is then computed once; Expl's frontier
+  // bump (kept with the focus's) and BKA's keep theirs while the estimate stands still (their
+  // direction is the same then).
   struct KeptBump {
     double dir_rad = std::numeric_limits<double>::quiet_NaN(), height = 0.0, sigma_rad = 0.0;
     Vec36 value{};
   };
   void add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const;
-  KeptBump expl_bump_;
-  bool known(int i) const;
+  KeptBump expl_bump_, bka_bump_;
+  bool known(int i) const {  // inline: BKA's search asks it of every node
+    return t_s_ - map_.nodes()[static_cast<std::size_t>(i)].created_s >= params_.known_age_s;
+  }
   void refresh_link_lengths() const;
   void ensure_plan_cache() const;
 

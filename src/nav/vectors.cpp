@@ -95,7 +95,7 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
   bool ok = false;
   if (best >= 0) {
     const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
-    if (ok) add_bump(out_.bka, dir, 1.0);
+    if (ok) add_bump(out_.bka, dir, 1.0, bka_bump_);
   }
 }
 
@@ -256,7 +256,7 @@ void Navigation::expl_vector(const Perception& in, double dt_s, double x, double
     bool ok = false;
     const double dir = goal_direction(best, dist_, prev_, x, y, sonar, ok);
     if (ok) {
-      add_bump(out_.expl, dir, params_.expl_frontier_height);
+      add_bump(out_.expl, dir, params_.expl_frontier_height, expl_bump_);
       return;
     }
   }

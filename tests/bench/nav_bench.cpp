@@ -8,6 +8,8 @@
 // the simulation's NavParams on a map of the arena's lower half whose nodes start as frontiers:
 // those of its top row stay frontiers (their sonars see the unmapped upper half), and the
 // update re-tests frontier_refresh_per_update of them in turn, and looks for local novelty.
+// "Turning" is that case with the animat turning on the spot (the estimate stands still, the
+// sonars turn with the body): what Expl keeps while the estimate is still.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -27,8 +29,9 @@ struct Setup {
   std::vector<Perception> reads;
 };
 
-// rows < side: only the lower `rows` rows of nodes, every one marked a frontier.
-Setup make(int side, int rows) {
+// rows < side: only the lower `rows` rows of nodes, every one marked a frontier. turning: the
+// reads turn on the spot at the circle's first point.
+Setup make(int side, int rows, bool turning) {
   const double spacing = 0.5, size = spacing * (side + 1);
   synth::World w;
   w.rng.seed(3);
@@ -60,22 +63,28 @@ Setup make(int side, int rows) {
         s.map.add_link(j * side + i, b * side + a, di * spacing, dj * spacing);
       }
   s.map.rebuild_grid();
-  // A circle of radius size/4 around the centre, 0.04 m per read (0.4 m/s at 10 Hz).
+  // A circle of radius size/6 around (size/2, size/4), 0.04 m per read (0.4 m/s at 10 Hz); or
+  // as many reads turning on the spot at its first point, 0.5 deg per read.
   w.noise = true;
   const double cx = size / 2, cy = size / 4, r = size / 6;
   const int n = static_cast<int>(2 * synth::kPi * r / 0.04);
   w.x = cx + r, w.y = cy, w.heading = synth::kPi / 2;
   for (int k = 0; k < n; ++k) {
     const double a = 2 * synth::kPi * (k + 1) / n;
+    if (turning) {
+      w.heading = synth::kPi / 2 + (k + 1) * synth::kPi / 360;
+      s.reads.push_back(w.sense(0.0));
+      continue;
+    }
     w.x = cx + r * std::cos(a), w.y = cy + r * std::sin(a), w.heading = a + synth::kPi / 2;
     s.reads.push_back(w.sense(2 * synth::kPi * r / n));
   }
   return s;
 }
 
-void run(benchmark::State& state, bool learning, bool frontiers = false) {
+void run(benchmark::State& state, bool learning, bool frontiers = false, bool turning = false) {
   const int side = static_cast<int>(state.range(0));
-  const Setup s = make(side, frontiers ? side / 2 : side);
+  const Setup s = make(side, frontiers ? side / 2 : side, turning);
   Navigation nav(frontiers ? sim::simulation_nav_params() : NavParams{}, 1);
   nav.set_map(s.map);
   const double size = 0.5 * (side + 1);
@@ -99,6 +108,7 @@ void run(benchmark::State& state, bool learning, bool frontiers = false) {
 void BM_NavUpdateSteady(benchmark::State& state) { run(state, false); }
 void BM_NavUpdateLearning(benchmark::State& state) { run(state, true); }
 void BM_NavUpdateFrontiers(benchmark::State& state) { run(state, false, true); }
+void BM_NavUpdateTurning(benchmark::State& state) { run(state, false, true, true); }
 
 }  // namespace
 
@@ -107,3 +117,4 @@ BENCHMARK(BM_NavUpdateSteady)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NavUpdateLearning)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
 // side 10: 50 nodes (5 rows), side 32: 512 (16 rows).
 BENCHMARK(BM_NavUpdateFrontiers)->Arg(10)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NavUpdateTurning)->Arg(10)->Unit(benchmark::kMicrosecond);
