@@ -159,8 +159,8 @@ class Navigation {
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
   void reset_pose(double x_m, double y_m, double sigma_m);
   // Drops what the update keeps only to save work (the frontier tests' geometry, the local
-  // novelty's points, the kept bumps): the next
-  // update computes it afresh, to the same bits (tests compare a run that drops it each update).
+  // novelty's points, the kept bumps): the next update computes it afresh, to the same bits
+  // (tests compare a run that drops it before each update).
   void forget_caches();
 
  private:
@@ -208,9 +208,9 @@ class Navigation {
   // local_novelty's sample points' novelties, per direction the first `known` of its points
   // (its loop visits a direction's points in order), for the estimate, map geometry and visited
   // grid they were computed on: the estimate stands still while the body turns on the spot, and
-  // the points are then the same. And per sample point the position of
-  // the node last found nearest it, kept while the geometry is unchanged: the points move a few
-  // cm per update, and a node within expl_novel_min_m of a point mostly stays so.
+  // the points are then the same. And per sample point the position of the node last found
+  // nearest it, kept while the geometry is unchanged: the points move a few cm per update, and
+  // a node within expl_novel_min_m of a point mostly stays so.
   struct NoveltyPoints {
     double x_m = std::numeric_limits<double>::quiet_NaN(), y_m = 0.0;
     uint64_t geometry = 0, visited = 0;
