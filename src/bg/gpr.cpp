@@ -204,7 +204,8 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
 // arithmetic in the same order (element-wise, and never contracted into FMA: animat_bg
 // compiles with -ffp-contract=off, since the AVX-512 copy has FMA), so the results are those of
 // a scalar loop, bit for bit, in every copy; the copy is picked once at run time from the CPU.
-// The sums are sequential scalar loops in all. (A plain loop does not auto-vectorise: GCC
+// The sums are sequential scalar chains in all (the STN and TRN sums added up by the passes
+// of the step before, add_lanes). (A plain loop does not auto-vectorise: GCC
 // cannot prove the arrays apart.) Callgrind (README "Speed") runs the AVX2 copy: valgrind 3.19
 // has no AVX-512.
 namespace {
@@ -226,7 +227,8 @@ struct Pass {
   const double* ext;
   double* S_out;
   double persistence;
-  double k, g1, g2, lat, gp_common, ep_common, trn_sum;
+  double k, g1, g2, lat, gp_common, ep_common;
+  double stn_sum, trn_sum;  // sums of the y_STN and y_TRN a step reads (output_sums, add_lanes)
   double w_gp_stn, w_d2_gp, w_d1_ep, w_gp_ep, w_p_vl, w_ep_vl, w_trn_vl, w_vl_trn, w_p_trn, w_vl_p;
 };
 
@@ -240,7 +242,7 @@ struct Pass {
 // the last step's inputs); a run of steps stores them at its last step only, since no step reads
 // them (the striatal pass reads D1's and D2's lateral sums, which each step writes first).
 template <int nu, bool kUnit, bool kInputs, class V>
-ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
+ANIMAT_INLINE void euler(const Pass& c, int i, const V& input, V* y_out = nullptr) {
   constexpr bool kSlopeOne = kUnit && nu != VL && nu != TRN, kEpsZero = kUnit && (nu == TRN || nu == P);
   const Nucleus& u = c.u[nu];
   if constexpr (kInputs) store(u.in + i, input);
@@ -253,6 +255,7 @@ ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
   if constexpr (!kSlopeOne) yi = u.slope * yi;
   clamp01(yi);
   store(u.y + i, yi);
+  if (y_out) *y_out = yi;
 }
 // w * v, or v where kUnit fixes w at 1 (the paper's unit weights: the same value).
 #define ANIMAT_W(w, v) (kUnit ? (v) : (w) * (v))
@@ -261,27 +264,42 @@ ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
 // v8d), each group's inputs then its updates. Run in this order, every input reads outputs
 // of the previous step only: the thalamic group reads EP/SNr (updated by the pallidal group
 // after it), the pallidal group reads D1 and D2 (updated by the striatal group after it).
+// The next step's STN or TRN sum (`next`) gains a block's new outputs, from the register, lane
+// by lane in channel order: the additions of output_sums's loop, in its order, so that the sum's
+// chain runs beside the passes instead of at the next step's start. Not at a run's last step
+// (kInputs): the next run starts from output_sums.
+template <class V>
+ANIMAT_INLINE void add_lanes(double& next, const V& y) {
+  if constexpr (std::is_same_v<V, double>)
+    next += y;
+  else
+    for (int j = 0; j < static_cast<int>(sizeof(V) / sizeof(double)); ++j) next += y[j];
+}
 template <class V, bool kUnit, bool kInputs>
-ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
+ANIMAT_INLINE void thalamic_block(const Pass& c, int i, double& trn_next) {  // VL, TRN, P
   V yep, yvl, ytrn, yp;
   load(yep, c.u[EP].y + i), load(yvl, c.u[VL].y + i), load(ytrn, c.u[TRN].y + i), load(yp, c.u[P].y + i);
   const V in_vl = ANIMAT_W(c.w_p_vl, yp) - ANIMAT_W(c.w_ep_vl, yep) - c.w_trn_vl * (c.trn_sum - ytrn);
   const V in_trn = ANIMAT_W(c.w_vl_trn, yvl) + ANIMAT_W(c.w_p_trn, yp);
   const V in_p = ANIMAT_W(c.w_vl_p, yvl);
   euler<VL, kUnit, kInputs>(c, i, in_vl);
-  euler<TRN, kUnit, kInputs>(c, i, in_trn);
+  V y_trn;
+  euler<TRN, kUnit, kInputs>(c, i, in_trn, &y_trn);
+  if constexpr (!kInputs) add_lanes(trn_next, y_trn);
   euler<P, kUnit, kInputs>(c, i, in_p);
 }
 // (-w) * y with w = 1 is -y for every finite y; only a NaN's sign bit could differ, and a NaN
 // stops the run (NonFiniteState).
 template <class V, bool kUnit, bool kInputs>
-ANIMAT_INLINE void pallidal_block(const Pass& c, int i) {  // STN, GP, EP/SNr
+ANIMAT_INLINE void pallidal_block(const Pass& c, int i, double& stn_next) {  // STN, GP, EP/SNr
   V sv, yd1, yd2, ygp;
   load(sv, c.S + i), load(yd1, c.u[D1].y + i), load(yd2, c.u[D2].y + i), load(ygp, c.u[GP].y + i);
   const V in_stn = sv - ANIMAT_W(c.w_gp_stn, ygp);
   const V in_gp = (kUnit ? -yd2 : -c.w_d2_gp * yd2) + c.gp_common;
   const V in_ep = (kUnit ? -yd1 : -c.w_d1_ep * yd1) - c.w_gp_ep * ygp + c.ep_common;
-  euler<STN, kUnit, kInputs>(c, i, in_stn);
+  V y_stn;
+  euler<STN, kUnit, kInputs>(c, i, in_stn, &y_stn);
+  if constexpr (!kInputs) add_lanes(stn_next, y_stn);
   euler<GP, kUnit, kInputs>(c, i, in_gp);
   euler<EP, kUnit, kInputs>(c, i, in_ep);
 }
@@ -328,9 +346,19 @@ struct Salience {
   double persistence;
 };
 
+// The sums of y_STN and y_TRN over the n channels, each in channel order from 0.0 (two
+// independent chains in one loop): those of the state a run of steps starts from.
+ANIMAT_INLINE void output_sums(Pass& c, int n) {
+  double stn_sum = 0.0, trn_sum = 0.0;
+  const double *y_stn = c.u[STN].y, *y_trn = c.u[TRN].y;
+  for (int i = 0; i < n; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
+  c.stn_sum = stn_sum, c.trn_sum = trn_sum;
+}
+
 // What a loop's steps read that does not change from step to step: the model's constants, the
-// state's arrays, the salience's pointers, and the scale of the lateral sums as step_pass
-// stores them (1 if already scaled). Set once for a run of steps (coupled_step).
+// state's arrays, the salience's pointers, and the scale of the lateral sums as step_sums
+// stores them (1 if already scaled); and the first step's STN and TRN sums. Set once for a run
+// of steps (coupled_step).
 ANIMAT_INLINE void init_pass(Pass& c, const LoopModel& m, LoopState& s, const Salience& sal, bool persist) {
   const GprParams& p = m.params();
   for (int nu = 0; nu < kNucleusCount; ++nu)
@@ -344,6 +372,7 @@ ANIMAT_INLINE void init_pass(Pass& c, const LoopModel& m, LoopState& s, const Sa
   c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
   c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
+  output_sums(c, m.channels());
 }
 
 // The uniform lateral sum of 2 channels, unscaled: Eigen's y.sum() - y[i].
@@ -353,12 +382,16 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
   out[1] = total - y[1];
 }
 
-// One step of a loop on its Pass (init_pass): the lateral sums, the STN and TRN sums, the passes.
-template <class Wide, bool kPersist, bool kUnit, bool kInputs, int kN = 0>
-ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
+// A step of a loop on its Pass (init_pass) in two halves: step_sums, the terms of the STN sum
+// and the lateral sums, and step_passes, the passes, which also add up the next step's STN and
+// TRN sums (add_lanes). The lateral sums are sequential add chains; the coupled step starts the
+// ventral loop's before the dorsal loop's step, so that the CPU overlaps them with that work.
+template <int kN>
+ANIMAT_INLINE void step_sums(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
   auto& I = s.input;
   const GprParams& p = m.params();
   const int n = kN > 0 ? kN : m.channels();  // kN > 0: the loop's channels, a constant
+  c.gp_common = p.w_stn_gp * c.stn_sum, c.ep_common = p.w_stn_ep * c.stn_sum + extra_ep_input;
   if (m.shape() == LateralShape::Circular && n % 2 == 0) {
     circular_pair(n, m.circle_distance_pairs().data(), c.u[D1].y, c.u[D2].y, c.u[D1].in, c.u[D2].in);
   } else if (m.shape() == LateralShape::Uniform && n == 2) {
@@ -368,24 +401,29 @@ ANIMAT_INLINE void step_pass(const LoopModel& m, LoopState& s, Pass& c, double e
     lateral_sum(m, s.y[D1], I[D1]);
     lateral_sum(m, s.y[D2], I[D2]);
   }
-  double stn_sum = 0.0, trn_sum = 0.0;
-  // Each sum in channel order; the two in one loop, two independent chains.
-  const double *y_stn = c.u[STN].y, *y_trn = c.u[TRN].y;
-  for (int i = 0; i < n; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
-  c.gp_common = p.w_stn_gp * stn_sum, c.ep_common = p.w_stn_ep * stn_sum + extra_ep_input;
-  c.trn_sum = trn_sum;
+}
+template <class Wide, bool kPersist, bool kUnit, bool kInputs, int kN>
+ANIMAT_INLINE void step_passes(const LoopModel& m, Pass& c) {
+  const int n = kN > 0 ? kN : m.channels();
+  double stn_next = 0.0, trn_next = 0.0;  // the next step's sums (add_lanes)
   if constexpr (kPersist)
     for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
+  for_blocks<Wide>(n, [&](auto tag, int i) ANIMAT_LAMBDA_INLINE {
+    thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i, trn_next);
+  });
+  for_blocks<Wide>(n, [&](auto tag, int i) ANIMAT_LAMBDA_INLINE {
+    pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i, stn_next);
+  });
   for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
+  c.stn_sum = stn_next, c.trn_sum = trn_next;
 }
 
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
   Pass c;
   init_pass(c, m, s, S, kPersist);
-  step_pass<Wide, kPersist, kUnit, true>(m, s, c, extra_ep_input);
+  step_sums<0>(m, s, c, extra_ep_input);
+  step_passes<Wide, kPersist, kUnit, true, 0>(m, c);
 }
 
 // The dorsal STN sum of the previous step as Eigen's sum() gives it: for one or two channels a
@@ -396,20 +434,22 @@ ANIMAT_INLINE double dorsal_stn_sum(const Eigen::ArrayXd& y) {
 }
 
 // The coupled step: the dorsal STN of the previous step is read before the dorsal loop moves
-// on, and feeds the ventral EP/SNr.
+// on, and feeds the ventral EP/SNr. Within a step neither loop reads what the other writes, so
+// the ventral loop's sums go first, then the dorsal loop's step, then the ventral passes.
+template <class Wide, bool kPersist, bool kUnit, bool kInputs, int kDorsalN, int kVentralN>
+ANIMAT_INLINE void coupled_once(const CoupledModel& m, CoupledState& s, Pass& cd, Pass& cv, double w_trans_stn) {
+  step_sums<kVentralN>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn_sum(s.dorsal.y[STN]));
+  step_sums<kDorsalN>(m.dorsal, s.dorsal, cd, 0.0);
+  step_passes<Wide, kPersist, kUnit, kInputs, kDorsalN>(m.dorsal, cd);
+  step_passes<Wide, kPersist, kUnit, kInputs, kVentralN>(m.ventral, cv);
+}
 // `steps` of them, each loop's Pass set once; the inputs stored at the last (euler).
-template <class Wide, bool kPersist, bool kUnit, int kDorsalN>
+template <class Wide, bool kPersist, bool kUnit, int kDorsalN, int kVentralN>
 ANIMAT_INLINE void coupled_steps(const CoupledModel& m, CoupledState& s, Pass& cd, Pass& cv, int steps) {
   const double w_trans_stn = m.ventral.params().w_trans_stn;
-  for (int k = 1; k < steps; ++k) {
-    const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-    step_pass<Wide, kPersist, kUnit, false, kDorsalN>(m.dorsal, s.dorsal, cd, 0.0);
-    step_pass<Wide, kPersist, kUnit, false>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
-  }
-  if (steps < 1) return;
-  const double dorsal_stn = dorsal_stn_sum(s.dorsal.y[STN]);
-  step_pass<Wide, kPersist, kUnit, true, kDorsalN>(m.dorsal, s.dorsal, cd, 0.0);
-  step_pass<Wide, kPersist, kUnit, true>(m.ventral, s.ventral, cv, w_trans_stn * dorsal_stn);
+  for (int k = 1; k < steps; ++k)
+    coupled_once<Wide, kPersist, kUnit, false, kDorsalN, kVentralN>(m, s, cd, cv, w_trans_stn);
+  if (steps >= 1) coupled_once<Wide, kPersist, kUnit, true, kDorsalN, kVentralN>(m, s, cd, cv, w_trans_stn);
 }
 template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Salience& dorsal,
@@ -417,12 +457,12 @@ ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Sa
   Pass cd, cv;
   init_pass(cd, m.dorsal, s.dorsal, dorsal, kPersist);
   init_pass(cv, m.ventral, s.ventral, ventral, kPersist);
-  // The dorsal loop's 2 channels (the simulation's) as a constant: its passes and sums without
-  // the run-time count's tests and tails.
-  if (m.dorsal.channels() == 2)
-    coupled_steps<Wide, kPersist, kUnit, 2>(m, s, cd, cv, steps);
+  // The simulation's 2 dorsal and 36 ventral channels as constants: the passes and sums without
+  // the run-time counts' tests and tails. Any other pair of counts takes the run-time path.
+  if (m.dorsal.channels() == 2 && m.ventral.channels() == 36)
+    coupled_steps<Wide, kPersist, kUnit, 2, 36>(m, s, cd, cv, steps);
   else
-    coupled_steps<Wide, kPersist, kUnit, 0>(m, s, cd, cv, steps);
+    coupled_steps<Wide, kPersist, kUnit, 0, 0>(m, s, cd, cv, steps);
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
