@@ -102,6 +102,7 @@ TEST(TrapMeter, InRunSummaryAndRunsCsv) {
   const std::string js = summary_json(s);
   EXPECT_NE(js.find("\"stuck_s\""), std::string::npos);
   EXPECT_NE(js.find("\"reflex_s\""), std::string::npos);
+  EXPECT_NE(js.find("\"blocked_links\""), std::string::npos);
   EXPECT_GE(s.stuck_s, 0.0);
   EXPECT_LE(s.stuck_s, s.survival_s);
   EXPECT_LE(s.reflex_s, s.survival_s);
@@ -303,4 +304,43 @@ TEST(ExplTraps, ACorridorSeenDownOneBeamIsAFrontier) {
   before.frontier_sonar_axes = false;
   EXPECT_GT(least_x_while_mapping(224, before, 1200.0), 4.0);  // the trap, reproduced
   EXPECT_LT(least_x_while_mapping(224, ModelParams{}.nav, 1200.0), 2.0);
+}
+
+namespace {
+
+struct RunEnd {
+  bool dead = false;
+  double t_s = 0.0;
+  int blocked_links = 0;
+};
+
+// An exp1 condition-A run of `seed` until `until_s` or its death.
+RunEnd exp1_run(std::uint64_t seed, const nav::NavParams& nav, double until_s) {
+  SimParams p;
+  p.run.seed = seed;
+  p.model.nav = nav;
+  Simulation sim(shipped("exp1.json"), p);
+  while (!sim.state().dead && sim.state().t_s < until_s) sim.tick();
+  return {sim.state().dead, sim.state().t_s, sim.state().nav.blocked_links};
+}
+
+}  // namespace
+
+// An exp1 animat (condition A, run seed 2442760612981035980, traced in session 18) walked along
+// the lower cross wall's north side from about 1,300 s until it died at 2,683 s, E at (1, 1)
+// beyond the wall and E_P at 0.93. Nodes made in the bottom room at 500-570 s with the estimate
+// 0.6 m north of the truth lay north of the wall in the map, and the nearest of them, the route's
+// start, was linked to goal nodes of E: its first link ran through the wall, and its far end
+// was aimed at (the first path node needs no sonar test). With a route into a wall losing its
+// first link (route_block_after_s) the run lives on.
+TEST(RouteTraps, TheExp1WalkAlongTheLowerCrossWallIsGone) {
+  constexpr std::uint64_t kSeed = 2442760612981035980ull;
+  nav::NavParams before = ModelParams{}.nav;
+  before.route_block_after_s = 0.0;
+  const RunEnd trapped = exp1_run(kSeed, before, 2700.0);
+  EXPECT_TRUE(trapped.dead);  // the trap, reproduced
+  EXPECT_GT(trapped.t_s, 2600.0);
+  const RunEnd now = exp1_run(kSeed, ModelParams{}.nav, 2700.0);
+  EXPECT_FALSE(now.dead);
+  EXPECT_GE(now.blocked_links, 1);
 }

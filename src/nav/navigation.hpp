@@ -107,6 +107,7 @@ struct NavOutput {
   int node_count = 0, link_count = 0;
   bool created = false;                       // a node was created by this update
   int closures = 0;                           // loop closures so far (perceptual re-localisations)
+  int blocked_links = 0;                      // links dropped from planning (route_block_after_s)
 };
 
 // Motivations that weight the planning vectors (MODEL.md §3): m(E), m(Ep), m(DA) = F.
@@ -286,6 +287,11 @@ class Navigation {
   double arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
                         const std::array<double, kResourceTypes>* seen_mprox) const;
   std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
+  // Routes into a wall (route_block_after_s, planner.cpp): per link, the seconds its route's aim
+  // has lain behind an obstacle (net), and whether it is dropped from planning.
+  void watch_routes(double x_m, double y_m, const SonarView& sonar, double dt_s);
+  std::vector<double> link_block_s_;
+  std::vector<char> link_blocked_;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;

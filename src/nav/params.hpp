@@ -169,6 +169,14 @@ struct NavParams {
   double plan_danger_sigma_rad = 0.0;  // > 0: the width of P(DA)'s bumps instead: the route toward
                                       // the danger and a route past it aim at nodes 10-30 deg apart,
                                       // and a bump as narrow as the goal's missed what it inhibits
+  double route_block_after_s = 0.0;   // > 0: a route whose aim lies behind an obstacle the
+                                      // sonars see within route_block_range_m loses its first
+                                      // link from planning once that has lasted this long (net:
+                                      // the count falls at route_block_recover per second
+                                      // otherwise)
+  double route_block_range_m = 1.0;
+  double route_block_heading_rad = 1.57;  // ...counted while the body heads within this of the aim (90 deg)
+  double route_block_recover = 0.1;
 };
 
 }  // namespace animat::nav

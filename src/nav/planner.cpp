@@ -294,6 +294,48 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   return p;
 }
 
+// Routes into a wall. A node made while the estimate was off can lie across a wall in the map;
+// as the start of a route (the nearest node with the shortest way, seen free by the sonars) its
+// first link then runs through the wall, whose far end is aimed at when no farther node passes
+// string pulling's test. The animat pushed against the wall toward it under the reflex until it
+// died (exp1: 4 of the 5 condition-A deaths of session 17's reproduction, 1,300-1,400 s each).
+// A route whose aim the current sonars see behind an obstacle nearer than route_block_range_m
+// (and nearer than the aim), while the body heads within route_block_heading_rad of the aim (the
+// route is being followed: without it a T-maze mapping run, whose routes nothing follows, dropped
+// a good link at a corner; within 60 deg the trap stayed, the body turning in place 75 deg
+// behind the plan), counts the time on its first link, net of route_block_recover per second
+// otherwise; at route_block_after_s that link is dropped from planning (infinite length). The
+// drop is the run's own: the map file keeps the link.
+void Navigation::watch_routes(double x_m, double y_m, const SonarView& sonar, double dt_s) {
+  link_block_s_.resize(map_.links().size(), 0.0);
+  link_blocked_.resize(map_.links().size(), 0);
+  bool dropped = false;
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+    if (r == static_cast<std::size_t>(ResourceType::DA)) continue;  // a route to keep away from
+    for (std::size_t c = 0; c < fields_c_[r].size() && c < plan_starts_[r].size(); ++c) {
+      const int start = plan_starts_[r][c], aim = plan_aims_[r][c];
+      if (start < 0 || aim < 0) continue;
+      const int next = fields_c_[r][c].next[static_cast<std::size_t>(start)];
+      int link = -1;
+      for (const auto& [v, l] : map_.adjacent(start))
+        if (v == next && !link_blocked_[static_cast<std::size_t>(l)]) link = l;
+      if (link < 0) continue;
+      const Node& t = map_.nodes()[static_cast<std::size_t>(aim)];
+      const double lx = t.x_m - x_m, ly = t.y_m - y_m, len = std::hypot(lx, ly);
+      const double dir = std::atan2(ly, lx);
+      const bool followed = std::abs(wrap_neg_pi(dir - sonar.heading_rad)) < params_.route_block_heading_rad;
+      const bool behind = followed && len > kUnderfootM && sonar.at(dir) < std::min(len, params_.route_block_range_m);
+      double& s = link_block_s_[static_cast<std::size_t>(link)];
+      s = behind ? s + dt_s : std::max(0.0, s - params_.route_block_recover * dt_s);
+      if (s >= params_.route_block_after_s) link_blocked_[static_cast<std::size_t>(link)] = 1, dropped = true;
+    }
+  }
+  if (dropped) {
+    ++version_;
+    out_.blocked_links = static_cast<int>(std::count(link_blocked_.begin(), link_blocked_.end(), 1));
+  }
+}
+
 double Navigation::arrival_factor(const GoalField& field, double x_m, double y_m, std::size_t r,
                                   const std::array<double, kResourceTypes>* seen_mprox) const {
   // The last metre belongs to the taxon (Prox terms of the saliences): near its goal nodes a

@@ -73,6 +73,7 @@ void Navigation::compute_vectors(const Perception& in, double dt_s) {
 
   const SonarView sonar{in.sonar_m, in.compass_heading_rad};
   out_.p = planner_from(anchor_, x, y, sonar, {&in.mprox, &plan_starts_, &plan_aims_});  // refreshes the cache if the map changed
+  if (params_.route_block_after_s > 0.0) watch_routes(x, y, sonar, dt_s);
   bka_vector(x, y, sonar);
   if (params_.expl_visited_m > 0.0) map_.visited_mut().mark(x, y, params_.expl_visited_m);
   expl_vector(in, dt_s, x, y, sonar);

@@ -62,6 +62,7 @@ inline nav::NavParams simulation_nav_params() {
   p.plan_skip_passed = true;      // no plan pointing back at a node the animat has passed (T-maze)
   p.plan_danger_sigma_rad = 0.6;  // the danger inhibits the route past it, not 20 deg beside it
   p.map_start_sigma_m = 0.3;      // a test starts where its map's run started, not lost
+  p.route_block_after_s = 30.0;   // no push against a wall toward a node misplaced beyond it (exp1)
   return p;
 }
 

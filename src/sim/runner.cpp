@@ -133,6 +133,7 @@ std::string summary_json(const RunSummary& s) {
   j["stuck_s"] = s.stuck_s;
   j["reflex_s"] = s.reflex_s;
   j["map_nodes"] = s.map_nodes;
+  j["blocked_links"] = s.blocked_links;
   j["ticks"] = s.ticks;
   j["wall_s"] = s.wall_s;
   j["sim_to_wall"] = s.sim_to_wall;
@@ -195,6 +196,7 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
   out.distance_m = s.distance_m;
   out.ticks = s.tick;
   out.map_nodes = s.nav.node_count;
+  out.blocked_links = s.nav.blocked_links;
   out.stuck_s = traps.stuck_s();
   out.reflex_s = traps.reflex_s();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

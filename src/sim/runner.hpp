@@ -46,6 +46,7 @@ struct RunSummary {
   double sim_to_wall = 0;
   long ticks = 0;
   int map_nodes = 0;
+  int blocked_links = 0;  // links dropped from planning: routes into a wall (nav, route_block_after_s)
   double stuck_s = 0;   // TrapMeter (sim/traps.hpp): within 0.5 m for >= 60 s, not reloading
   double reflex_s = 0;  // the avoidance reflex overrode the BG
   std::string error;  // NonFinite: the message

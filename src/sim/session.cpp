@@ -138,6 +138,7 @@ RunSummary Session::summary(double wall_s) const {
   out.distance_m = s.distance_m;
   out.ticks = s.tick;
   out.map_nodes = s.nav.node_count;
+  out.blocked_links = s.nav.blocked_links;
   out.wall_s = wall_s;
   out.sim_to_wall = wall_s > 0 ? s.t_s / wall_s : 0.0;
   return out;
