@@ -69,7 +69,9 @@
 // seen), measured to the place's association-weighted centre with plan_goal_centre; standing
 // on its last node (no path node beyond reach) the bump then points at that centre, which lies
 // among the nodes where the resource was usable. Goal fields are cached and recomputed only
-// when nodes, links, positions or associations change.
+// when nodes, links, positions or associations change. With route_block_after_s, a route whose
+// aim the sonars see behind a near obstacle while the body heads its way loses its first link
+// (infinite length) once that has lasted long enough (watch_routes, planner.cpp).
 // BKA: the same string pulling along the shortest path from the anchor to the nearest known
 // node (height 1), zero while the anchor is known. Expl: local novelty of points along each
 // direction, up to the sonar-measured obstacle (a point is novel when far from every node),
