@@ -31,7 +31,7 @@ void Navigation::refresh_link_lengths() const {
     const Node& b = map_.nodes()[static_cast<std::size_t>(l.b)];
     const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
     link_len_[k] = std::sqrt(std::max(l.dx_m * l.dx_m + l.dy_m * l.dy_m, dx * dx + dy * dy));
-    if (k < link_blocked_.size() && link_blocked_[k]) link_len_[k] = kInf;  // a route into a wall (planner.cpp)
+    if (link_dropped(k)) link_len_[k] = kInf;  // a route into a wall (planner.cpp)
   }
 }
 
@@ -47,7 +47,7 @@ void Navigation::set_map(TopoMap m) {
   d_ = 0.0;
   frontier_cursor_ = 0;
   frontier_dir_.clear();
-  link_block_s_.clear(), link_blocked_.clear();  // a new map's links: none dropped yet
+  link_block_s_.clear();  // a new map's links: none dropped yet
   out_.blocked_links = 0;
   forget_caches();
   expl_dir_valid_ = false;

@@ -290,10 +290,13 @@ class Navigation {
                         const std::array<double, kResourceTypes>* seen_mprox) const;
   std::array<std::vector<int>, kResourceTypes> plan_starts_, plan_aims_;  // PlanContext of update()
   // Routes into a wall (route_block_after_s, planner.cpp): per link, the seconds its route's aim
-  // has lain behind an obstacle (net), and whether it is dropped from planning.
+  // has lain behind an obstacle (net); at route_block_after_s the link is dropped from planning,
+  // and its count is not touched again.
   void watch_routes(double x_m, double y_m, const SonarView& sonar, double dt_s);
+  bool link_dropped(std::size_t k) const {
+    return k < link_block_s_.size() && link_block_s_[k] >= params_.route_block_after_s;
+  }
   std::vector<double> link_block_s_;
-  std::vector<char> link_blocked_;
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;

@@ -308,7 +308,6 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
 // drop is the run's own: the map file keeps the link.
 void Navigation::watch_routes(double x_m, double y_m, const SonarView& sonar, double dt_s) {
   link_block_s_.resize(map_.links().size(), 0.0);
-  link_blocked_.resize(map_.links().size(), 0);
   bool dropped = false;
   for (std::size_t r = 0; r < kResourceTypes; ++r) {
     if (r == static_cast<std::size_t>(ResourceType::DA)) continue;  // a route to keep away from
@@ -318,7 +317,7 @@ void Navigation::watch_routes(double x_m, double y_m, const SonarView& sonar, do
       const int next = fields_c_[r][c].next[static_cast<std::size_t>(start)];
       int link = -1;
       for (const auto& [v, l] : map_.adjacent(start))
-        if (v == next && !link_blocked_[static_cast<std::size_t>(l)]) link = l;
+        if (v == next && !link_dropped(static_cast<std::size_t>(l))) link = l;
       if (link < 0) continue;
       const Node& t = map_.nodes()[static_cast<std::size_t>(aim)];
       const double lx = t.x_m - x_m, ly = t.y_m - y_m, len = std::hypot(lx, ly);
@@ -327,12 +326,13 @@ void Navigation::watch_routes(double x_m, double y_m, const SonarView& sonar, do
       const bool behind = followed && len > kUnderfootM && sonar.at(dir) < std::min(len, params_.route_block_range_m);
       double& s = link_block_s_[static_cast<std::size_t>(link)];
       s = behind ? s + dt_s : std::max(0.0, s - params_.route_block_recover * dt_s);
-      if (s >= params_.route_block_after_s) link_blocked_[static_cast<std::size_t>(link)] = 1, dropped = true;
+      dropped = dropped || s >= params_.route_block_after_s;
     }
   }
   if (dropped) {
     ++version_;
-    out_.blocked_links = static_cast<int>(std::count(link_blocked_.begin(), link_blocked_.end(), 1));
+    out_.blocked_links = static_cast<int>(std::count_if(link_block_s_.begin(), link_block_s_.end(),
+                                                        [&](double t) { return t >= params_.route_block_after_s; }));
   }
 }
 

@@ -141,6 +141,15 @@ std::string summary_json(const RunSummary& s) {
   return j.dump(2) + "\n";
 }
 
+void add_end_state(const SimState& s, RunSummary& out) {
+  out.survival_s = s.t_s;
+  out.first_reload_resource = s.first_reload_resource;
+  out.distance_m = s.distance_m;
+  out.ticks = s.tick;
+  out.map_nodes = s.nav.node_count;
+  out.blocked_links = s.nav.blocked_links;
+}
+
 RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, const std::atomic<bool>* interrupt,
                       const std::function<void(const Simulation&)>& on_tick) {
   RunSummary out;
@@ -190,13 +199,7 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
       }
     }
   }
-  const SimState& s = sim.state();
-  out.survival_s = s.t_s;
-  out.first_reload_resource = s.first_reload_resource;
-  out.distance_m = s.distance_m;
-  out.ticks = s.tick;
-  out.map_nodes = s.nav.node_count;
-  out.blocked_links = s.nav.blocked_links;
+  add_end_state(sim.state(), out);
   out.stuck_s = traps.stuck_s();
   out.reflex_s = traps.reflex_s();
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

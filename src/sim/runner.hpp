@@ -84,4 +84,8 @@ RunSummary run_to_end(Simulation& sim, const StopRule& rule, Recorder* rec, cons
 
 std::string summary_json(const RunSummary& s);
 
+// The run's state at its end into `out`: survival, first reload, distance, ticks, the map's
+// nodes and dropped links (run_to_end's and Session::summary's).
+void add_end_state(const SimState& s, RunSummary& out);
+
 }  // namespace animat::sim

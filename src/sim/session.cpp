@@ -133,12 +133,7 @@ RunSummary Session::summary(double wall_s) const {
     const int u = sim_.world().usable_resource(ResourceType::Ep);
     out.reload_ep_resource = u >= 0 ? sim_.world().resources()[static_cast<std::size_t>(u)].spec.label : std::string("none");
   }
-  out.survival_s = s.t_s;
-  out.first_reload_resource = s.first_reload_resource;
-  out.distance_m = s.distance_m;
-  out.ticks = s.tick;
-  out.map_nodes = s.nav.node_count;
-  out.blocked_links = s.nav.blocked_links;
+  add_end_state(s, out);
   out.wall_s = wall_s;
   out.sim_to_wall = wall_s > 0 ? s.t_s / wall_s : 0.0;
   return out;
