@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 #include <cstdlib>
 #include <cstring>
 #include <nlohmann/json.hpp>
@@ -287,6 +288,35 @@ TEST(DrawList, GeometryFollowsTheWorld) {
       EXPECT_LT(l.b.y, l.a.y);
       break;
     }
+}
+
+// The scale bar is as long on screen as the length it prints, in the arena's lower-left corner;
+// its length follows the arena (1 m for the 6 m test arena, 50 cm for a 1.5 m one, 5 m for 30 m).
+TEST(DrawList, TheScaleBarIsAsLongAsItSays) {
+  for (auto [width_m, label, metres] : {std::tuple{6.0, "1 m", 1.0}, std::tuple{1.5, "50 cm", 0.5}, std::tuple{30.0, "5 m", 5.0}}) {
+    FrameState s = test_scene();
+    s.arena_max_m.x = width_m;
+    const DrawList d = build_draw_list(s, small(kLayerWorld));
+    std::vector<std::string> texts;
+    for (const TextItem& t : d.texts)
+      if (t.tag == Tag::ScaleBar) texts.push_back(t.text);
+    ASSERT_EQ(texts, std::vector<std::string>{label}) << width_m;
+    // The bar is the horizontal line; the two ticks are vertical.
+    int bars = 0;
+    for (const LineItem& l : d.lines) {
+      if (l.tag != Tag::ScaleBar || l.a.y != l.b.y) continue;
+      ++bars;
+      EXPECT_NEAR(l.b.x - l.a.x, d.world_px.len(metres), 1e-3) << width_m;
+      const Vec2 left = d.world_px.to_world(l.a);
+      EXPECT_NEAR(left.x, s.arena_min_m.x, 0.3 * width_m) << width_m;
+      EXPECT_LT(left.y, s.arena_min_m.y + 0.25 * (s.arena_max_m.y - s.arena_min_m.y)) << width_m;
+      EXPECT_TRUE(d.layout.world.contains(l.a) && d.layout.world.contains(l.b)) << width_m;
+    }
+    EXPECT_EQ(bars, 1) << width_m;
+    EXPECT_EQ(count_tag(d.lines, Tag::ScaleBar), 3) << width_m;
+  }
+  // It belongs to the world layer.
+  EXPECT_EQ(count_tag(build_draw_list(test_scene(), small(kLayerAll & ~kLayerWorld)).lines, Tag::ScaleBar), 0);
 }
 
 TEST(DrawList, LayersSwitchOff) {

@@ -53,7 +53,8 @@ enum class Tag : std::uint8_t {
   PlannedDirection, VentralHeading, MotorHeading,
   DorsalDrive, DorsalPersistence, DorsalEp, DorsalThreshold, DorsalSelected, DorsalZoom, Axis,
   VentralSalience, VentralEp, VentralDisinhibition, VentralThreshold,
-  Bar, History, Legend, Caption, TimelineCell, TimelineCursor, Label
+  Bar, History, Legend, Caption, TimelineCell, TimelineCursor, Label,
+  ScaleBar  // the world panel's scale: its backing, bar, end ticks and length
 };
 
 struct RectItem {  // filled, axis-aligned

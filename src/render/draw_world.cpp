@@ -1,6 +1,6 @@
 // The world panel of the draw list (draw_list.hpp): floor, walls, resources and their labels,
 // trajectories (true and estimated), the topological map, sonar, camera, the animat and its
-// three headings. Colours come from the palette: one per meaning.
+// three headings, and a scale bar. Colours come from the palette: one per meaning.
 #include "render/draw_builder.hpp"
 
 namespace animat::render::detail {
@@ -52,6 +52,28 @@ void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixe
     const float x = std::clamp(c.x, b.panel.x0 + half + 2 * s, b.panel.x1 - half - 2 * s);
     b.text({x, y}, label, 14, Align::Centre, palette::kText, Tag::Label, idx);
   }
+}
+
+// The scale bar's length: the longest of 0.5, 1, 2 and 5 m within a quarter of the arena's width.
+double scale_bar_m(double arena_width_m) {
+  double m = 0.5;
+  for (double c : {1.0, 2.0, 5.0})
+    if (c <= arena_width_m / 4) m = c;
+  return m;
+}
+
+// In the arena's lower-left corner, above the boundary wall, on a backing that keeps it readable
+// over the floor and the walls: the bar with end ticks and its length printed above it.
+void build_scale_bar(Builder& b, const FrameState& st, const WorldPixels& wm) {
+  const double m = scale_bar_m(st.arena_max_m.x - st.arena_min_m.x);
+  const float s = b.s, len = wm.len(m), th = b.row(11);
+  const P2 corner = wm(st.arena_min_m);
+  const float x0 = corner.x + 10 * s, y = corner.y - 10 * s;
+  b.rect({x0 - 5 * s, y - th - 6 * s, x0 + len + 5 * s, y + 5 * s}, with_alpha(palette::kPanel, 0.8), kZAnimat, Tag::ScaleBar);
+  b.line({x0, y}, {x0 + len, y}, 2 * s, palette::kText, kZPlan, Tag::ScaleBar);
+  for (float x : {x0, x0 + len}) b.line({x, y - 4 * s}, {x, y + 2 * s}, 2 * s, palette::kText, kZPlan, Tag::ScaleBar);
+  const std::string label = m < 1 ? fmt("%.0f cm", m * 100) : fmt("%.0f m", m);
+  b.text({x0 + len / 2, y - th - 3 * s}, label, 11, Align::Centre, palette::kText, Tag::ScaleBar);
 }
 
 void build_trajectories(Builder& b, const FrameState& st, const RenderOptions& o, const WorldPixels& wm) {
@@ -150,6 +172,7 @@ void build_world(Builder& b, const FrameState& st, const RenderOptions& o, const
   if (o.layers & kLayerTrajectories) build_trajectories(b, st, o, wm);
   if (o.layers & kLayerMap) build_map(b, st.map, wm);
   if (st.animat.present) build_animat(b, st, o, wm);
+  if (o.layers & kLayerWorld) build_scale_bar(b, st, wm);
 }
 
 }  // namespace animat::render::detail

@@ -159,7 +159,7 @@ struct FrameState {
 
 // Layers a frame can show; each one can be switched off.
 enum Layer : std::uint32_t {
-  kLayerWorld = 1u << 0,         // floor, walls, resources, labels
+  kLayerWorld = 1u << 0,         // floor, walls, resources, labels, scale bar
   kLayerAnimat = 1u << 1,        // disc, heading, reflex
   kLayerCamera = 1u << 2,        // 36 gray cells around the animat
   kLayerSonar = 1u << 3,         // sonar rays
