@@ -21,7 +21,13 @@ void expect_clean_error(const RunResult& r, const std::string& must_contain) {
   for (char c : r.err.substr(0, r.err.size() - 1)) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20) << r.err;
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+// Quoted for the shell. Appended in place: GCC 12 warned (-Wstringop-overflow, a false
+// positive) on the "'" + string + "'" temporaries.
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');
+  s.append(p.string()).push_back('\'');
+  return s;
+}
 
 nlohmann::json exp1() { return nlohmann::json::parse(read_file(kExp1)); }
 
