@@ -105,6 +105,18 @@ TEST(CliRender, StillFrameShowsTheResourcesInTheirColours) {
   }
 }
 
+// A still of a scene whose tests start from a pre-built map, drawn without one, says so and
+// names the options that give the test's still; exp 1 (no mapping phase) does not.
+TEST(CliRender, SaysWhenAProtocolSceneIsDrawnWithoutItsMap) {
+  const fs::path dir = scratch_dir("render_unmapped");
+  const std::string note = "without a map: this scene's tests start from its mapping run's map (--protocol-map or --map-in)";
+  for (const auto& [scene, says] : {std::pair{std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp3_tmaze_1.json", true}, std::pair{kExp1, false}}) {
+    const auto r = run_animat("render '" + scene + "' --at 1s --out '" + (dir / "s.png").string() + "' --size 640x360", dir);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find(note) != std::string::npos, says) << scene << ": " << r.out;
+  }
+}
+
 TEST(CliRender, AtTAppliesTheResourceSchedule) {
   const fs::path dir = scratch_dir("render_at");
   write_file(dir / "s.json", scheduled_scene());

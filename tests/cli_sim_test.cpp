@@ -38,6 +38,27 @@ TEST(CliRun, WritesTraceEventsAndSummary) {
   EXPECT_EQ(read_file(d / "o" / "events.csv").substr(0, 15), "t,event,detail\n");
 }
 
+// A test-phase run of a scene whose tests start from a pre-built map says, on its closing line,
+// that it ran without one; not with --map-in, not in the mapping phase, not for exp 1 (no map).
+TEST(CliRun, SaysWhenAProtocolSceneRunsWithoutItsMap) {
+  const auto d = scratch_dir("run_unmapped");
+  const std::string danger = kScenes + "/exp3_danger.json";
+  const std::string note = "without a map: this scene's tests start from its mapping run's map";
+  auto run = [&](const std::string& args) {
+    const auto r = run_animat("run " + args + " --duration 1s --out '" + (d / "o").string() + "'", d);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    return r.out.find(note) != std::string::npos;
+  };
+  EXPECT_TRUE(run("'" + danger + "'"));
+  EXPECT_FALSE(run("'" + danger + "' --phase mapping"));
+  EXPECT_FALSE(run("'" + kExp1 + "'"));
+  // A map of the mapping phase, then the test on it.
+  ASSERT_EQ(run_animat("run '" + danger + "' --phase mapping --duration 5s --map-out '" + (d / "m.json").string() + "' --out '" +
+                           (d / "m").string() + "'", d).exit_code, 0);
+  EXPECT_FALSE(run("'" + danger + "' --map-in '" + (d / "m.json").string() + "'"));
+}
+
 TEST(CliRun, BadArguments) {
   const auto d = scratch_dir("run_bad");
   const std::string out = " --out '" + (d / "o").string() + "'";

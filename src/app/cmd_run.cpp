@@ -56,9 +56,10 @@ void add_run_command(CLI::App& app, Action& run) {
     if (!cap->video.empty()) std::printf("animat run: wrote video %s\n", cap->video.c_str());
     if (!cap->frames.empty()) std::printf("animat run: wrote PNG frames and frames.csv in %s\n", cap->frames.c_str());
     if (!a->map_out.empty()) simulation.save_map(a->map_out);
-    std::printf("animat run: %s seed %llu condition %s: %s at t = %.1f s (%.0fx real time); output in %s/\n",
+    std::printf("animat run: %s seed %llu condition %s: %s at t = %.1f s (%.0fx real time); output in %s/%s\n",
                 s.scene.c_str(), static_cast<unsigned long long>(s.seed), s.condition.c_str(),
-                sim::end_cause_name(s.cause), s.survival_s, s.sim_to_wall, a->out.c_str());
+                sim::end_cause_name(s.cause), s.survival_s, s.sim_to_wall, a->out.c_str(),
+                unmapped_test_note(setup.scene, setup.params.run, "--map-in, from `animat experiment`'s maps/").c_str());
     return s.cause == sim::EndCause::NonFinite ? 1 : 0;
   }; });
 }

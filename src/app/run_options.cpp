@@ -98,4 +98,9 @@ RunSetup make_run_setup(const RunArgs& a) {
   return r;
 }
 
+std::string unmapped_test_note(const world::Scene& scene, const sim::RunSettings& run, const std::string& hint) {
+  if (!(scene.protocol.mapping_duration_s > 0) || run.phase != world::Phase::Test || !run.map_in.empty()) return "";
+  return "; without a map: this scene's tests start from its mapping run's map (" + hint + ")";
+}
+
 }  // namespace animat::app

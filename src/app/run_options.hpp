@@ -50,4 +50,9 @@ struct RunSetup {
 // Validates everything (InputError naming the option or the scene key) before anything runs.
 RunSetup make_run_setup(const RunArgs& a);
 
+// For the closing line of run and render: a test-phase run of a scene whose tests start from a
+// pre-built map (protocol.mapping_duration_s > 0), run without one, gets "; without a map: ...
+// (hint)", so that an animat that explores on its own is not taken for the experiment's test.
+std::string unmapped_test_note(const world::Scene& scene, const sim::RunSettings& run, const std::string& hint);
+
 }  // namespace animat::app

@@ -73,8 +73,8 @@ int render_command(const RenderArgs& a) {
   // Speed 0: a still (the overlay says so instead of a speed factor).
   const render::FrameState s = frames.frame(simulation, 0.0);
   render::write_still(s, o, gl, a.out);
-  std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)\n", a.out.c_str(), scene.name.c_str(), simulation.state().t_s, o.width_px,
-              o.height_px);
+  std::printf("animat render: wrote %s (%s at t = %g s, %dx%d)%s\n", a.out.c_str(), scene.name.c_str(), simulation.state().t_s,
+              o.width_px, o.height_px, unmapped_test_note(scene, sp.run, "--protocol-map or --map-in").c_str());
   return 0;
 }
 
