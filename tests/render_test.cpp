@@ -319,6 +319,40 @@ TEST(DrawList, TheScaleBarIsAsLongAsItSays) {
   EXPECT_EQ(count_tag(build_draw_list(test_scene(), small(kLayerAll & ~kLayerWorld)).lines, Tag::ScaleBar), 0);
 }
 
+// Two resources side by side (the T-maze's E above E_P2, 0.1 m apart): no label covers the other
+// square; each stays beside its own, inside the world panel.
+TEST(DrawList, ResourceLabelsCoverNoOtherResource) {
+  for (auto [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+    FrameState s = test_scene();
+    s.resources = {{ResourceType::E, {3, 2.6}, 0.5, ResourceStatus::Present, "E"},
+                   {ResourceType::Ep, {3, 2.0}, 0.5, ResourceStatus::Present, "Ep2"},
+                   {ResourceType::Ep, {0.3, 0.3}, 0.5, ResourceStatus::Present, "Ep1"}};
+    RenderOptions o = small(kLayerWorld);
+    o.width_px = w, o.height_px = h;
+    const DrawList d = build_draw_list(s, o);
+    std::vector<Box> squares;
+    for (const RectItem& r : d.rects)
+      if (r.tag == Tag::Resource) squares.push_back({r.min.x, r.min.y, r.max.x, r.max.y});
+    ASSERT_EQ(squares.size(), 3u);
+    int labels = 0;
+    for (const TextItem& t : d.texts) {
+      if (t.tag != Tag::Label) continue;
+      ++labels;
+      const float half = 0.31f * t.size_px * static_cast<float>(t.text.size()), th = std::round(t.size_px * 1.3f);
+      const Box box{t.pos.x - half, t.pos.y, t.pos.x + half, t.pos.y + th};
+      for (int j = 0; j < 3; ++j) {
+        const Box& q = squares[j];
+        const bool covers = box.x0 < q.x1 && q.x0 < box.x1 && box.y0 < q.y1 && q.y0 < box.y1;
+        EXPECT_FALSE(covers) << t.text << " covers resource " << j << " at " << w << "x" << h;
+      }
+      EXPECT_TRUE(d.layout.world.contains({box.x0, box.y0}) && d.layout.world.contains({box.x1, box.y1})) << t.text;
+      const Box& own = squares[t.index];
+      EXPECT_LT(std::hypot(t.pos.x - (own.x0 + own.x1) / 2, t.pos.y + th / 2 - (own.y0 + own.y1) / 2), own.w() + 2 * half + th) << t.text;
+    }
+    EXPECT_EQ(labels, 3);
+  }
+}
+
 TEST(DrawList, LayersSwitchOff) {
   const FrameState s = test_scene();
   const DrawList all = build_draw_list(s, small());

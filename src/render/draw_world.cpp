@@ -16,6 +16,35 @@ const char* type_name(ResourceType t) {
   return "?";
 }
 
+// A resource's square on screen.
+Box resource_box(const Resource& r, const WorldPixels& wm) {
+  const P2 c = wm(r.centre_m);
+  const float h = wm.len(r.size_m / 2);
+  return {c.x - h, c.y - h, c.x + h, c.y + h};
+}
+
+bool overlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+// Where resource i's label goes: below its square, else above, left or right, the first place
+// inside the panel that covers no other resource's square (E and E_P2 side by side in the
+// T-maze); below if none is free. Returns the text's anchor for Align::Centre (top centre).
+P2 label_anchor(const Builder& b, const FrameState& st, const WorldPixels& wm, size_t i, float text_w) {
+  const float s = b.s, th = b.row(14), gap = 2 * s;
+  const Box sq = resource_box(st.resources[i], wm);
+  const float cx = (sq.x0 + sq.x1) / 2, cy = (sq.y0 + sq.y1) / 2, half = text_w / 2;
+  // Kept inside the panel horizontally (centred unless that would cross an edge).
+  const float x = std::clamp(cx, b.panel.x0 + half + gap, b.panel.x1 - half - gap);
+  const P2 places[] = {{x, sq.y1 + gap}, {x, sq.y0 - gap - th}, {sq.x0 - gap - half, cy - th / 2}, {sq.x1 + gap + half, cy - th / 2}};
+  for (const P2& p : places) {
+    const Box box{p.x - half, p.y, p.x + half, p.y + th};
+    if (box.x0 < b.panel.x0 || box.x1 > b.panel.x1 || box.y0 < b.panel.y0 || box.y1 > b.panel.y1) continue;
+    bool free = true;
+    for (size_t j = 0; j < st.resources.size() && free; ++j) free = j == i || !overlap(box, resource_box(st.resources[j], wm));
+    if (free) return p;
+  }
+  return places[0];
+}
+
 void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixels& wm) {
   const float s = b.s;
   const P2 lo = wm(st.arena_min_m), hi = wm(st.arena_max_m);
@@ -29,9 +58,7 @@ void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixe
   }
   for (size_t i = 0; i < st.resources.size(); ++i) {
     const Resource& r = st.resources[i];
-    const P2 c = wm(r.centre_m);
-    const float h = wm.len(r.size_m / 2);
-    const Box box{c.x - h, c.y - h, c.x + h, c.y + h};
+    const Box box = resource_box(r, wm);
     const Color col = resource_color(r.type);
     const int idx = static_cast<int>(i);
     if (r.status == ResourceStatus::Present) {
@@ -44,13 +71,8 @@ void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixe
     std::string label = r.label.empty() ? type_name(r.type) : r.label;
     if (r.status == ResourceStatus::Exhausted) label += " (exhausted)";
     if (r.status == ResourceStatus::Absent) label += " (absent)";
-    // Below the square, or above it when it sits at the bottom of the world panel.
-    const float th = b.row(14);
-    const float y = c.y + h + 2 * s + th <= b.panel.y1 ? c.y + h + 2 * s : c.y - h - 2 * s - th;
-    // Kept inside the panel horizontally (centred unless that would cross an edge).
-    const float half = 0.5f * b.px(14) * 0.62f * static_cast<float>(label.size());
-    const float x = std::clamp(c.x, b.panel.x0 + half + 2 * s, b.panel.x1 - half - 2 * s);
-    b.text({x, y}, label, 14, Align::Centre, palette::kText, Tag::Label, idx);
+    const float text_w = b.px(14) * 0.62f * static_cast<float>(label.size());
+    b.text(label_anchor(b, st, wm, i, text_w), label, 14, Align::Centre, palette::kText, Tag::Label, idx);
   }
 }
 
