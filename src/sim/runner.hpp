@@ -9,9 +9,10 @@
 //                [, dorsal.ep.K ..., ventral.ep.K ..., dorsal.s.K ..., ventral.s.K ... with channels:
 //                 EP/SNr outputs, then the saliences of the last BG step, persistence included]
 //   events.csv   t,event,detail
-//   summary.json scene, seed, condition, survival time, end cause, first resource reloaded
-//                from, distance, stuck_s and reflex_s (sim/traps.hpp), wall time,
-//                simulated-to-wall ratio
+//   summary.json scene, seed, condition, survival_s, end_cause, first_reload_resource (null:
+//                never reloaded), reload_ep_resource (a run ended by --stop-on-reload-ep), distance_m,
+//                stuck_s and reflex_s (sim/traps.hpp), map_nodes, blocked_links, ticks,
+//                wall_s, sim_to_wall (simulated-to-wall ratio), error (non_finite only)
 // est_x_m/est_y_m are the navigation's estimate moved into the world frame (the map's frame is
 // the start position with the compass axes); heading_cmd_deg is empty when the animat does
 // not translate; dorsal_act is ReloadE, ReloadEp or none.

@@ -74,7 +74,8 @@ struct LineParser {
 };
 
 // The scene key whose range a live parameter obeys (world::kOverrideFields: the scene, the
-// command line and a run's overrides share it), or nullptr (the video gain: any value >= 0).
+// command line and a run's overrides share it), or nullptr (gain, the Hebbian
+// forgetting rate of the resource memory: any value >= 0).
 const char* override_key(LiveParam param) {
   switch (param) {
     case LiveParam::WPlan: return "w_plan";
