@@ -26,7 +26,7 @@ void add_run_command(CLI::App& app, Action& run) {
   add_run_options(sub, *a);
   sub->add_option("--out", a->out, "output directory")->capture_default_str();
   sub->add_option("--sample", a->sample, "trace sample period (e.g. 0.1s)")->capture_default_str();
-  sub->add_flag("--channels", a->channels, "add every dorsal and ventral EP/SNr output to trace.csv");
+  sub->add_flag("--channels", a->channels, "add every dorsal and ventral EP/SNr output and salience (persistence included) to trace.csv");
   sub->add_option("--map-out", a->map_out, "save the topological map here at the end");
   auto cap = std::make_shared<CaptureCli>();
   add_capture_options(sub, *cap, "--every", 10.0);

@@ -22,7 +22,7 @@ void add_view_command(CLI::App& app, Action& run) {
   sub->add_option("--speed", cap->speed, "simulated seconds per video second of recordings")->capture_default_str();
   sub->add_option("--codec", cap->codec, "codec of recordings: auto | libx264 | mpeg4")->capture_default_str();
   sub->add_flag("--print-fps", v->print_fps, "print the window's frame rate at the end");
-  sub->add_option("--log-actions", v->log_actions, "at the end, write every action of the session (script and user) as a script to FILE");
+  sub->add_option("--log-actions", v->log_actions, "write every action of the session (script and user) as a script to FILE, line by line as it is applied");
   sub->add_option("--window-png", v->window_png, "at the end, save the whole window (frame and controls) to this PNG");
   cap->speed = 10;
   // The body opens the window: in the render module (app/gfx/module.cpp).
