@@ -103,6 +103,31 @@ TEST(CliExperiment, BadArguments) {
   EXPECT_FALSE(fs::exists(d / "o"));
 }
 
+// README, "The simulation": `merge` writes the same results one machine would, from the shards
+// of `experiment --shard K/N`, also when they ran at another scene seed (`--scene-seed S`).
+TEST(CliMerge, ShardsGiveTheResultsOfOneMachine) {
+  const auto d = scratch_dir("merge_shards");
+  const fs::path sc = d / "scenes";
+  fs::create_directories(sc);
+  auto e1 = nlohmann::json::parse(read_file(kExp1));
+  e1["protocol"]["max_duration_s"] = 20;  // 4 runs of 20 s
+  write_file(sc / "exp1.json", e1.dump(1));
+  for (const std::string seed : {"", " --scene-seed 7"}) {
+    SCOPED_TRACE(seed);
+    const fs::path o = d / ("o" + std::to_string(seed.size()));
+    const std::string exp = "experiment exp1 --runs 2 --jobs 1 --scenes '" + sc.string() + "'" + seed + " --out '";
+    ASSERT_EQ(run_animat(exp + (o / "whole").string() + "'", d).exit_code, 0);
+    for (const char* k : {"1", "2"}) {
+      const auto r = run_animat(exp + (o / k).string() + "' --shard " + k + "/2", d);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    const auto m = run_animat("merge '" + (o / "1").string() + "' '" + (o / "2").string() + "' --out '" + (o / "m").string() + "'", d);
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_EQ(read_file(o / "m" / "results.json"), read_file(o / "whole" / "results.json"));
+    EXPECT_EQ(read_file(o / "m" / "results.md"), read_file(o / "whole" / "results.md"));
+  }
+}
+
 // The main job's clip rule (tools/reload_clip.sh, called by tools/main.sh): the first E_P reload
 // and the next conversion at E, 20 s either side; the first ReloadE when the run never reloads
 // E_P; exit 1 (with a message) when it never reloads E.

@@ -380,8 +380,12 @@ void add_merge_command(CLI::App& app, Action& run) {
         }
       }
       const std::string name = first["experiment"];
+      // The shards' scene seed (experiment --scene-seed; null without), or the plan is another one.
+      std::optional<std::uint64_t> scene_seed;
+      if (first.contains("scene_seed") && first["scene_seed"].is_number_unsigned()) scene_seed = first["scene_seed"].get<std::uint64_t>();
       const sim::ExperimentPlan plan = sim::plan_experiment(name, first["scenes"], first["runs"], first["runs_scale"], *out,
-                                                            first.value("seed_index", 0), first.value("map_per_test", false));
+                                                            first.value("seed_index", 0), first.value("map_per_test", false),
+                                                            scene_seed);
       // An interrupted shard holds fewer runs than its share: refuse it by name.
       for (const auto& [d, meta, n] : per_dir) {
         const int k = meta.value("shard", 1), want = sim::shard_size(plan, k - 1, first["shards"]);
