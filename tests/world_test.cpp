@@ -93,6 +93,7 @@ TEST(Scene, ErrorsNameFileKeyPathAndWhatWasAllowed) {
       {"start outside", [](json& j) { j["start"]["x_m"] = 5; }, "t.json: start: the animat's disc at (5, 2) is not inside the arena"},
       {"open boundary", [](json& j) { j["walls"][0]["points"] = {{0, 0}, {4, 0}, {4, 4}, {0, 4}, {0, 1}}; }, "t.json: walls: the arena boundary is not closed: the west side (x = 0) has no wall from y = 0 to y = 1 m"},
       {"bad preset", [](json& j) { j["saliences"]["preset"] = "exp2"; }, "t.json: saliences.preset: expected one of \"exp1_2\", \"exp3_1\", \"exp3_2\", got \"exp2\""},
+      {"bad bg preset", [](json& j) { j["bg_preset"] = "gpr41"; }, "t.json: bg_preset: expected one of \"paper\", \"gpr40\", got \"gpr41\""},
       {"negative seed", [](json& j) { j["seed"] = -1; }, "t.json: seed: expected an integer 0.."},
       {"E out of range", [](json& j) { j["internal"] = {{"E", 1.5}}; }, "t.json: internal.E: expected a number in (0, 1], got 1.5"},
       {"bad point", [](json& j) { j["walls"][1]["points"][0] = {3}; }, "t.json: walls[1].points[0]: expected a point [x_m, y_m], got an array"},

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "bg/presets.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/json_error.hpp"
@@ -644,9 +645,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   if (const json* in = o.opt("internal")) read_internal(c, *in, s);
   read_saliences(c, o.req("saliences"), s);
   optional_into(o, "bg_preset", s.bg_preset, [&](const json& v, const std::string& at) {
-    auto p = string(c, v, at);
-    if (p.empty()) c.fail(at, "expected a non-empty preset name");
-    return p;
+    return one_of(c, v, at, bg::preset_names());  // not left to the run's "--preset" message
   });
   s.seed = static_cast<std::uint64_t>(integer(c, o.req("seed"), "seed", 0, std::numeric_limits<long>::max()));
   if (const json* n = o.opt("noise")) read_noise(c, *n, s);
