@@ -2,9 +2,10 @@
 // one still frame of a scene, for docs and tests (issue 6). The frame is the simulation's at T
 // (the scene's seed and condition A unless given), drawn exactly as `animat run --video` draws
 // it: world, animat, trajectories, map, both loops, overlay, legend, timeline and the scene's
-// caption in effect at T (world::caption_at). Experiments 2 and 3 test on a pre-built map:
-// --map-in loads one (from `animat experiment`'s maps/), or --protocol-map builds it first with
-// the experiment's own mapping run, so the still shows the test as the experiment runs it.
+// caption in effect at T (render::CaptionTrack: event captions at this run's events too).
+// Experiments 2 and 3 test on a pre-built map: --map-in loads one (from `animat experiment`'s
+// maps/), or --protocol-map builds it first with the experiment's own mapping run, so the still
+// shows the test as the experiment runs it.
 #include <memory>
 
 #include "app/commands.hpp"
