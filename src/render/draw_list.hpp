@@ -9,7 +9,7 @@
 // The overlay, the legend, the timeline and the caption are items like the rest (no ImGui
 // windows), so every text carries the panel it must stay in and a test measures it.
 //
-// Colours: one per meaning (palette.hpp), the same in the world, the panels and the legend.
+// Colours: one per meaning (namespace `palette` below), the same in the world, the panels and the legend.
 #pragma once
 #include <cstdint>
 #include <string>

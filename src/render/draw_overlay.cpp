@@ -2,7 +2,7 @@
 //  - overlay: title (scene, seed, condition), simulated time and the real speed factor, bars
 //    with their values for E, E_P, D and the motivations, a history plot of E, E_P and D with
 //    its value range and time span, the executed act and the motor command;
-//  - legend: one swatch per colour and symbol the frame can show (palette.hpp);
+//  - legend: one swatch per colour and symbol the frame can show (render::palette, draw_list.hpp);
 //  - caption: the scene's teaching caption in a band of its own, wrapped.
 #include <tuple>
 
