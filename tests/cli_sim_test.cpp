@@ -114,7 +114,7 @@ TEST(CliMerge, ShardsGiveTheResultsOfOneMachine) {
   write_file(sc / "exp1.json", e1.dump(1));
   for (const std::string seed : {"", " --scene-seed 7"}) {
     SCOPED_TRACE(seed);
-    const fs::path o = d / ("o" + std::to_string(seed.size()));
+    const fs::path o = d / (seed.empty() ? "own_seed" : "scene_seed");  // (not "o" + to_string: GCC 12 -Wstringop-overflow)
     const std::string exp = "experiment exp1 --runs 2 --jobs 1 --scenes '" + sc.string() + "'" + seed + " --out '";
     ASSERT_EQ(run_animat(exp + (o / "whole").string() + "'", d).exit_code, 0);
     for (const char* k : {"1", "2"}) {
