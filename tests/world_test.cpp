@@ -1,10 +1,13 @@
 // Tests of src/world: the strict scene loader, the Box2D world and its kinematics, resources,
 // and the metabolism.
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "test_util.hpp"
@@ -351,6 +354,33 @@ TEST(World, StepIsDeterministic) {
     return h;
   };
   EXPECT_EQ(run(), run());
+}
+
+// world.cpp replaces Box2D's profiling timer with one that reads no clock: a step whose contact
+// callback sleeps 5 ms is still timed 0 ms (the library's timer would give >= 5).
+TEST(World, Box2DTimerReadsNoClock) {
+  struct Slow : b2ContactListener {
+    int calls = 0;
+    void PreSolve(b2Contact*, const b2Manifold*) override {
+      ++calls;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  } slow;
+  b2World b(b2Vec2(0.0f, 0.0f));
+  b.SetContactListener(&slow);
+  b2CircleShape c;
+  c.m_radius = 0.5f;
+  for (const float x : {0.0f, 0.5f}) {
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position.Set(x, 0.0f);
+    b.CreateBody(&bd)->CreateFixture(&c, 1.0f);
+  }
+  b.Step(0.05f, 8, 3);
+  b.Step(0.05f, 8, 3);
+  ASSERT_GT(slow.calls, 0);
+  EXPECT_EQ(b.GetProfile().collide, 0.0f);
+  EXPECT_EQ(b.GetProfile().step, 0.0f);
 }
 
 TEST(World, RejectsNonFiniteCommands) {

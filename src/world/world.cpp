@@ -7,6 +7,17 @@
 
 #include "core/errors.hpp"
 
+// Box2D's profiling timer (box2d/b2_timer.h). b2World::Step, b2Island::Solve and b2TimeOfImpact
+// time themselves with it, about 24 gettimeofday calls a step (~50 ns each here), only to fill
+// b2World::GetProfile and b2_toiTime, which nothing reads: more time than the step's own
+// arithmetic when the animat touches no wall. libbox2d calls the timer through its PLT, and the
+// executable's definitions of a symbol come first, so these replace the library's in every
+// binary that links animat_world: a timer that reads no clock and always gives 0 ms. Nothing
+// else in Box2D reads it (world_test: World.Box2DTimerReadsNoClock).
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
 namespace animat::world {
 
 const char* resource_state_name(ResourceState s) {
