@@ -3,7 +3,9 @@
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,6 +13,8 @@
 
 #include "core/errors.hpp"
 #include "test_util.hpp"
+#include "core/random_stream.hpp"
+#include "world/free_space.hpp"
 #include "world/metabolism.hpp"
 #include "world/scene.hpp"
 #include "world/world.hpp"
@@ -381,6 +385,42 @@ TEST(World, Box2DTimerReadsNoClock) {
   ASSERT_GT(slow.calls, 0);
   EXPECT_EQ(b.GetProfile().collide, 0.0f);
   EXPECT_EQ(b.GetProfile().step, 0.0f);
+}
+
+// World::step_alone against Box2D's step: every shipped scene driven at random headings (into
+// the walls and along them, standing still, turning, set_pose to free places) by a world that
+// takes it and one that never does; every pose, contact state and distance the same bits.
+TEST(World, AloneStepsAreBox2DSteps) {
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (const char* n : {"exp1", "exp2_new", "exp2_exhausted", "exp3_danger", "exp3_nodanger", "exp3_tmaze_1",
+                        "exp3_tmaze_1.5", "exp3_tmaze_2"}) {
+    const Scene s = load_scene(std::string(ANIMAT_SOURCE_DIR) + "/scenes/" + n + ".json");
+    const FreeSpace fs(s);
+    World w(s), box2d(s);
+    box2d.set_alone_steps(false);
+    RandomStream rng(3, std::string("alone steps ") + n);
+    MotorCommand cmd{true, 0.0};
+    long contacts = 0;
+    for (int i = 0; i < 6000; ++i) {
+      if (i % 150 == 0) cmd = {rng.uniform(0, 1) < 0.8, rng.uniform(-kPi, kPi), rng.uniform(0, 1) < 0.9};
+      if (i % 2000 == 1999) {  // now and then to a free place
+        const Vec2 q{rng.uniform(0, s.width_m), rng.uniform(0, s.height_m)};
+        if (fs.free(q)) w.set_pose({q.x, q.y, 0.0}), box2d.set_pose({q.x, q.y, 0.0});
+      }
+      w.step(0.05, cmd);
+      box2d.step(0.05, cmd);
+      ASSERT_EQ(bits(w.pose().x_m), bits(box2d.pose().x_m)) << n << " step " << i;
+      ASSERT_EQ(bits(w.pose().y_m), bits(box2d.pose().y_m)) << n << " step " << i;
+      ASSERT_EQ(bits(w.pose().heading_rad), bits(box2d.pose().heading_rad)) << n << " step " << i;
+      ASSERT_EQ(w.in_contact(), box2d.in_contact()) << n << " step " << i;
+      ASSERT_EQ(bits(w.contact_duration_s()), bits(box2d.contact_duration_s())) << n << " step " << i;
+      ASSERT_EQ(bits(w.distance_travelled_m()), bits(box2d.distance_travelled_m())) << n << " step " << i;
+      contacts += w.in_contact();
+    }
+    EXPECT_GT(w.alone_steps(), 100) << n;
+    EXPECT_GT(contacts, 100) << n;
+    EXPECT_EQ(box2d.alone_steps(), 0) << n;
+  }
 }
 
 TEST(World, RejectsNonFiniteCommands) {

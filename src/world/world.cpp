@@ -2,7 +2,10 @@
 
 #include <box2d/box2d.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -19,6 +22,25 @@ void b2Timer::Reset() {}
 float b2Timer::GetMilliseconds() const { return 0.0f; }
 
 namespace animat::world {
+
+namespace {
+
+// The broad-phase proxy of `f` (its only child), or -1 if the disc's fixture has none.
+int disc_proxy(const b2World& w, const b2Fixture* f) {
+  struct Find {
+    const b2BroadPhase* bp;
+    const b2Fixture* f;
+    int id = -1;
+    bool QueryCallback(int proxy) {
+      if (static_cast<const b2FixtureProxy*>(bp->GetUserData(proxy))->fixture == f) id = proxy;
+      return id < 0;
+    }
+  } find{&w.GetContactManager().m_broadPhase, f};
+  find.bp->Query(&find, f->GetAABB(0));
+  return find.id;
+}
+
+}  // namespace
 
 const char* resource_state_name(ResourceState s) {
   return s == ResourceState::Present ? "present" : s == ResourceState::Absent ? "absent" : "exhausted";
@@ -53,6 +75,7 @@ World::World(const Scene& scene, Phase phase, const std::vector<std::string>& ab
   body_->CreateFixture(&fd);
   pose_ = scene_.start;
   pose_.heading_rad = wrap_pi(pose_.heading_rad);
+  proxy_id_ = disc_proxy(*b2_, body_->GetFixtureList());
 
   for (const auto& spec : scene_.resources) {
     Resource r;
@@ -65,6 +88,47 @@ World::World(const Scene& scene, Phase phase, const std::vector<std::string>& ab
 }
 
 World::~World() = default;
+
+// A step of the disc alone, as Box2D would take it, without b2World::Step. Box2D 2.4.1's step
+// (b2World::Step, Solve, b2Island::Solve, SolveTOI) with the disc the only moving body, no contact
+// in the world (not even one whose fat boxes only overlap), no gravity, force or damping, and a
+// fixed rotation: the island's velocity is v + (+0, +0) (h * invMass * (0 + 0)) times 1 / (1 + 0);
+// the centre c + h v; the angle stays 0; the disc's box swept from c to the new centre is
+// compared with its proxy's fat box, and if it is inside and that box not "huge", the tree is not
+// touched, no pair is looked for and there is no contact to solve or time. What changes is the
+// sweep (c0, c), the transform, the velocity and the proxy's own box (read by debug drawing
+// only). SetTransform(new centre, 0) sets the transform and c as the step does, c0 = c (the next
+// step's island sets c0 before reading it), the proxy's box to the new one and, through
+// MoveProxy with no displacement, leaves the tree as it is under the same test (its "huge" box,
+// the new box grown by 5 extensions, lies inside the step's); it asks for a pair search at the
+// next step, which finds an empty move buffer. The tests below keep a margin of 1e-4 m over
+// Box2D's float comparisons; a step that fails any takes Box2D's step. World.AloneStepsAreBox2DSteps
+// drives every shipped scene both ways.
+bool World::step_alone(float h) {
+  if (!alone_on_ || !alone_ready_ || proxy_id_ < 0 || b2_->GetContactCount() != 0 ||
+      std::bit_cast<std::uint32_t>(h) != std::bit_cast<std::uint32_t>(alone_dt_))
+    return false;  // (the step's dt as the last Box2D step's: its m_inv_dt0 is then what it would set)
+  const b2Vec2 v = body_->GetLinearVelocity();
+  const float vx = v.x + 0.0f, vy = v.y + 0.0f;  // the island's v + h * invMass * (+0): -0 becomes +0
+  const float tx = h * vx, ty = h * vy;
+  if (!(std::abs(tx) < 1.0f && std::abs(ty) < 1.0f)) return false;  // far below b2_maxTranslation
+  const b2Vec2 c0 = body_->GetWorldCenter();
+  const b2Vec2 c(c0.x + tx, c0.y + ty);
+  if (c.x == 0.0f || c.y == 0.0f) return false;  // SetTransform's centre 0 + p would make a -0 +0
+  const b2AABB& fat = b2_->GetContactManager().m_broadPhase.GetFatAABB(proxy_id_);
+  const double r = static_cast<float>(scene_.body.radius_m), huge = r + 5.0 * b2_aabbExtension, m = 1e-4;
+  const double lx = std::min(c0.x, c.x) - r, ly = std::min(c0.y, c.y) - r;  // the swept box
+  const double ux = std::max(c0.x, c.x) + r, uy = std::max(c0.y, c.y) + r;
+  if (!(fat.lowerBound.x < lx - m && fat.lowerBound.y < ly - m && fat.upperBound.x > ux + m &&
+        fat.upperBound.y > uy + m))
+    return false;  // the fat box would be moved
+  if (!(c.x - huge < fat.lowerBound.x - m && c.y - huge < fat.lowerBound.y - m &&
+        c.x + huge > fat.upperBound.x + m && c.y + huge > fat.upperBound.y + m))
+    return false;  // the fat box is "huge" (larger than the new box grown by 5 extensions): shrunk
+  body_->SetTransform(c, 0.0f);
+  ++alone_steps_;
+  return true;
+}
 
 void World::step(double dt_s, const MotorCommand& cmd) {
   if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument("world: step needs a finite dt > 0");
@@ -92,7 +156,10 @@ void World::step(double dt_s, const MotorCommand& cmd) {
   last_speed_mps_ = speed;
   const Vec2 v = speed * unit(pose_.heading_rad);
   body_->SetLinearVelocity(b2Vec2(static_cast<float>(v.x), static_cast<float>(v.y)));
-  b2_->Step(static_cast<float>(dt_s), 8, 3);
+  if (!step_alone(static_cast<float>(dt_s))) {
+    b2_->Step(static_cast<float>(dt_s), 8, 3);
+    alone_dt_ = static_cast<float>(dt_s), alone_ready_ = true;
+  }
   const b2Vec2 p = body_->GetPosition();
   const Vec2 np{p.x, p.y};
   if (!std::isfinite(np.x) || !std::isfinite(np.y))
@@ -114,6 +181,7 @@ void World::set_pose(const Pose& p) {
   pose_.heading_rad = wrap_pi(p.heading_rad);
   body_->SetTransform(b2Vec2(static_cast<float>(p.x_m), static_cast<float>(p.y_m)), 0.0f);
   body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  alone_ready_ = false;  // the next step is Box2D's (SetTransform may have moved the proxy)
   // The pose stays exactly as given (senses at a pose are exact); Box2D holds it in float
   // and the next step continues from there.
   in_contact_ = false;

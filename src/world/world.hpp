@@ -116,9 +116,16 @@ class World {
   // tests' random headings are driven without it); the simulation turns it on (ModelParams).
   void set_turn_commit(bool on) { turn_commit_ = on; }
 
+  // A step with the disc alone (no contact, its box inside its broad-phase box) moves it without
+  // Box2D's step, the same bits (World::step_alone). On by default; the tests compare it with
+  // every step taken by Box2D. alone_steps(): how many steps took that path.
+  void set_alone_steps(bool on) { alone_on_ = on; }
+  long alone_steps() const { return alone_steps_; }
+
  private:
   void update_resource_states(bool force_rebuild);
   void rebuild_visual();
+  bool step_alone(float dt_s);
 
   Scene scene_;
   Phase phase_;
@@ -126,6 +133,12 @@ class World {
   int turn_side_ = 0;  // +1 counter-clockwise, -1 clockwise, 0: not turning in place
   std::unique_ptr<b2World> b2_;
   b2Body* body_ = nullptr;
+  // step_alone: whether it may run (on, and a Box2D step of dt alone_dt_ since the start or the
+  // last set_pose), the disc's broad-phase proxy, the count of steps it took.
+  bool alone_on_ = true, alone_ready_ = false;
+  float alone_dt_ = 0.0f;
+  int proxy_id_ = -1;
+  long alone_steps_ = 0;
   Pose pose_;
   double t_s_ = 0.0, distance_m_ = 0.0, contact_duration_s_ = 0.0, last_speed_mps_ = 0.0;
   bool in_contact_ = false;
