@@ -139,6 +139,8 @@ void insertion_sort(std::vector<std::pair<double, int>>& v) {
 
 Camera::Camera(int rays_per_sector)
     : n_(rays_per_sector < 1 ? 1 : rays_per_sector),
+      dr_(kSectorRad / n_),
+      a0_(ray_angle(n_, 0)),
       dirs_(ray_dirs(n_)),
       t_(dirs_.size()),
       seg_(dirs_.size()) {}
@@ -183,7 +185,7 @@ void Camera::clear_rays() {
 // exactly.
 inline void Camera::cast_segment(int si, double dist, double start, double sweep, const world::RayFan& fan) {
   const int R = static_cast<int>(dirs_.size());
-  const double dr = kSectorRad / n_, a0 = ray_angle(n_, 0);
+  const double dr = dr_, a0 = a0_;
   double* t = t_.data();  // (local pointers: the stores below do not make them reload)
   int* seg = seg_.data();
   const Vec2* dirs = dirs_.data();

@@ -103,6 +103,7 @@ class Camera {
 
  private:
   int n_;
+  double dr_, a0_;  // the rays' spacing and ray 0's angle (rad)
   std::vector<world::Vec2> dirs_;
   std::vector<double> t_;
   std::vector<int> seg_;
