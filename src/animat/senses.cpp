@@ -139,7 +139,7 @@ void insertion_sort(std::vector<std::pair<double, int>>& v) {
 
 Camera::Camera(int rays_per_sector)
     : n_(rays_per_sector < 1 ? 1 : rays_per_sector),
-      dr_(kSectorRad / n_),
+      per_ray_(n_ / kSectorRad),
       a0_(ray_angle(n_, 0)),
       dirs_(ray_dirs(n_)),
       t_(dirs_.size()),
@@ -185,15 +185,16 @@ void Camera::clear_rays() {
 // exactly.
 inline void Camera::cast_segment(int si, double dist, double start, double sweep, const world::RayFan& fan) {
   const int R = static_cast<int>(dirs_.size());
-  const double dr = dr_, a0 = a0_;
+  const double a0 = a0_;
   double* t = t_.data();  // (local pointers: the stores below do not make them reload)
   int* seg = seg_.data();
   const Vec2* dirs = dirs_.data();
   const double s0 = wrap_2pi_near(start - a0);
   // Candidate rays, widened by two on each side (one for the angles' error, far below a ray's
-  // spacing, one for rounding); the exact test below decides, so any superset of the rays
-  // that hit gives the same image. s0 / dr >= 0, so the casts are floor.
-  const double f = s0 / dr, l = (s0 + sweep) / dr;
+  // spacing, one for rounding: the angles in rays by a product with 1 / spacing, within an ulp
+  // of the quotient); the exact test below decides, so any superset of the rays that hit gives
+  // the same image. s0 * per_ray_ >= 0, so the casts are floor.
+  const double f = s0 * per_ray_, l = (s0 + sweep) * per_ray_;
   const int first = static_cast<int>(f) + (static_cast<int>(f) < f) - 2;  // ceil - 2
   const int last = static_cast<int>(l) + 2;                               // floor + 2
   // No computed hit on this segment is below `bound` (1 um under its nearest point: far

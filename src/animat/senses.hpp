@@ -103,7 +103,7 @@ class Camera {
 
  private:
   int n_;
-  double dr_, a0_;  // the rays' spacing and ray 0's angle (rad)
+  double per_ray_, a0_;  // rays per radian, ray 0's angle (rad)
   std::vector<world::Vec2> dirs_;
   std::vector<double> t_;
   std::vector<int> seg_;
