@@ -90,20 +90,21 @@ World::World(const Scene& scene, Phase phase, const std::vector<std::string>& ab
 World::~World() = default;
 
 // A step of the disc alone, as Box2D would take it, without b2World::Step. Box2D 2.4.1's step
-// (b2World::Step, Solve, b2Island::Solve, SolveTOI) with the disc the only moving body, no contact
-// in the world (not even one whose fat boxes only overlap), no gravity, force or damping, and a
-// fixed rotation: the island's velocity is v + (+0, +0) (h * invMass * (0 + 0)) times 1 / (1 + 0);
-// the centre c + h v; the angle stays 0; the disc's box swept from c to the new centre is
-// compared with its proxy's fat box, and if it is inside and that box not "huge", the tree is not
-// touched, no pair is looked for and there is no contact to solve or time. What changes is the
-// sweep (c0, c), the transform, the velocity and the proxy's own box (read by debug drawing
-// only). SetTransform(new centre, 0) sets the transform and c as the step does, c0 = c (the next
-// step's island sets c0 before reading it), the proxy's box to the new one and, through
-// MoveProxy with no displacement, leaves the tree as it is under the same test (its "huge" box,
-// the new box grown by 5 extensions, lies inside the step's); it asks for a pair search at the
-// next step, which finds an empty move buffer. The tests below keep a margin of 1e-4 m over
-// Box2D's float comparisons; a step that fails any takes Box2D's step. World.AloneStepsAreBox2DSteps
-// drives every shipped scene both ways.
+// (b2World::Step, Solve, b2Island::Solve, SolveTOI) with the disc the only moving body, no
+// contact in the world (not even one whose fat boxes only overlap), no gravity, force or
+// damping, a fixed rotation and the disc centred on the body's origin (the constructor's): the
+// island's velocity is v + (+0, +0) (h * invMass * (0 + 0)) times 1 / (1 + 0); the centre
+// c + h v; the angle stays 0; the disc's box swept from c to the new centre is compared with its
+// proxy's fat box, and if it is inside and that box not "huge", the tree is not touched, no pair
+// is looked for and there is no contact to solve or time. What changes is the sweep (c0, c), the
+// transform, the velocity and the proxy's own box (read by debug drawing only).
+// SetTransform(new centre, 0) sets the transform and c as the step does, c0 = c (the next step's
+// island sets c0 before reading it), the proxy's box to the new one and, through MoveProxy with
+// no displacement, leaves the tree as it is under the same test (its "huge" box, the new box
+// grown by 5 extensions, lies inside the step's); it asks for a pair search at the next step,
+// which finds an empty move buffer. The checks below keep a margin of 1e-4 m over Box2D's float
+// comparisons; a step that fails any takes Box2D's step. World.AloneStepsAreBox2DSteps drives
+// every shipped scene both ways.
 bool World::step_alone(float h) {
   if (!alone_on_ || !alone_ready_ || proxy_id_ < 0 || b2_->GetContactCount() != 0 ||
       std::bit_cast<std::uint32_t>(h) != std::bit_cast<std::uint32_t>(alone_dt_))
