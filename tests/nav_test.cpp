@@ -9,6 +9,7 @@
 #include <cstring>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -983,6 +984,7 @@ struct SceneRun {
   int step_count = 0;
   // With `shadow`, a second Navigation reads every perception too, its caches dropped first.
   Navigation* shadow = nullptr;
+  std::function<void(Perception&)> edit;  // with it, changes each read before the updates
   explicit SceneRun(uint64_t seed, const NavParams& params = NavParams{}, Navigation* shadow_nav = nullptr)
       : scene(exp1()), w(scene), senses(scene, seed), nav(params, seed), start(w.position()), truth(scene),
         shadow(shadow_nav) {
@@ -1013,6 +1015,7 @@ struct SceneRun {
     w.step(kWorldDt, r.command ? *r.command : cmd);
     if (++step_count % kStepsPerRead) return false;
     senses.read(w, p);
+    if (edit) edit(p);
     after_read(nav.update(p));
     return true;
   }
@@ -1159,6 +1162,55 @@ TEST(NavScene, CachesKeptEqualAFreshUpdate) {
     EXPECT_GT(run.out().node_count, 30);
     EXPECT_GT(frontier_reads, 1000);  // frontiers stayed frontiers (re-tested, or skipped) for a while
   }
+}
+
+// The same for the planner's caches (the goal fields built again only for a type whose inputs
+// changed): 10 min of exp1 exploration under the simulation's planning choices, each resource
+// type usable in turn for 5 s of every 60 s wherever the animat is (learning at the nodes near
+// it, forgetting at the others), beside a Navigation that drops its caches before every
+// update; the plans (P of every type) equal at every read.
+TEST(NavScene, PlanCachesKeptEqualAFreshUpdate) {
+  NavParams params;
+  params.expl_focus = true;
+  params.expl_local_keep_min = 0.05;
+  params.expl_visited_m = 0.5;
+  params.links_checked = true;
+  params.closure_link_checked = true;
+  params.link_sonar_chord = true;
+  params.plan_sonar_min = true;
+  params.hebb_learn_radius_m = 0.5;
+  params.hebb_forget_rate_per_s = 0.06;
+  params.plan_arrive_m = 1.0;
+  params.plan_visibility_from_target = true;
+  params.plan_start_keep_m = 0.5;
+  params.plan_goal_centre = true;
+  params.plan_skip_passed = true;
+  params.plan_danger_sigma_rad = 0.6;
+  params.route_block_after_s = 30.0;
+  Navigation fresh(params, 3);
+  SceneRun run(3, params, &fresh);
+  int reads = 0, planned = 0;
+  run.edit = [&](Perception& p) {
+    const int slot = (reads / 50) % 12;  // 5 s slots of 60 s: type slot / 4 usable in the first of four
+    p.usable.fill(false);
+    if (slot % 4 == 0) p.usable[static_cast<std::size_t>(slot / 4)] = true;
+  };
+  run.explore(600.0, [&](const NavOutput& o) {
+    const NavOutput& f = fresh.output();
+    ++reads;
+    ASSERT_EQ(o.node_count, f.node_count) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.p.data(), f.p.data(), sizeof(o.p))) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.expl.data(), f.expl.data(), sizeof(Vec36))) << "read " << reads;
+    ASSERT_EQ(0, std::memcmp(o.bka.data(), f.bka.data(), sizeof(Vec36))) << "read " << reads;
+    for (const Vec36& v : o.p) planned += *std::max_element(v.begin(), v.end()) > 0.0;
+  });
+  int goals = 0;
+  for (const Node& n : run.nav.map().nodes())
+    for (double w : n.assoc) goals += w >= params.plan_min_weight;
+  std::printf("%d reads, %d nodes, %d goal associations at the end, %d plans read nonzero\n", reads,
+              run.out().node_count, goals, planned);
+  EXPECT_GT(goals, 5);
+  EXPECT_GT(planned, 3000);
 }
 
 TEST(NavScene, Exp1ExplorationCoversLocalisesAndSaturates) {

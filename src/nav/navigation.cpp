@@ -62,6 +62,7 @@ void Navigation::forget_caches() {
   frontier_geometry_.clear();
   novelty_points_ = {};
   expl_bump_ = bka_bump_ = {};
+  plan_inputs_.valid = false;
 }
 
 void Navigation::reset_pose(double x_m, double y_m, double sigma_m) {

@@ -162,8 +162,9 @@ class Navigation {
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.
   void reset_pose(double x_m, double y_m, double sigma_m);
   // Drops what the update keeps only to save work (the frontier tests' geometry, the local
-  // novelty's points, the kept bumps): the next update computes it afresh, to the same bits
-  // (tests compare a run that drops it before each update).
+  // novelty's points, the kept bumps, what the goal fields were built from: at the next change
+  // of the map's version every type's are built again): the next update computes it afresh, to
+  // the same bits (tests compare a run that drops it before each update).
   void forget_caches();
 
  private:
@@ -302,11 +303,27 @@ class Navigation {
   mutable std::vector<double> dist_, link_len_;
   mutable std::vector<int> prev_, path_;
   // Planning cache: goal fields per resource type, valid while version_ (bumped whenever nodes,
-  // links, positions or associations change) equals cache_version_.
+  // links, positions or associations change) equals cache_version_. At a change of version_ a
+  // type's fields are built again only if what they are built from changed since (plan_inputs_:
+  // the nodes' positions, the links and their drops, the type's associations, bit for bit), the
+  // link lengths and the anchor's paths only if one of the first three did: a build on the same
+  // inputs gives the same fields.
   uint64_t version_ = 0;
   mutable uint64_t cache_version_ = ~uint64_t{0};
   mutable std::array<std::vector<GoalField>, kResourceTypes> fields_c_;  // one per goal place
   mutable int anchor_field_node_ = -1;
+  struct PlanInputs {
+    bool valid = false;  // false: everything is built again at the next change of version_
+    std::size_t links = 0;
+    uint64_t drops = 0;
+    std::vector<double> xy;                                 // per node, x and y
+    std::array<std::vector<double>, kResourceTypes> assoc;  // per type, per node
+  };
+  mutable PlanInputs plan_inputs_;
+  uint64_t link_drops_ = 0;  // the times watch_routes dropped a link
+  bool plan_graph_changed() const;                // and records the graph's inputs
+  bool plan_assoc_changed(std::size_t r) const;  // and records type r's associations
+  void build_goal_fields(std::size_t r) const;
 };
 
 }  // namespace animat::nav

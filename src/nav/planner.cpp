@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <queue>
 
 #include "nav/internal.hpp"
@@ -98,37 +99,77 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
 
 void Navigation::ensure_plan_cache() const {
   if (cache_version_ == version_) return;
-  refresh_link_lengths();
-  for (std::size_t r = 0; r < kResourceTypes; ++r) {
-    // Goal places: the associated nodes grouped by single linkage within plan_place_radius_m
-    // (one place per resource of the type, as far as the map tells them apart); one goal field
-    // per place, so P(res) has a bump toward every known place, not only the nearest one.
-    const auto n = static_cast<std::size_t>(map_.size());
-    std::vector<int> place(n, -1);
-    int places = 0;
-    auto goal = [&](std::size_t i) { return map_.nodes()[i].assoc[r] >= params_.plan_min_weight; };
-    auto near = [&](std::size_t a, std::size_t b) {
-      const Node& u = map_.nodes()[a];
-      const Node& v = map_.nodes()[b];
-      return !params_.plan_per_place || std::hypot(v.x_m - u.x_m, v.y_m - u.y_m) <= params_.plan_place_radius_m;
-    };
-    for (std::size_t g = 0; g < n; ++g) {
-      if (!goal(g) || place[g] >= 0) continue;
-      const int id = places++;
-      std::vector<std::size_t> stack{g};
-      place[g] = id;
-      while (!stack.empty()) {
-        const std::size_t u = stack.back();
-        stack.pop_back();
-        for (std::size_t v = 0; v < n; ++v)
-          if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
-      }
-    }
-    fields_c_[r].assign(static_cast<std::size_t>(places), {});
-    for (int c = 0; c < places; ++c) goal_field(r, place, c, fields_c_[r][static_cast<std::size_t>(c)]);
+  const bool graph = plan_graph_changed();
+  if (graph) {
+    refresh_link_lengths();
+    anchor_field_node_ = -1;
   }
+  for (std::size_t r = 0; r < kResourceTypes; ++r) {
+    const bool assoc = plan_assoc_changed(r);  // records them whatever `graph` says
+    if (graph || assoc) build_goal_fields(r);
+  }
+  plan_inputs_.valid = true;
   cache_version_ = version_;
-  anchor_field_node_ = -1;
+}
+
+// Whether the nodes' positions, the links or their drops differ from the last build's (or
+// there was none since forget_caches); records them.
+bool Navigation::plan_graph_changed() const {
+  PlanInputs& in = plan_inputs_;
+  const auto n = static_cast<std::size_t>(map_.size());
+  bool changed = !in.valid || in.links != map_.links().size() || in.drops != link_drops_ || in.xy.size() != 2 * n;
+  in.xy.resize(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node& v = map_.nodes()[i];
+    changed = changed || std::memcmp(&in.xy[2 * i], &v.x_m, sizeof(double)) != 0 ||
+              std::memcmp(&in.xy[2 * i + 1], &v.y_m, sizeof(double)) != 0;
+    in.xy[2 * i] = v.x_m, in.xy[2 * i + 1] = v.y_m;
+  }
+  in.links = map_.links().size(), in.drops = link_drops_;
+  return changed;
+}
+
+// Whether type r's associations differ (bits) from those its fields were last built on; records them.
+bool Navigation::plan_assoc_changed(std::size_t r) const {
+  std::vector<double>& kept = plan_inputs_.assoc[r];
+  const auto n = static_cast<std::size_t>(map_.size());
+  bool changed = !plan_inputs_.valid || kept.size() != n;
+  kept.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = map_.nodes()[i].assoc[r];
+    changed = changed || std::memcmp(&kept[i], &w, sizeof(double)) != 0;
+    kept[i] = w;
+  }
+  return changed;
+}
+
+// Goal places: type r's associated nodes grouped by single linkage within plan_place_radius_m
+// (one place per resource of the type, as far as the map tells them apart); one goal field per
+// place, so P(res) has a bump toward every known place, not only the nearest one.
+void Navigation::build_goal_fields(std::size_t r) const {
+  const auto n = static_cast<std::size_t>(map_.size());
+  std::vector<int> place(n, -1);
+  int places = 0;
+  auto goal = [&](std::size_t i) { return map_.nodes()[i].assoc[r] >= params_.plan_min_weight; };
+  auto near = [&](std::size_t a, std::size_t b) {
+    const Node& u = map_.nodes()[a];
+    const Node& v = map_.nodes()[b];
+    return !params_.plan_per_place || std::hypot(v.x_m - u.x_m, v.y_m - u.y_m) <= params_.plan_place_radius_m;
+  };
+  for (std::size_t g = 0; g < n; ++g) {
+    if (!goal(g) || place[g] >= 0) continue;
+    const int id = places++;
+    std::vector<std::size_t> stack{g};
+    place[g] = id;
+    while (!stack.empty()) {
+      const std::size_t u = stack.back();
+      stack.pop_back();
+      for (std::size_t v = 0; v < n; ++v)
+        if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
+    }
+  }
+  fields_c_[r].assign(static_cast<std::size_t>(places), {});
+  for (int c = 0; c < places; ++c) goal_field(r, place, c, fields_c_[r][static_cast<std::size_t>(c)]);
 }
 
 void Navigation::goal_field(std::size_t r, const std::vector<int>& place, int which, GoalField& f) const {
@@ -330,7 +371,7 @@ void Navigation::watch_routes(double x_m, double y_m, const SonarView& sonar, do
     }
   }
   if (dropped) {
-    ++version_;
+    ++version_, ++link_drops_;
     out_.blocked_links = static_cast<int>(std::count_if(link_block_s_.begin(), link_block_s_.end(),
                                                         [&](double t) { return t >= params_.route_block_after_s; }));
   }
