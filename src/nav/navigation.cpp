@@ -62,6 +62,7 @@ void Navigation::forget_caches() {
   frontier_geometry_.clear();
   novelty_points_ = {};
   expl_bump_ = bka_bump_ = {};
+  place_bumps_ = {};
   plan_inputs_.valid = false;
 }
 

@@ -238,8 +238,13 @@ class Navigation {
     double dir_rad = std::numeric_limits<double>::quiet_NaN(), height = 0.0, sigma_rad = 0.0;
     Vec36 value{};
   };
-  void add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const;
+  void add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const;  // plan_bump_sigma_rad
+  void add_bump(Vec36& v, double dir_rad, double height, double sigma_rad, KeptBump& kept) const;
   KeptBump expl_bump_, bka_bump_;
+  // Per resource type, per goal place (as fields_c_), its bump in P(res) (planner_from): computed
+  // again only when its direction or height changes, which mostly stay while the estimate stands
+  // still.
+  mutable std::array<std::vector<KeptBump>, kResourceTypes> place_bumps_;
   bool known(int i) const {  // inline: BKA's search asks it of every node
     return t_s_ - map_.nodes()[static_cast<std::size_t>(i)].created_s >= params_.known_age_s;
   }

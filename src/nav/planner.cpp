@@ -76,9 +76,12 @@ void Navigation::add_bump(Vec36& v, double dir_rad, double height, double sigma_
   for (std::size_t k = 0; k < kCameraSectors; ++k) v[k] = std::max(v[k], bump_value(k, dir_rad, height, inv2s2));
 }
 
-// The same values as add_bump(v, dir_rad, height), computed only when the key changes.
 void Navigation::add_bump(Vec36& v, double dir_rad, double height, KeptBump& kept) const {
-  const double sigma_rad = params_.plan_bump_sigma_rad;
+  add_bump(v, dir_rad, height, params_.plan_bump_sigma_rad, kept);
+}
+
+// The same values as add_bump(v, dir_rad, height, sigma_rad), computed only when the key changes.
+void Navigation::add_bump(Vec36& v, double dir_rad, double height, double sigma_rad, KeptBump& kept) const {
   if (!(kept.dir_rad == dir_rad && kept.height == height && kept.sigma_rad == sigma_rad)) {
     const double inv2s2 = 0.5 / (sigma_rad * sigma_rad);
     kept.dir_rad = dir_rad, kept.height = height, kept.sigma_rad = sigma_rad;
@@ -286,6 +289,7 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
   for (std::size_t r = 0; r < kResourceTypes; ++r) {
   if (ctx.starts) (*ctx.starts)[r].resize(fields_c_[r].size(), -1);
   if (ctx.aims) (*ctx.aims)[r].resize(fields_c_[r].size(), -1);
+  place_bumps_[r].resize(fields_c_[r].size());
   for (std::size_t c = 0; c < fields_c_[r].size(); ++c) {
     const GoalField& field = fields_c_[r][c];
     const std::vector<double>& phi_ = field.phi;
@@ -329,7 +333,7 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     if (std::isnan(dir)) continue;
     const bool danger = r == static_cast<std::size_t>(ResourceType::DA) && params_.plan_danger_sigma_rad > 0.0;
     add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox),
-             danger ? params_.plan_danger_sigma_rad : params_.plan_bump_sigma_rad);
+             danger ? params_.plan_danger_sigma_rad : params_.plan_bump_sigma_rad, place_bumps_[r][c]);
   }
   }
   return p;
