@@ -329,6 +329,8 @@ class Navigation {
   bool plan_graph_changed() const;                // and records the graph's inputs
   bool plan_assoc_changed(std::size_t r) const;  // and records type r's associations
   void build_goal_fields(std::size_t r) const;
+  void near_starts(double x_m, double y_m, const SonarView& sonar) const;  // into near_
+  mutable std::vector<std::pair<int, double>> near_;  // planner_from's start candidates: node, distance
 };
 
 }  // namespace animat::nav

@@ -281,11 +281,24 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   return std::nan("");
 }
 
+// The nodes within plan_here_radius_m of (x_m, y_m) that the sonars do not see behind an obstacle,
+// with their distances, in for_each_within's order: the candidates for every place's path start.
+void Navigation::near_starts(double x_m, double y_m, const SonarView& sonar) const {
+  near_.clear();
+  map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
+    const double d = std::sqrt(d2);
+    const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
+    if (d > kUnderfootM && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+    near_.push_back({j, d});
+  });
+}
+
 std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m, double y_m, const SonarView& sonar,
                                                            const PlanContext& ctx) const {
   std::array<Vec36, kResourceTypes> p{};
   if (node < 0 || node >= map_.size()) return p;
   ensure_plan_cache();
+  bool near_found = false;
   for (std::size_t r = 0; r < kResourceTypes; ++r) {
   if (ctx.starts) (*ctx.starts)[r].resize(fields_c_[r].size(), -1);
   if (ctx.aims) (*ctx.aims)[r].resize(fields_c_[r].size(), -1);
@@ -295,18 +308,16 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     const std::vector<double>& phi_ = field.phi;
     const std::vector<int>& next_ = field.next;
     // Start: the node near the animat (seen by the sonars) with the shortest way to a goal.
+    if (!near_found) near_starts(x_m, y_m, sonar), near_found = true;  // the same for every place
     int start = -1, kept = -1;
     double here = kInf, kept_cost = kInf;
     const int prev_start = ctx.starts ? (*ctx.starts)[r][c] : -1;
-    map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
+    for (const auto& [j, d] : near_) {
       const double f = phi_[static_cast<std::size_t>(j)];
-      if (f == kInf) return;
-      const double d = std::sqrt(d2);
-      const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-      if (d > kUnderfootM && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+      if (f == kInf) continue;
       if (j == prev_start) kept = j, kept_cost = d + f;
       if (d + f < here) here = d + f, start = j;
-    });
+    }
     // Two starts of nearly equal cost on two routes (around a pillar, either side of a node)
     // made the planned direction flip between them at every update under the sonar noise
     // (exp1: 160 and 290 deg on alternate ticks, the animat turning on the spot for 500 s).
