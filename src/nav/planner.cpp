@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <queue>
+#include <functional>
 
 #include "nav/internal.hpp"
 
@@ -28,22 +28,29 @@ void Navigation::shortest_paths(std::span<const std::pair<double, int>> seeds, s
   const auto n = static_cast<std::size_t>(map_.size());
   dist.assign(n, kInf);
   prev.assign(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  // A binary min-heap of (cost, node) in heap_, kept between calls (no allocation), by the
+  // std::push_heap and std::pop_heap that std::priority_queue calls.
+  std::vector<std::pair<double, int>>& q = heap_;
+  q.clear();
+  auto push = [&](double d, int u) {
+    q.push_back({d, u});
+    std::push_heap(q.begin(), q.end(), std::greater<>{});
+  };
   for (const auto& [cost, node] : seeds) {
     dist[static_cast<std::size_t>(node)] = cost;
-    q.push({cost, node});
+    push(cost, node);
   }
   while (!q.empty()) {
-    const auto [d, u] = q.top();
-    q.pop();
+    std::pop_heap(q.begin(), q.end(), std::greater<>{});
+    const auto [d, u] = q.back();
+    q.pop_back();
     if (d > dist[static_cast<std::size_t>(u)]) continue;
     for (const auto& [v, l] : map_.adjacent(u)) {
       const double nd = d + link_len_[static_cast<std::size_t>(l)];
       if (nd < dist[static_cast<std::size_t>(v)]) {
         dist[static_cast<std::size_t>(v)] = nd;
         prev[static_cast<std::size_t>(v)] = u;
-        q.push({nd, v});
+        push(nd, v);
       }
     }
   }
@@ -171,7 +178,7 @@ void Navigation::build_goal_fields(std::size_t r) const {
         if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
     }
   }
-  fields_c_[r].assign(static_cast<std::size_t>(places), {});
+  fields_c_[r].resize(static_cast<std::size_t>(places));  // goal_field sets every member (vectors kept)
   for (int c = 0; c < places; ++c) goal_field(r, place, c, fields_c_[r][static_cast<std::size_t>(c)]);
 }
 
