@@ -195,13 +195,19 @@ void Navigation::correct(const Perception& in) {
   // Nodes that only hold the floor's mass cannot become the best one (their posterior is at
   // most floor / N); they get the likelihood's upper bound 1 instead of a match computation.
   // When lost, every node is matched.
-  const double floor_mass = params_.predict_floor / static_cast<double>(n);
+  // The loop reads locals (the match call made the compiler reload every member each time).
+  const double floor_mass = params_.predict_floor / static_cast<double>(n), bound = 2.0 * floor_mass;
+  const double outlier = params_.outlier_likelihood, inlier = 1.0 - outlier;
+  const double unmatched = outlier + inlier * 1.0;  // the factor of the likelihood's bound
+  const bool lost = lost_;
+  const double* pred = scratch_.data();
+  double* post = post_.data();
   for (std::size_t j = 0; j < n; ++j) {
-    double l = 1.0;
-    if (lost_ || scratch_[j] > 2.0 * floor_mass)
-      l = map_.match(params_, static_cast<int>(j), in.camera_gray, in.sonar_m, in.compass_heading_rad).likelihood;
-    post_[j] = scratch_[j] * (params_.outlier_likelihood + (1.0 - params_.outlier_likelihood) * l);
-    sum += post_[j];
+    double f = unmatched;
+    if (lost || pred[j] > bound)
+      f = outlier + inlier * map_.match(params_, static_cast<int>(j), in.camera_gray, in.sonar_m, in.compass_heading_rad).likelihood;
+    post[j] = pred[j] * f;
+    sum += post[j];
   }
   if (sum > 1e-300) {
     for (double& v : post_) v /= sum;
