@@ -1127,18 +1127,27 @@ ExplorationStats explore_exp1(std::uint64_t seed) {
 // The caches the update keeps only to save work (forget_caches) change no bit: 10 min of exp1
 // exploration under the simulation's Expl and frontier choices, with and without the visited
 // grid, beside a Navigation that drops them before every update.
+namespace {
+// The simulation's Expl and frontier choices (sim::simulation_nav_params; nav_test does not link
+// src/sim), with the visited grid's cell.
+NavParams exploring_params(double visited) {
+  NavParams params;
+  params.expl_focus = true;
+  params.expl_local_keep_min = 0.05;
+  params.expl_keep_reach_margin_m = 0.25;
+  params.expl_keep_free_memory_s = 5.0;
+  params.expl_keep_free_after_s = 10.0;
+  params.expl_visited_m = visited;
+  params.frontier_sonar_min = true;
+  params.frontier_sonar_axes = true;
+  params.links_checked = true;
+  return params;
+}
+}  // namespace
+
 TEST(NavScene, CachesKeptEqualAFreshUpdate) {
   for (const double visited : {0.5, 0.0}) {
-    NavParams params;
-    params.expl_focus = true;
-    params.expl_local_keep_min = 0.05;
-    params.expl_keep_reach_margin_m = 0.25;
-    params.expl_keep_free_memory_s = 5.0;
-    params.expl_keep_free_after_s = 10.0;
-    params.expl_visited_m = visited;
-    params.frontier_sonar_min = true;
-    params.frontier_sonar_axes = true;
-    params.links_checked = true;
+    const NavParams params = exploring_params(visited);
     Navigation fresh(params, 3);
     SceneRun run(3, params, &fresh);
     int frontier_reads = 0, reads = 0;
@@ -1165,16 +1174,12 @@ TEST(NavScene, CachesKeptEqualAFreshUpdate) {
 }
 
 // The same for the planner's caches (the goal fields built again only for a type whose inputs
-// changed): 10 min of exp1 exploration under the simulation's planning choices, each resource
-// type usable in turn for 5 s of every 60 s wherever the animat is (learning at the nodes near
-// it, forgetting at the others), beside a Navigation that drops its caches before every
-// update; the plans (P of every type) equal at every read.
+// changed, the places' bumps): 10 min of exp1 exploration under the simulation's Expl and
+// planning choices, each resource type usable in turn for 5 s of every 60 s wherever the
+// animat is (learning at the nodes near it, forgetting at the others), beside a Navigation that
+// drops its caches before every update; the plans (P of every type) equal at every read.
 TEST(NavScene, PlanCachesKeptEqualAFreshUpdate) {
-  NavParams params;
-  params.expl_focus = true;
-  params.expl_local_keep_min = 0.05;
-  params.expl_visited_m = 0.5;
-  params.links_checked = true;
+  NavParams params = exploring_params(0.5);
   params.closure_link_checked = true;
   params.link_sonar_chord = true;
   params.plan_sonar_min = true;
