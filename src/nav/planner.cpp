@@ -268,7 +268,7 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
     if (!ok && k == kept) ok = free_m >= len && in_mapped_space(lx, ly, len);  // relaxed
     if (ok || (k == first && !aim)) {
       if (aim) *aim = path[k];
-      return std::atan2(ly, lx);
+      return dir;
     }
   }
   // With `aim`, no node passed the tests: the first path node not passed and beyond reach (the
