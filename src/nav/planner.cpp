@@ -290,12 +290,19 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
 
 // The nodes within plan_here_radius_m of (x_m, y_m) that the sonars do not see behind an obstacle,
 // with their distances, in for_each_within's order: the candidates for every place's path start.
+// sonar.at interpolates two ranges r0, r1 >= 0 with weights 1 - w, w in [0, 1]: rounded, at
+// least min(r0, r1) (1 - 2^-53)^3, so a node nearer than 0.999999 of the least range is seen in
+// any direction (no atan2 asked). A negative least range never skips the test; a NaN range is
+// left out of the least, and an at() that reads it is NaN, which is not < d either.
 void Navigation::near_starts(double x_m, double y_m, const SonarView& sonar) const {
   near_.clear();
+  double least = kInf;
+  for (double r : sonar.range_m) least = std::min(least, r);
+  const double surely_seen = 0.999999 * least;
   map_.for_each_within(x_m, y_m, params_.plan_here_radius_m, [&](int j, double d2) {
     const double d = std::sqrt(d2);
     const Node& o = map_.nodes()[static_cast<std::size_t>(j)];
-    if (d > kUnderfootM && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
+    if (d > kUnderfootM && d >= surely_seen && sonar.at(std::atan2(o.y_m - y_m, o.x_m - x_m)) < d) return;  // behind an obstacle
     near_.push_back({j, d});
   });
 }
