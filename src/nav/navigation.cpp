@@ -169,11 +169,13 @@ void Navigation::predict() {
     const double s = params_.predict_sigma_base_m + params_.predict_sigma_per_m * off;
     const double inv2s2 = 0.5 / (s * s);
     double sum = 0.0;
+    double* pred = scratch_.data();  // locals: the exp call made the compiler reload members
     for (const Hyp& h : p0_) {
       const Node& a = map_.nodes()[static_cast<std::size_t>(h.node)];
+      const double hp = h.p;
       map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, kKernelCutSigmas * s, [&](int j, double d2) {
-        const double v = h.p * std::exp(-d2 * inv2s2);
-        scratch_[static_cast<std::size_t>(j)] += v;
+        const double v = hp * std::exp(-d2 * inv2s2);
+        pred[j] += v;
         sum += v;
       });
     }
