@@ -306,7 +306,7 @@ class Navigation {
   double pull_string(const std::vector<int>& path, double x_m, double y_m, const SonarView& sonar,
                      int* aim = nullptr) const;
   mutable std::vector<double> dist_, link_len_;
-  mutable std::vector<std::pair<double, int>> heap_;  // shortest_paths' queue
+  mutable std::vector<int> heap_, heap_at_;  // shortest_paths' queue: nodes, each one's place (-1: none)
   mutable std::vector<int> prev_, path_;
   // Planning cache: goal fields per resource type, valid while version_ (bumped whenever nodes,
   // links, positions or associations change) equals cache_version_. At a change of version_ a

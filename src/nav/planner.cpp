@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <functional>
 
 #include "nav/internal.hpp"
 
@@ -20,37 +19,74 @@ void Navigation::dijkstra(int source, std::vector<double>& dist, std::vector<int
   shortest_paths({&seed, 1}, dist, prev);  // no allocation: this runs on the tick's paths
 }
 
-// Dijkstra over the links' lengths from every seed (cost, node) at once: dist[v] is the least
-// seed cost plus path length, prev[v] v's neighbour on that path (-1 at seeds and at nodes out
-// of reach). Seeds are queued in the order given.
+namespace {
+// A binary min-heap of nodes by (dist, index), each node at most once, its place in `at` (-1:
+// not in it), so that a shorter path raises a node in place (decrease-key).
+struct NodeHeap {
+  std::vector<int>& heap;
+  std::vector<int>& at;
+  const std::vector<double>& dist;
+  bool before(int a, int b) const {
+    const double da = dist[static_cast<std::size_t>(a)], db = dist[static_cast<std::size_t>(b)];
+    return da < db || (!(db < da) && a < b);
+  }
+  void place(std::size_t i, int v) { heap[i] = v, at[static_cast<std::size_t>(v)] = static_cast<int>(i); }
+  void up(std::size_t i) {
+    const int v = heap[i];
+    for (; i > 0 && before(v, heap[(i - 1) / 2]); i = (i - 1) / 2) place(i, heap[(i - 1) / 2]);
+    place(i, v);
+  }
+  void down(std::size_t i) {
+    const int v = heap[i];
+    for (std::size_t c = 2 * i + 1; c < heap.size(); i = c, c = 2 * i + 1) {
+      if (c + 1 < heap.size() && before(heap[c + 1], heap[c])) ++c;
+      if (!before(heap[c], v)) break;
+      place(i, heap[c]);
+    }
+    place(i, v);
+  }
+  void push_or_raise(int v) {  // after dist[v] was lowered
+    if (at[static_cast<std::size_t>(v)] >= 0) return up(static_cast<std::size_t>(at[static_cast<std::size_t>(v)]));
+    heap.push_back(v);
+    up(heap.size() - 1);
+  }
+  int pop() {
+    const int u = heap.front();
+    at[static_cast<std::size_t>(u)] = -1;
+    const int last = heap.back();
+    heap.pop_back();
+    if (!heap.empty()) heap.front() = last, down(0);
+    return u;
+  }
+};
+}  // namespace
+
+// Dijkstra over the links' lengths from every seed (cost, node) at once (distinct nodes): dist[v]
+// is the least seed cost plus path length, prev[v] v's neighbour on that path (-1 at seeds and at
+// nodes out of reach). Nodes are settled in increasing (dist, index) order, the order in which
+// a std::priority_queue of (cost, node) entries, pushed at each shorter path, pops the current
+// ones (a settled node's dist cannot fall again: the lengths are >= 0), so the results are its.
 void Navigation::shortest_paths(std::span<const std::pair<double, int>> seeds, std::vector<double>& dist,
                                 std::vector<int>& prev) const {
   const auto n = static_cast<std::size_t>(map_.size());
   dist.assign(n, kInf);
   prev.assign(n, -1);
-  // A binary min-heap of (cost, node) in heap_, kept between calls (no allocation), by the
-  // std::push_heap and std::pop_heap that std::priority_queue calls.
-  std::vector<std::pair<double, int>>& q = heap_;
-  q.clear();
-  auto push = [&](double d, int u) {
-    q.push_back({d, u});
-    std::push_heap(q.begin(), q.end(), std::greater<>{});
-  };
+  heap_.clear();
+  heap_at_.assign(n, -1);
+  NodeHeap q{heap_, heap_at_, dist};
   for (const auto& [cost, node] : seeds) {
     dist[static_cast<std::size_t>(node)] = cost;
-    push(cost, node);
+    q.push_or_raise(node);
   }
-  while (!q.empty()) {
-    std::pop_heap(q.begin(), q.end(), std::greater<>{});
-    const auto [d, u] = q.back();
-    q.pop_back();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
+  while (!heap_.empty()) {
+    const int u = q.pop();
+    const double d = dist[static_cast<std::size_t>(u)];
     for (const auto& [v, l] : map_.adjacent(u)) {
       const double nd = d + link_len_[static_cast<std::size_t>(l)];
       if (nd < dist[static_cast<std::size_t>(v)]) {
         dist[static_cast<std::size_t>(v)] = nd;
         prev[static_cast<std::size_t>(v)] = u;
-        push(nd, v);
+        q.push_or_raise(v);
       }
     }
   }
