@@ -68,10 +68,10 @@
 // directions give two bumps. Near a place the bump fades (plan_arrive_m, while the resource is
 // seen), measured to the place's association-weighted centre with plan_goal_centre; standing
 // on its last node (no path node beyond reach) the bump then points at that centre, which lies
-// among the nodes where the resource was usable. Goal fields are cached and recomputed only
-// when nodes, links, positions or associations change. With route_block_after_s, a route whose
-// aim the sonars see behind a near obstacle while the body heads its way loses its first link
-// (infinite length) once that has lasted long enough (watch_routes, planner.cpp).
+// among the nodes where the resource was usable. Goal fields are cached, a type's recomputed
+// only when nodes, links, positions or its associations change. With route_block_after_s, a
+// route whose aim the sonars see behind a near obstacle while the body heads its way loses its
+// first link (infinite length) once that has lasted long enough (watch_routes, planner.cpp).
 // BKA: the same string pulling along the shortest path from the anchor to the nearest known
 // node (height 1), zero while the anchor is known. Expl: local novelty of points along each
 // direction, up to the sonar-measured obstacle (a point is novel when far from every node),
@@ -137,7 +137,8 @@ class Navigation {
   // The planning vectors P(res) as seen from `node` with the animat at (x_m, y_m): a function
   // of the map alone (the update uses it with the anchor and the estimate). Not pure in the
   // C++ sense: it refreshes mutable caches (the goal fields and link lengths, rebuilt when the
-  // map's version changes, and scratch path buffers), which change no result. Not thread-safe.
+  // map's version and what they are built from changed, the places' bumps, and scratch
+  // buffers), which change no result. Not thread-safe.
   // Obstacle ranges seen from there (for the string pulling) are the node's stored sonars, or
   // the given ones (update() passes the current readings).
   std::array<Vec36, kResourceTypes> planner_from(int node, double x_m, double y_m) const;

@@ -46,7 +46,8 @@ struct NodeHeap {
     place(i, v);
   }
   void push_or_raise(int v) {  // after dist[v] was lowered
-    if (at[static_cast<std::size_t>(v)] >= 0) return up(static_cast<std::size_t>(at[static_cast<std::size_t>(v)]));
+    const int i = at[static_cast<std::size_t>(v)];
+    if (i >= 0) return up(static_cast<std::size_t>(i));
     heap.push_back(v);
     up(heap.size() - 1);
   }
