@@ -203,16 +203,19 @@ void Navigation::build_goal_fields(std::size_t r) const {
     const Node& v = map_.nodes()[b];
     return !params_.plan_per_place || std::hypot(v.x_m - u.x_m, v.y_m - u.y_m) <= params_.plan_place_radius_m;
   };
-  for (std::size_t g = 0; g < n; ++g) {
-    if (!goal(g) || place[g] >= 0) continue;
+  std::vector<std::size_t> goals;  // in index order: the scans below meet them as a scan of every node did
+  for (std::size_t i = 0; i < n; ++i)
+    if (goal(i)) goals.push_back(i);
+  for (std::size_t g : goals) {
+    if (place[g] >= 0) continue;
     const int id = places++;
     std::vector<std::size_t> stack{g};
     place[g] = id;
     while (!stack.empty()) {
       const std::size_t u = stack.back();
       stack.pop_back();
-      for (std::size_t v = 0; v < n; ++v)
-        if (place[v] < 0 && goal(v) && near(u, v)) place[v] = id, stack.push_back(v);
+      for (std::size_t v : goals)
+        if (place[v] < 0 && near(u, v)) place[v] = id, stack.push_back(v);
     }
   }
   fields_c_[r].resize(static_cast<std::size_t>(places));  // goal_field sets every member (vectors kept)
