@@ -5,7 +5,6 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 
 #include "report/chart.hpp"
@@ -247,9 +246,14 @@ TEST(Report, IndexHtmlReferencesFilesThatExistAndDecode) {
   const std::string html = test::read_file(d / "index.html");
   ASSERT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
   EXPECT_EQ(html.find("<script"), std::string::npos);
+  // Every src="..." and href="..." value, by a scan (std::regex drew GCC 12's
+  // -Wmaybe-uninitialized false positives in the ASan build).
   std::set<std::string> refs;
-  const std::regex attr("(?:src|href)=\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it) refs.insert((*it)[1]);
+  for (const std::string key : {"src=\"", "href=\""})
+    for (auto at = html.find(key); at != std::string::npos; at = html.find(key, at + 1)) {
+      const auto b = at + key.size(), e = html.find('"', b);
+      if (e != std::string::npos && e > b) refs.insert(html.substr(b, e - b));
+    }
   // Per figure a PNG, an SVG and a CSV: exp1, its energy trace, the T-maze, and a seeds figure per experiment.
   EXPECT_EQ(refs.size(), 3u * 5);
   for (const auto& r : refs) {
