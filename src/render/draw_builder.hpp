@@ -49,6 +49,8 @@ struct Builder {
   float px(float nominal) const { return std::max(kMinTextPx, std::round(nominal * s)); }
   // Row height for text of nominal size.
   float row(float nominal) const { return std::round(px(nominal) * 1.3f); }
+  // The width of `chars` characters of text of nominal size (the fonts' advance is about 0.62 em).
+  float text_w(float nominal, std::size_t chars) const { return px(nominal) * 0.62f * static_cast<float>(chars); }
 
   void rect(Box b, Color c, std::uint8_t z, Tag t, int i = -1) { d.rects.push_back({{b.x0, b.y0}, {b.x1, b.y1}, c, z, t, i}); }
   void line(P2 a, P2 b, float w, Color c, std::uint8_t z, Tag t, int i = -1) { d.lines.push_back({a, b, w, c, z, t, i}); }

@@ -101,6 +101,7 @@ struct Box {
   float h() const { return y1 - y0; }
   bool empty() const { return !(x1 > x0 && y1 > y0); }
   bool contains(P2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }  // interiors meet
 };
 
 // No text is drawn smaller than this (at 854x480 too): the smallest size a class reads on a

@@ -68,7 +68,7 @@ void build_overlay(Builder& b, const OverlayValues& v, bool animat, Box box) {
   for (const auto& [name, m] : v.motivations) bars.emplace_back(name, m, palette::kMotivation);
   size_t longest = 3;
   for (const auto& bar : bars) longest = std::max(longest, std::get<0>(bar).size());
-  const float label_w = b.px(12) * 0.62f * static_cast<float>(longest) + 6 * s;
+  const float label_w = b.text_w(12, longest) + 6 * s;
   for (const auto& [name, val, col] : bars) {
     value_bar(b, y, name, val, col, label_w, left);
     y += r;

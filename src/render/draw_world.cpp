@@ -23,8 +23,6 @@ Box resource_box(const Resource& r, const WorldPixels& wm) {
   return {c.x - h, c.y - h, c.x + h, c.y + h};
 }
 
-bool overlap(const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
-
 // Where resource i's label goes: below its square, else above, left or right, the first place
 // inside the panel that covers no other resource's square (E and E_P2 side by side in the
 // T-maze); below if none is free. Returns the text's anchor for Align::Centre (top centre).
@@ -39,7 +37,7 @@ P2 label_anchor(const Builder& b, const FrameState& st, const WorldPixels& wm, s
     const Box box{p.x - half, p.y, p.x + half, p.y + th};
     if (box.x0 < b.panel.x0 || box.x1 > b.panel.x1 || box.y0 < b.panel.y0 || box.y1 > b.panel.y1) continue;
     bool free = true;
-    for (size_t j = 0; j < st.resources.size() && free; ++j) free = j == i || !overlap(box, resource_box(st.resources[j], wm));
+    for (size_t j = 0; j < st.resources.size() && free; ++j) free = j == i || !box.overlaps(resource_box(st.resources[j], wm));
     if (free) return p;
   }
   return places[0];
@@ -71,8 +69,7 @@ void build_walls_and_resources(Builder& b, const FrameState& st, const WorldPixe
     std::string label = r.label.empty() ? type_name(r.type) : r.label;
     if (r.status == ResourceStatus::Exhausted) label += " (exhausted)";
     if (r.status == ResourceStatus::Absent) label += " (absent)";
-    const float text_w = b.px(14) * 0.62f * static_cast<float>(label.size());
-    b.text(label_anchor(b, st, wm, i, text_w), label, 14, Align::Centre, palette::kText, Tag::Label, idx);
+    b.text(label_anchor(b, st, wm, i, b.text_w(14, label.size())), label, 14, Align::Centre, palette::kText, Tag::Label, idx);
   }
 }
 
