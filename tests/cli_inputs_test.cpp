@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kExp1 = std::string(ANIMAT_SOURCE_DIR) + "/scenes/exp1.json";
+const std::string kScenes = std::string(ANIMAT_SOURCE_DIR) + "/scenes";
+const std::string kExp1 = kScenes + "/exp1.json";
 
 void expect_clean_error(const RunResult& r, const std::string& must_contain) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -46,6 +47,21 @@ TEST(Inputs, NumberBeyondADoubleInASceneOrAMap) {
   const auto r = run_animat("run " + q(kExp1) + " --duration 1s --map-in " + q(d / "map.json") + " --out " + q(d / "o" / "p"), d);
   expect_clean_error(r, "map.json:1:");
   EXPECT_FALSE(fs::exists(d / "o"));  // the run folder it made is gone again
+}
+
+// A map saved in one scene is refused in a scene of other walls (the T-maze at another ratio),
+// with no run folder left; it is accepted in the same layout under another seed.
+TEST(Inputs, AMapOfAnotherSceneIsRefused) {
+  const auto d = scratch_dir("in_map_scene");
+  const std::string t1 = kScenes + "/exp3_tmaze_1.json", t15 = kScenes + "/exp3_tmaze_1.5.json";
+  const auto map = d / "t1.json";
+  ASSERT_EQ(run_animat("run " + q(t1) + " --phase mapping --duration 2s --map-out " + q(map) + " --out " + q(d / "m"), d).exit_code, 0);
+  const auto other = run_animat("run " + q(t15) + " --duration 1s --map-in " + q(map) + " --out " + q(d / "o"), d);
+  expect_clean_error(other, "t1.json: scene.layout: this map was built in scene 'exp3_tmaze_1' (layout ");
+  expect_clean_error(other, "not among the walls and start of scene 'exp3_tmaze_1.5'");
+  EXPECT_FALSE(fs::exists(d / "o"));
+  const auto same = run_animat("run " + q(t1) + " --seed 7 --duration 1s --map-in " + q(map) + " --out " + q(d / "o"), d);
+  EXPECT_EQ(same.exit_code, 0) << same.err;
 }
 
 TEST(Inputs, KeysAndValuesArePrintedOnOneEscapedLine) {

@@ -392,7 +392,7 @@ TEST(NavFile, CorruptMapsAreRejected) {
   m.add_node(n);
   m.add_link(0, 1, 0.5, 0.0);
   m.visited_mut().mark(0.25, 0.0, 0.25);  // cells (0, -1), (1, -1), (0, 0), (1, 0) and more
-  const std::string good = m.to_json_text();
+  const std::string good = m.to_json_text({"exp1", "0123456789abcdef"});
   EXPECT_NO_THROW(TopoMap::from_json_text(good, "good.json"));
   // The visited grid comes back cell for cell; a version 1 map (no "visited") loads with none.
   const TopoMap back = TopoMap::from_json_text(good, "good.json");
@@ -400,9 +400,21 @@ TEST(NavFile, CorruptMapsAreRejected) {
   EXPECT_EQ(back.visited().marked_cells(), m.visited().marked_cells());
   EXPECT_TRUE(back.visited().marked(0.25, 0.0));
   EXPECT_FALSE(back.visited().marked(3.0, 0.0));
-  const auto at = good.find(",\"visited\":");
+  // The origin comes back; a version 2 map (no "scene") loads with an unknown one, a version 1
+  // map (nor "visited") also with no visited cell.
+  EXPECT_EQ(back.origin().scene, "exp1");
+  EXPECT_EQ(back.origin().layout, "0123456789abcdef");
+  const std::string scene_key = ",\"scene\":{\"layout\":\"0123456789abcdef\",\"name\":\"exp1\"}";
+  ASSERT_NE(good.find(scene_key), std::string::npos) << good;
+  std::string v2 = good;
+  v2.erase(v2.find(scene_key), scene_key.size());
+  v2.replace(v2.find("\"version\":3"), 11, "\"version\":2");
+  const TopoMap back2 = TopoMap::from_json_text(v2, "v2.json");
+  EXPECT_TRUE(back2.origin().layout.empty());
+  EXPECT_EQ(back2.visited().marked_cells(), m.visited().marked_cells());
+  const auto at = v2.find(",\"visited\":");
   ASSERT_NE(at, std::string::npos);
-  std::string v1 = good.substr(0, at) + "}\n";
+  std::string v1 = v2.substr(0, at) + "}\n";
   v1.replace(v1.find("\"version\":2"), 11, "\"version\":1");
   EXPECT_TRUE(TopoMap::from_json_text(v1, "v1.json").visited().marked_cells().empty());
   auto expect_reject = [&](const std::string& text, const std::string& needle) {
@@ -426,14 +438,22 @@ TEST(NavFile, CorruptMapsAreRejected) {
   };
   expect_reject(good.substr(0, good.size() / 2), "not a valid JSON map file");
   expect_reject("", "not a valid JSON map file");
-  expect_reject(replace(good, "\"version\":2", "\"version\":3"), "version");
-  expect_reject(replace(good, "\"version\":2", "\"version\":0"), "version");
-  expect_reject(replace(good, "\"version\":2", "\"version\":1"), "visited");  // unknown in version 1
+  expect_reject(replace(good, "\"version\":3", "\"version\":4"), "version");
+  expect_reject(replace(good, "\"version\":3", "\"version\":0"), "version");
+  expect_reject(replace(good, "\"version\":3", "\"version\":2"), "scene");  // unknown in version 2
+  expect_reject(replace(v2, "\"version\":2", "\"version\":1"), "visited");  // unknown in version 1
+  expect_reject(replace(good, scene_key, ""), "scene");                       // required in version 3
+  EXPECT_TRUE(TopoMap::from_json_text(m.to_json_text({}), "none.json").origin().layout.empty());  // outside a scene
+  expect_reject(replace(good, "\"0123456789abcdef\"", "\"0123\""), "scene.layout");
+  expect_reject(replace(good, "\"0123456789abcdef\"", "null"), "scene.layout");
+  expect_reject(replace(good, "\"0123456789abcdef\"", "\"0123456789ABCDEF\""), "scene.layout");
+  expect_reject(replace(good, "\"name\":\"exp1\"", "\"name\":1"), "scene.name");
+  expect_reject(replace(good, "\"name\":\"exp1\"", "\"name\":\"exp1\",\"seed\":3"), "scene.seed");
   expect_reject(replace(good, "\"visited\":[", "\"visited\":[[0,0],"), "listed twice");
   expect_reject(replace(good, "\"visited\":[", "\"visited\":[[200,0],"), "visited[0]");
   expect_reject(replace(good, "\"visited\":[", "\"visited\":[[0.5,0],"), "visited[0]");
   expect_reject(replace(good, "\"visited\":[", "\"visited\":[[1],"), "visited[0]");
-  expect_reject(good.substr(0, at) + ",\"visited\":{}}\n", "visited");
+  expect_reject(v2.substr(0, at) + ",\"visited\":{}}\n", "visited");
   expect_reject(replace(good, "\"animat-navmap\"", "\"something-else\""), "format");
   expect_reject(replace(good, "\"b\":1", "\"b\":7"), "links[0].b");
   expect_reject(replace(good, "\"b\":1", "\"b\":0"), "links[0].b");
@@ -488,7 +508,7 @@ TEST(NavSynth, SameSeedSameMapBitForBit) {
     Scripted s(w, nav);
     s.go_to(6.0, 1.2);
     s.go_to(6.0, 8.0);
-    return nav.map().to_json_text() + std::to_string(nav.output().x_m) + std::to_string(nav.output().d);
+    return nav.map().to_json_text({}) + std::to_string(nav.output().x_m) + std::to_string(nav.output().d);
   };
   const std::string a = run(3), b = run(3), c = run(4);
   EXPECT_EQ(a, b);
@@ -618,7 +638,7 @@ TEST(NavPlanning, PointsAlongTheShortestPathAndSurvivesSaveLoad) {
   // Save, load: identical planner output from every node.
   const auto dir = test::scratch_dir("nav_saveload");
   const std::string path = (dir / "map.json").string();
-  nav.save_map(path);
+  nav.save_map(path, {});
   Navigation loaded(NavParams{}, 99);
   loaded.load_map(path);
   ASSERT_EQ(loaded.map().size(), nav.map().size());
@@ -1319,7 +1339,7 @@ TEST(NavScene, Exp1PlanningForgettingAndSaveLoad) {
   // Save then load: identical planner output from every node.
   const auto dir = test::scratch_dir("nav_scene_map");
   const std::string path = (dir / "exp1_map.json").string();
-  run.nav.save_map(path);
+  run.nav.save_map(path, {});
   Navigation loaded(NavParams{}, 1);
   loaded.load_map(path);
   int nonzero = 0;

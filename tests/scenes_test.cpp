@@ -251,3 +251,23 @@ TEST(Scenes, TMazeBranchLengthRatios) {
     EXPECT_TRUE(s.region("stem")->contains(start_of(s)));
   }
 }
+
+// A map's layout (nav::MapOrigin): the walls and the start, not the name, the seed or the
+// resources. The T-maze's three ratios differ; exp 3.1 with and without its danger are one.
+TEST(Scenes, TheLayoutFingerprintIsTheWallsAndTheStart) {
+  const Scene t1 = shipped("exp3_tmaze_1");
+  const std::string f = layout_fingerprint(t1);
+  EXPECT_EQ(f.size(), 16u);
+  EXPECT_NE(f, layout_fingerprint(shipped("exp3_tmaze_1.5")));
+  EXPECT_NE(layout_fingerprint(shipped("exp3_tmaze_1.5")), layout_fingerprint(shipped("exp3_tmaze_2")));
+  EXPECT_EQ(layout_fingerprint(shipped("exp3_danger")), layout_fingerprint(shipped("exp3_nodanger")));
+  Scene s = t1;
+  s.name = "other", s.seed = 99, s.resources.pop_back();
+  EXPECT_EQ(layout_fingerprint(s), f);
+  s = t1, s.walls[9].b.x += 0.01;
+  EXPECT_NE(layout_fingerprint(s), f);
+  s = t1, s.walls[9].gray += 1;
+  EXPECT_NE(layout_fingerprint(s), f);
+  s = t1, s.start.heading_rad += 0.1;
+  EXPECT_NE(layout_fingerprint(s), f);
+}

@@ -260,11 +260,12 @@ double TopoMap::nearest_d2(double x_m, double y_m, double cap_m, std::array<doub
 
 // ---- File format ------------------------------------------------------------------------------
 
-std::string TopoMap::to_json_text() const {
+std::string TopoMap::to_json_text(const MapOrigin& origin) const {
   using nlohmann::json;
   json j;
   j["format"] = kFormatName;
   j["version"] = kMapFormatVersion;
+  j["scene"] = {{"name", origin.scene}, {"layout", origin.layout}};
   json nodes = json::array();
   for (const Node& n : nodes_) {
     nodes.push_back({{"gray", n.gray},
@@ -285,9 +286,9 @@ std::string TopoMap::to_json_text() const {
   return j.dump() + "\n";
 }
 
-void TopoMap::save(const std::string& path) const {
+void TopoMap::save(const std::string& path, const MapOrigin& origin) const {
   AtomicFile f(path);
-  f.write(to_json_text());
+  f.write(to_json_text(origin));
   f.commit();
 }
 
@@ -329,6 +330,18 @@ struct Reader {
 };
 
 // "visited": [[i, j], ...], each cell on the grid and listed once.
+MapOrigin read_origin(const Reader& r, const json& o) {
+  if (!o.is_object()) r.fail("scene", "expected an object {\"name\": ..., \"layout\": ...}");
+  r.only_keys(o, "scene", {"name", "layout"});
+  const json& name = r.field(o, "scene", "name");
+  if (!name.is_string()) r.fail("scene.name", "expected the scene's name, a string");
+  const json& layout = r.field(o, "scene", "layout");
+  const std::string l = layout.is_string() ? layout.get<std::string>() : "?";
+  if (!l.empty() && (l.size() != 16 || l.find_first_not_of("0123456789abcdef") != std::string::npos))
+    r.fail("scene.layout", "expected 16 lowercase hex digits (the scene's layout fingerprint), or \"\" for a map built outside a scene");
+  return {name.get<std::string>(), l};
+}
+
 void read_visited(const Reader& r, const json& v, VisitedGrid& out) {
   if (!v.is_array()) r.fail("visited", "expected an array of [i, j] cells");
   for (std::size_t k = 0; k < v.size(); ++k) {
@@ -363,8 +376,10 @@ TopoMap TopoMap::from_json_text(const std::string& text, const std::string& wher
   const json& ver = r.field(j, "", "version");
   if (!ver.is_number_integer() || ver.get<long long>() < 1 || ver.get<long long>() > kMapFormatVersion)
     r.fail("version", "unsupported map version (this build reads versions 1 to " + std::to_string(kMapFormatVersion) + ")");
-  const bool has_visited = ver.get<long long>() >= 2;
-  if (has_visited) r.only_keys(j, "", {"format", "version", "nodes", "links", "visited"});
+  const long long version = ver.get<long long>();
+  const bool has_visited = version >= 2;
+  if (version >= 3) r.only_keys(j, "", {"format", "version", "scene", "nodes", "links", "visited"});
+  else if (has_visited) r.only_keys(j, "", {"format", "version", "nodes", "links", "visited"});
   else r.only_keys(j, "", {"format", "version", "nodes", "links"});
   const json& nodes = r.field(j, "", "nodes");
   if (!nodes.is_array()) r.fail("nodes", "expected an array");
@@ -409,6 +424,7 @@ TopoMap TopoMap::from_json_text(const std::string& text, const std::string& wher
     m.add_link(static_cast<int>(a), static_cast<int>(b), dx, dy);
   }
   if (has_visited) read_visited(r, r.field(j, "", "visited"), m.visited_);
+  if (version >= 3) m.origin_ = read_origin(r, r.field(j, "", "scene"));
   m.rebuild_grid();
   return m;
 }

@@ -28,11 +28,15 @@
 //   nearest_distance) read a second grid of every node's position, rebuilt at each add_node,
 //   and so scan no list of new nodes (that scan was most of the navigation update's time).
 //
-// File format (save/load): JSON, {"format": "animat-navmap", "version": 2, "nodes": [...],
-// "links": [...], "visited": [[i, j], ...]} (the visited grid's marked cells, signed indices of
-// 0.2 m cells; version 1, without "visited", still loads with an empty grid); every key
-// required, no unknown key, sizes and ranges checked, indices in range, no cell twice; any
-// violation is an InputError naming the file and the key path.
+// File format (save/load): JSON, {"format": "animat-navmap", "version": 3, "scene": {"name":
+// "...", "layout": "16 hex digits"}, "nodes": [...], "links": [...], "visited": [[i, j], ...]}
+// ("scene": the scene the map was built in and world::layout_fingerprint of its walls and start,
+// which Simulation checks against the scene it runs; "" for both in a map built outside a scene,
+// by the library alone; "visited": the visited grid's marked cells,
+// signed indices of 0.2 m cells). Version 2 (no "scene") loads with an unknown origin, which is
+// not checked; version 1 (nor "visited") also with an empty grid. Every key required, no
+// unknown key, sizes and ranges checked, indices in range, no cell twice; any violation is an
+// InputError naming the file and the key path.
 #pragma once
 #include <algorithm>
 #include <array>
@@ -46,7 +50,14 @@
 
 namespace animat::nav {
 
-inline constexpr int kMapFormatVersion = 2;  // 2 adds "visited"; version 1 files still load
+inline constexpr int kMapFormatVersion = 3;  // 2 adds "visited", 3 "scene"; older files still load
+
+// The scene a map was built in (its name, for messages, and the layout it fits). Empty: a map
+// of format version 1 or 2, or one built outside a scene: its origin is unknown, not checked.
+struct MapOrigin {
+  std::string scene;
+  std::string layout;  // world::layout_fingerprint
+};
 
 // 8 sonar ranges with the allocentric direction of sonar 0 (the current sonars, or a node's
 // stored ones), read at any direction from the two sonars either side of it.
@@ -130,15 +141,17 @@ class TopoMap {
 
   // Versioned file I/O. save() writes through AtomicFile; load() throws InputError naming the
   // file and the key path; on error the map is unchanged.
-  void save(const std::string& path) const;
+  void save(const std::string& path, const MapOrigin& origin) const;
+  const MapOrigin& origin() const { return origin_; }  // as loaded (empty for a map built here)
   // Where the position estimate has been (nav/visited.hpp): saved and loaded with the map.
   const VisitedGrid& visited() const { return visited_; }
   VisitedGrid& visited_mut() { return visited_; }
   static TopoMap load(const std::string& path);
   static TopoMap from_json_text(const std::string& text, const std::string& where);
-  std::string to_json_text() const;
+  std::string to_json_text(const MapOrigin& origin) const;
 
  private:
+  MapOrigin origin_;
   std::vector<Node> nodes_;
   std::vector<Link> links_;
   VisitedGrid visited_;

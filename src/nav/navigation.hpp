@@ -157,7 +157,7 @@ class Navigation {
 
   // Replaces the map by a saved one: every node is known, D = 0, the position is unknown until
   // the next update localises globally from the perception (or reset_pose() sets a prior).
-  void save_map(const std::string& path) const { map_.save(path); }
+  void save_map(const std::string& path, const MapOrigin& origin) const { map_.save(path, origin); }
   void load_map(const std::string& path);
   void set_map(TopoMap m);
   // Prior: the animat is at (x_m, y_m) of the map frame, within about sigma_m.

@@ -76,6 +76,16 @@ bg::BgPreset with_readout(bg::BgPreset p, const std::optional<bg::ReadoutParams>
   return p;
 }
 
+// A map of format 3 names the scene it was built in; one from another layout (other walls or
+// start, world::layout_fingerprint) is refused. Older maps carry no origin and are not checked.
+void check_map_origin(const nav::MapOrigin& o, const world::Scene& scene, const std::string& path) {
+  const std::string here = world::layout_fingerprint(scene);
+  if (o.layout.empty() || o.layout == here) return;
+  throw InputError(path + ": scene.layout", "this map was built in scene '" + o.scene + "' (layout " + o.layout +
+                                                "), not among the walls and start of scene '" + scene.name + "' (layout " +
+                                                here + "); use a map saved in this scene");
+}
+
 const char* act_name(int act) {
   return act == control::kReloadE ? "ReloadE" : act == control::kReloadEp ? "ReloadEp" : "none";
 }
@@ -102,7 +112,10 @@ Simulation::Simulation(const world::Scene& scene, const SimParams& params)
   nav::NavParams np = params.model.nav;
   np.use_map = params.run.condition == Condition::A;
   nav_ = std::make_unique<nav::Navigation>(np, derive_seed(params.run.seed, "navigation"));
-  if (!params.run.map_in.empty() && np.use_map) nav_->load_map(params.run.map_in);
+  if (!params.run.map_in.empty() && np.use_map) {
+    nav_->load_map(params.run.map_in);
+    check_map_origin(nav_->map().origin(), scene_, params.run.map_in);
+  }
 
   const world::StateOverrides& o = params.run.overrides;
   state_.internal = {o.E.value_or(scene.initial.E), o.Ep.value_or(scene.initial.Ep), o.fear.value_or(scene.initial.fear), 0.0};

@@ -121,7 +121,10 @@ class Simulation {
   // A new resource (World::add_resource); returns its index.
   int add_resource(const world::ResourceSpec& spec);
   world::World& world_mut() { return *world_; }
-  void save_map(const std::string& path) const { nav_->save_map(path); }
+  // The map, marked as built in this scene (nav::MapOrigin: its name and layout fingerprint).
+  void save_map(const std::string& path) const {
+    nav_->save_map(path, {scene_.name, world::layout_fingerprint(scene_)});
+  }
 
  private:
   static control::SalienceInputs salience_inputs(const SimState& s);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -690,6 +692,21 @@ void check_pose(const Scene& s, const Pose& pose, const std::string& where) {
     if (point_segment_distance(p, w.a, w.b) < r + 0.01)
       throw InputError(where, "the animat's " + fmt(2 * r) + " m disc at (" + fmt(p.x) + ", " + fmt(p.y) + ") overlaps walls[" +
                                   std::to_string(w.source) + "] (needs " + fmt(r + 0.01) + " m clearance from the centre)");
+}
+
+std::string layout_fingerprint(const Scene& s) {
+  std::uint64_t h = 14695981039346656037ull;
+  auto mix = [&h](auto v) {
+    unsigned char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+  };
+  mix(s.width_m), mix(s.height_m);
+  for (const Wall& w : s.walls) mix(w.a.x), mix(w.a.y), mix(w.b.x), mix(w.b.y), mix(w.gray);
+  mix(s.start.x_m), mix(s.start.y_m), mix(s.start.heading_rad);
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
 }
 
 Scene load_scene(const std::string& path) {

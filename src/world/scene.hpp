@@ -211,6 +211,13 @@ struct Scene {
   const Region* region(const std::string& name) const;  // nullptr if none
 };
 
+// The layout a topological map belongs to: the arena, the walls (ends and gray) and the start
+// pose, hashed (FNV-1a over their bits) into 16 hex digits. A map's nodes hold the grays and
+// sonar ranges seen among these walls, in a frame whose origin is the start: a map saved in
+// one layout is wrong in another (nav::TopoMap's "scene" key, Simulation's check). The name,
+// the seed, the resources and every other key do not enter it.
+std::string layout_fingerprint(const Scene& scene);
+
 // Throws InputError(where, ...) unless the animat's disc at `pose` is inside the arena and
 // clear of every wall (the check the loader applies to `start`).
 void check_pose(const Scene& scene, const Pose& pose, const std::string& where);
