@@ -273,7 +273,8 @@ TEST(Report, IndexHtmlReferencesFilesThatExistAndDecode) {
 
 TEST(Report, ExplicitSceneSeedsNameTheSeedsAndCountThePairs) {
   // --scene-seeds: the tables name each seed by its value, and the criteria table says how
-  // many (result, seed) pairs hold; with one experiment only, the others' results are "-".
+  // many (result, seed) pairs hold and at how many seeds all of them do; with one experiment
+  // only, the others' results have no row.
   ReportInput in;
   in.command = "animat reproduce --scene-seeds 101-102 --experiments exp3_tmaze";
   for (int k = 0; k < 2; ++k) {
@@ -287,7 +288,8 @@ TEST(Report, ExplicitSceneSeedsNameTheSeedsAndCountThePairs) {
   EXPECT_NE(md.find("seed by seed (scene seed: yes / no / -)"), std::string::npos) << md;
   EXPECT_NE(md.find("101: yes, 102: no"), std::string::npos) << md;
   EXPECT_NE(md.find("The paper's experiments at scene seed 101"), std::string::npos) << md;
-  EXPECT_NE(md.find("2 of 4 (result, seed) pairs hold."), std::string::npos) << md;
+  EXPECT_NE(md.find("2 of 4 (result, seed) pairs hold; every result holds at 1 of 2 scene seeds."), std::string::npos) << md;
+  EXPECT_EQ(md.find("| exp1 | A median"), std::string::npos) << md;  // exp 1 not run: no row
   EXPECT_EQ(md.find("index"), std::string::npos) << md;
 }
 

@@ -45,22 +45,27 @@ void criteria_section(Report& r, const ReportInput& in) {
                 std::string("seed by seed (") + (named ? "scene seed" : "index") + ": yes / no / -)"},
                {}};
   int pairs = 0, held = 0;
+  std::vector<bool> all_hold(in.seeds.size(), true);  // every result asked of the seed holds
   for (const auto& c : paper_criteria()) {
     int yes = 0, asked = 0;
     std::string marks;
-    for (const auto& s : in.seeds) {
+    for (std::size_t i = 0; i < in.seeds.size(); ++i) {
+      const SeedOutcome& s = in.seeds[i];
       std::optional<bool> h;
       for (const auto& e : s.experiments)
         if (e.name == c.experiment) h = c.holds(e.analysis.results);
-      if (h) ++asked, yes += *h;
+      if (h) ++asked, yes += *h, all_hold[i] = all_hold[i] && *h;
       marks += (marks.empty() ? "" : ", ") + seed_name(s) + ": " + (h ? (*h ? "yes" : "no") : "-");
     }
+    if (asked == 0) continue;  // an experiment not run here (reproduce --experiments)
     pairs += asked, held += yes;
     t.rows.push_back({c.experiment, c.text, std::to_string(yes) + " of " + std::to_string(asked), marks});
   }
   r.doc.heading(3, "The paper's qualitative results, seed by seed");
   r.doc.table(t);
-  r.doc.text(std::to_string(held) + " of " + std::to_string(pairs) + " (result, seed) pairs hold.");
+  const auto every = std::count(all_hold.begin(), all_hold.end(), true);
+  r.doc.text(std::to_string(held) + " of " + std::to_string(pairs) + " (result, seed) pairs hold; every result holds at " +
+             std::to_string(every) + " of " + std::to_string(in.seeds.size()) + " scene seeds.");
 }
 
 std::string pooled_text(const Pooled& p) {
