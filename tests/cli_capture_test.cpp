@@ -175,6 +175,10 @@ TEST_F(CliCapture, BadOtherOptions) {
 TEST_F(CliCapture, UnwritablePaths) {
   expect_clean_error(bg("--video '" + (dir / "no/such/dir/v.mp4").string() + "'"), "v.mp4");
   expect_clean_error(bg("--video '" + (dir / "v.avi_nope").string() + "'"), "v.avi_nope");
+  // A container FFmpeg knows but that takes no H.264 (WebM) is refused before any output, with
+  // the names that work, not at the header as an internal error.
+  expect_clean_error(bg("--video '" + (dir / "v.webm").string() + "'"), "expected a name ending in .mp4, .mkv, .mov");
+  EXPECT_FALSE(fs::exists(dir / "v.webm"));
   const fs::path holder = scratch_dir("plain_file_holder");
   write_file(holder / "plain", "x");  // a directory cannot be made under a regular file
   expect_clean_error(bg("--frames '" + (holder / "plain/frames").string() + "'"), "plain/frames");

@@ -169,6 +169,9 @@ TEST(CliRender, BadInputIsOneLineAndNoFile) {
   expect_error("'" + kExp1 + "'" + out + " --gl nope", "--gl");
   expect_error("'" + kExp1 + "'" + out + " --phase later", "--phase");
   expect_error("'" + kExp1 + "' --out '" + (dir / "no/dir/x.png").string() + "'", "x.png");
+  // A still is a PNG: a name that says otherwise is refused before the run (at 4 h, here).
+  expect_error("'" + kExp1 + "' --at 4h --out '" + (dir / "x.jpg").string() + "'", "--out: '" + (dir / "x.jpg").string() +
+                                                                                     "': expected a name ending in .png");
   const std::string cap = (dir / "cap.json").string();
   write_file(cap, with_captions({{{"t_s", 1}, {"text", "ok"}, {"duration_s", 0}}}));
   expect_error("'" + cap + "'" + out, "cap.json: captions[0].duration_s: expected a number > 0");

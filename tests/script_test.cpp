@@ -149,6 +149,11 @@ TEST(Script, ChecksLabelsAgainstTheSceneAndAWaitWhilePausedHeadless) {
   EXPECT_EQ(check_error("at 1 move Ep2 1 1\n"), "s.txt:1: no resource labelled 'Ep2' in the scene or added before this line");
   EXPECT_EQ(check_error("at 1 add Ep Ep2 1 1\nat 2 move Ep2 1 1\n"), "");
   EXPECT_EQ(check_error("at 1 add E E1 1 1\n"), "s.txt:1: a resource labelled 'E1' exists already");
+  // Outputs are what their names say: a PNG screenshot, a video container.
+  EXPECT_EQ(check_error("at 1 screenshot a.jpg\n"), "s.txt:1: 'a.jpg': expected a name ending in .png (a PNG image)");
+  EXPECT_NE(check_error("at 1 record start a.webm\n").find("s.txt:1: 'a.webm': expected a name ending in .mp4, .mkv, .mov"),
+            std::string::npos);
+  EXPECT_EQ(check_error("at 1 screenshot A.PNG\n"), "");
   // Paused at 1 s: an action at 2 s would wait for ever headless, not in the window.
   EXPECT_NE(check_error("at 1 pause\nat 2 screenshot a.png\n").find("s.txt:2: this action waits for t = 2 s while the run is paused"),
             std::string::npos);

@@ -1,5 +1,6 @@
 #include "core/csv.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -52,6 +53,18 @@ void check_output_file(const std::string& path, const std::string& where) {
   if (fs::is_directory(p, ec)) throw InputError(where, in_quotes(path) + " is a folder, expected a file name");
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   if (!fs::is_directory(dir, ec)) throw InputError(where, "the folder " + in_quotes(dir.string()) + " of " + in_quotes(path) + " does not exist");
+}
+
+void check_output_file(const std::string& path, const std::string& where, std::initializer_list<std::string_view> extensions,
+                       std::string_view kind) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string names;
+  for (std::string_view e : extensions) {
+    if (ext == e) return check_output_file(path, where);
+    names += (names.empty() ? "" : ", ") + std::string(e);
+  }
+  throw InputError(where, in_quotes(path) + ": expected a name ending in " + names + " (" + std::string(kind) + ")");
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {

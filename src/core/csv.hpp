@@ -3,6 +3,7 @@
 // appears under its final name once it is complete (no half-written output on error).
 #pragma once
 #include <cstdio>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,6 +23,18 @@ void append_double(std::string& out, double v);
 // Checks, before any work, that a file can be created at `path`: its folder exists and `path`
 // is not a folder. InputError(where, ...) otherwise (where: the option or the script line).
 void check_output_file(const std::string& path, const std::string& where);
+// ...and that its name ends in one of `extensions` (".png"; compared case-insensitively), which
+// say what the file will hold (`kind`, e.g. "a PNG image"): a PNG written as shot.jpg misleads.
+void check_output_file(const std::string& path, const std::string& where, std::initializer_list<std::string_view> extensions,
+                       std::string_view kind);
+// The two kinds the outputs hold: PNG stills and videos (the containers render::VideoEncoder
+// writes H.264 or MPEG-4 part 2 into).
+inline void check_png_file(const std::string& path, const std::string& where) {
+  check_output_file(path, where, {".png"}, "a PNG image");
+}
+inline void check_video_file(const std::string& path, const std::string& where) {
+  check_output_file(path, where, {".mp4", ".mkv", ".mov"}, "an MP4, Matroska or QuickTime video");
+}
 
 // Writes to "<path>.partial" and renames to `path` on commit(); if destroyed without
 // commit() (error, exception) the partial file is removed. Writes are unbuffered (one write

@@ -13,6 +13,7 @@ extern "C" {
 #include <cstring>
 #include <stdexcept>
 
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 
 namespace animat::render {
@@ -47,6 +48,7 @@ void VideoEncoder::open() {
     throw InputError(o.path, "video size must be positive and even, got " + std::to_string(o.width) + "x" + std::to_string(o.height));
   if (!(o.fps > 0)) throw InputError(o.path, "video frame rate must be positive");
   av_log_set_level(AV_LOG_ERROR);
+  check_video_file(o.path, "video");  // the containers below take H.264 and MPEG-4 (.webm, say, would not)
   const AVOutputFormat* ofmt = av_guess_format(nullptr, o.path.c_str(), nullptr);
   if (!ofmt) throw InputError(o.path, "unknown video container (expected a name ending in .mp4, .mkv or .mov)");
 

@@ -335,7 +335,8 @@ void check_script(const Script& s, const world::Scene& scene, double tick_s, int
     // Where the loader would refuse a resource, a script may not put one either.
     if (a.kind == ActionKind::Move || a.kind == ActionKind::Add) world::check_resource_place(scene, {a.x_m, a.y_m}, labels[a.text], where);
     // Every output is checked before the first tick, not found missing mid-run.
-    if (a.kind == ActionKind::Screenshot || a.kind == ActionKind::RecordStart) check_output_file(a.text, where);
+    if (a.kind == ActionKind::Screenshot) check_png_file(a.text, where);
+    if (a.kind == ActionKind::RecordStart) check_video_file(a.text, where);
     if (!headless) continue;
     const long due = ticks_at(a.at_s);
     if (paused && due > tick)

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/capture_cli.hpp"
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/stop.hpp"
 #include "render/caption_track.hpp"
@@ -14,6 +15,7 @@ namespace animat::app {
 
 render::CaptureOptions CaptureCli::options() const {
   render::CaptureOptions o;
+  if (!video.empty()) check_video_file(video, "--video");
   o.video_path = video;
   o.frames_dir = frames;
   o.fps = fps;

@@ -9,6 +9,7 @@
 
 #include "app/gfx.hpp"
 #include "app/gfx/live_run.hpp"
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/stop.hpp"
 #include "core/units.hpp"
@@ -31,6 +32,7 @@ namespace {
 // `animat render` (app/cmd_render.cpp): one still frame of the simulation at --at.
 int render_command(const RenderArgs& a) {
   // Every option is checked before anything is built or written.
+  check_png_file(a.out, "--out");
   render::RenderOptions o;
   render::parse_size(a.size, "--size", o.width_px, o.height_px);
   o.layers = render::parse_layers(a.layers, "--layers");
@@ -81,6 +83,8 @@ int render_command(const RenderArgs& a) {
 // `animat view` (app/cmd_view.cpp): the live window.
 int view_command(const ViewArgs& a) {
   // Everything is checked before the window opens.
+  if (!a.window_png.empty()) check_png_file(a.window_png, "--window-png");
+  if (!a.log_actions.empty()) check_output_file(a.log_actions, "--log-actions");
   RunSetup setup = make_run_setup(a.run);
   const LiveRenderSetup live = make_live_render_setup(a.cap);
   sim::Script s;
