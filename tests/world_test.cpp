@@ -548,3 +548,30 @@ TEST(Metabolism, StepsWithTheWorldsResourcesAndDepletesThem) {
   EXPECT_NEAR(m.state().Ep, 0.07, 1e-15);
   EXPECT_TRUE(std::isinf(w.resources()[1].remaining));
 }
+
+// The scene's name, a resource's label and a region's name are words: they make file names (an
+// experiment's maps/<name>.map.json) and script words. "../x" had put a map outside maps/.
+TEST(Scene, NamesAndLabelsAreWords) {
+  const std::string expected = "expected a name of 1 to 64 letters, digits, '_', '.' or '-', beginning with a letter, digit or '_', got ";
+  auto error = [](const json& j) {
+    try {
+      parse_scene(j.dump(), "w.json");
+      return std::string("accepted");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  for (const std::string& bad : std::vector<std::string>{"", "../x", "a b", ".hidden", "-x", "a\nb", std::string(65, 'a')}) {
+    json j = box();
+    j["name"] = bad;
+    EXPECT_EQ(error(j).rfind("w.json: name: " + expected, 0), 0u) << error(j);
+  }
+  json j = box();
+  j["name"] = "exp3_tmaze_1.5";
+  EXPECT_EQ(error(j), "accepted");
+  j["regions"] = {{{"name", "left branch"}, {"min_m", {0.5, 0.5}}, {"max_m", {1, 1}}}};
+  EXPECT_EQ(error(j), "w.json: regions[0].name: " + expected + "\"left branch\"");
+  j.erase("regions");
+  j["resources"][0]["label"] = "E/1";
+  EXPECT_EQ(error(j), "w.json: resources[0].label: " + expected + "\"E/1\"");
+}

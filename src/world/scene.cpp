@@ -3,6 +3,7 @@
 #include "world/scene.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -214,6 +215,20 @@ std::string string(const Ctx& c, const json& j, const std::string& path) {
   return j.get<std::string>();
 }
 
+// A name that other inputs and outputs use as a word: the scene's (in map file names and the
+// experiments' tables), a resource's label (a script's `move Ep2`, runs.csv's choice) and a
+// region's. "../x", "" or "a b" would make a path outside the maps folder, a hidden file, or a
+// label no script can name.
+std::string word(const Ctx& c, const json& j, const std::string& path) {
+  const std::string w = string(c, j, path);
+  const auto ok = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-'; };
+  const bool good = !w.empty() && w.size() <= 64 && (std::isalnum(static_cast<unsigned char>(w[0])) || w[0] == '_') &&
+                    std::all_of(w.begin(), w.end(), ok);
+  if (!good)
+    c.fail(path, "expected a name of 1 to 64 letters, digits, '_', '.' or '-', beginning with a letter, digit or '_', got " + shown(j));
+  return w;
+}
+
 std::string one_of(const Ctx& c, const json& j, const std::string& path, const std::vector<std::string>& allowed) {
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
@@ -296,11 +311,7 @@ void read_resources(const Ctx& c, const json& arr, Scene& s) {
     ResourceSpec r;
     r.type = parse_type(c, o.req("type"), o.at("type"));
     r.label = std::string(resource_type_name(r.type)) + std::to_string(++count[static_cast<int>(r.type)]);
-    optional_into(o, "label", r.label, [&](const json& v, const std::string& at) {
-      auto l = string(c, v, at);
-      if (l.empty()) c.fail(at, "expected a non-empty label");
-      return l;
-    });
+    optional_into(o, "label", r.label, [&](const json& v, const std::string& at) { return word(c, v, at); });
     r.centre = point(c, o.req("centre_m"), o.at("centre_m"));
     optional_into(o, "size_m", r.size_m, [&](const json& v, const std::string& at) { return number(c, v, at, 0, 5, true); });
     optional_into(o, "capacity", r.capacity, [&](const json& v, const std::string& at) {
@@ -602,7 +613,7 @@ void read_regions(const Ctx& c, const json& rg, Scene& s) {
   for (std::size_t i = 0; i < rg.size(); ++i) {
     Obj q(c, rg[i], index("regions", i));
     Region r;
-    r.name = string(c, q.req("name"), q.at("name"));
+    r.name = word(c, q.req("name"), q.at("name"));
     r.min = point(c, q.req("min_m"), q.at("min_m"));
     r.max = point(c, q.req("max_m"), q.at("max_m"));
     q.done();
@@ -634,7 +645,7 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   Scene s;
   s.file = name;
   s.comment = read_comment(root);
-  s.name = string(c, o.req("name"), "name");
+  s.name = word(c, o.req("name"), "name");
   read_arena(c, o, s);
   // Optional parameter blocks first: the body radius is needed by the start check.
   if (const json* b = o.opt("body")) read_body(c, *b, s);
