@@ -81,9 +81,9 @@ bg::BgPreset with_readout(bg::BgPreset p, const std::optional<bg::ReadoutParams>
 void check_map_origin(const nav::MapOrigin& o, const world::Scene& scene, const std::string& path) {
   const std::string here = world::layout_fingerprint(scene);
   if (o.layout.empty() || o.layout == here) return;
-  throw InputError(path + ": scene.layout", "this map was built in scene '" + o.scene + "' (layout " + o.layout +
-                                                "), not among the walls and start of scene '" + scene.name + "' (layout " +
-                                                here + "); use a map saved in this scene");
+  throw InputError(path + ": scene.layout", "this map was built in scene " + in_quotes(o.scene) + " (layout " + o.layout +
+                                                "), not among the walls and start of scene " + in_quotes(scene.name) +
+                                                " (layout " + here + "); use a map saved in this scene");
 }
 
 const char* act_name(int act) {
