@@ -209,7 +209,8 @@ class Navigation {
   void paths_from_anchor();
   void bka_vector(double x, double y, const SonarView& sonar);
   Vec36 local_novelty(double x, double y, const Vec36& free_m, int kept_k = -1) const;
-  double point_novelty(double x_m, double y_m, std::array<double, 2>& near) const;
+  struct NoveltyRule;
+  double point_novelty(const NoveltyRule& rule, double x_m, double y_m, std::array<double, 2>& near) const;
   // local_novelty's sample points' novelties, per direction the first `known` of its points
   // (its loop visits a direction's points in order), for the estimate, map geometry and visited
   // grid they were computed on: the estimate stands still while the body turns on the spot, and

@@ -100,26 +100,40 @@ void Navigation::bka_vector(double x, double y, const SonarView& sonar) {
   }
 }
 
+// What point_novelty reads of the parameters, copied once per local_novelty: read from the
+// members at every point, they were loaded again after each call (the compiler cannot tell the
+// calls leave them unchanged).
+struct Navigation::NoveltyRule {
+  bool visited;      // expl_visited_m > 0: the visited grid's marked points are mapped
+  bool one_scan;     // min and full allow nearest_d2's one scan (else any_within, nearest_distance)
+  double min, full;  // expl_novel_min_m, expl_novel_full_m
+  double r2;         // min * min
+  explicit NoveltyRule(const NavParams& p)
+      : visited(p.expl_visited_m > 0.0), min(p.expl_novel_min_m), full(p.expl_novel_full_m), r2(min * min) {
+    one_scan = min >= 0.0 && full > min && full * full > r2;
+  }
+};
+
 // One sample point's novelty: 0 within expl_novel_min_m of a node or, with expl_visited_m, where
 // the estimate has been; 1 beyond expl_novel_full_m. `near`: the position of the node found
 // nearest this sample point before (on the current geometry; NaN: none), tried first.
-inline double Navigation::point_novelty(double x_m, double y_m, std::array<double, 2>& near) const {
-  if (params_.expl_visited_m > 0.0 && map_.visited().marked(x_m, y_m)) return 0.0;  // been there
-  const double min = params_.expl_novel_min_m, full = params_.expl_novel_full_m, r2 = min * min;
+inline double Navigation::point_novelty(const NoveltyRule& rule, double x_m, double y_m,
+                                        std::array<double, 2>& near) const {
+  if (rule.visited && map_.visited().marked(x_m, y_m)) return 0.0;  // been there
   double dn = 0.0;
-  if (min >= 0.0 && full > min && full * full > r2) {
+  if (rule.one_scan) {
     // Mapped (any_within(x, y, min)) when `near` or the nearest node within `full` (a scan that
     // reaches every node within `min`) is within `min`; else that node's distance.
     const double dx = near[0] - x_m, dy = near[1] - y_m;
-    if (dx * dx + dy * dy <= r2) return 0.0;
-    const double d2 = map_.nearest_d2(x_m, y_m, full, near);
-    if (d2 <= r2) return 0.0;
+    if (dx * dx + dy * dy <= rule.r2) return 0.0;
+    const double d2 = map_.nearest_d2(x_m, y_m, rule.full, near);
+    if (d2 <= rule.r2) return 0.0;
     dn = std::sqrt(d2);
   } else {
-    if (map_.any_within(x_m, y_m, min)) return 0.0;  // mapped
-    dn = map_.nearest_distance(x_m, y_m, full);
+    if (map_.any_within(x_m, y_m, rule.min)) return 0.0;  // mapped
+    dn = map_.nearest_distance(x_m, y_m, rule.full);
   }
-  return std::clamp((dn - min) / (full - min), 0.0, 1.0);
+  return std::clamp((dn - rule.min) / (rule.full - rule.min), 0.0, 1.0);
 }
 
 Navigation::NoveltyPoints& Navigation::novelty_points_at(double x_m, double y_m) const {
@@ -148,6 +162,7 @@ Navigation::NoveltyPoints& Navigation::novelty_points_at(double x_m, double y_m)
 Vec36 Navigation::local_novelty(double x, double y, const Vec36& free_m, int kept_k) const {
   Vec36 raw{};
   NoveltyPoints& points = novelty_points_at(x, y);
+  const NoveltyRule rule(params_);
   for (std::size_t k = 0; k < kCameraSectors; ++k) {
     const bool kept = static_cast<int>(k) == kept_k;
     const double margin = kept ? params_.expl_keep_reach_margin_m : 0.0;
@@ -162,7 +177,7 @@ Vec36 Navigation::local_novelty(double x, double y, const Vec36& free_m, int kep
     std::array<double, 2>* near = points.near.data() + k * points.per_dir;
     std::size_t i = 0;
     for (double r = params_.expl_step_m; r <= reach && best < 1.0; r += params_.expl_step_m, ++i) {
-      if (i == known) value[i] = point_novelty(x + r * c, y + r * s, near[i]), ++known;  // not kept yet
+      if (i == known) value[i] = point_novelty(rule, x + r * c, y + r * s, near[i]), ++known;  // not kept yet
       best = std::max(best, value[i]);  // best >= 0: a point of novelty 0 leaves it as it was
     }
     raw[k] = best;
