@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.hpp"
+#include "nav/internal.hpp"
 #include "nav/navigation.hpp"
 #include "nav_synth.hpp"
 #include "test_util.hpp"
@@ -216,6 +217,38 @@ TEST(NavMatch, SamePlaceMatchesWhateverTheHeading) {
 // agree with a scan of every node, at query points inside, on the edges of and outside the
 // nodes' bounding box (past its last column and row too), after every node added and after a
 // rebuild. nearest_d2 gives nearest_distance's square and the nearest node's position.
+// pull_string's mapped-space test answers a point of the line from (x, y) to a path node T, at r
+// along it, without any_within when len - r <= corridor - kCorridorMarginM: T itself is then
+// within the corridor of the rounded point, whose distance from T is len - r within 1e-10 m.
+// Lines ending at that bound (within 1e-9 m of it), at coordinates up to the 1e4 m the shortcut
+// allows, corridors of 0.05-2 m.
+TEST(NavMap, LinePointsNearTheirTargetAreInItsCorridor) {
+  using detail::kCorridorMarginM, detail::kMappedStepM;
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int tested = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double scale = trial % 2 ? 10.0 : 9.9e3;
+    const double x = (2 * unit(rng) - 1) * scale, y = (2 * unit(rng) - 1) * scale;
+    const double c = 0.05 + 1.95 * unit(rng), a = 2 * kPi * unit(rng);
+    const int steps = 1 + static_cast<int>(40 * unit(rng));  // the point tested is r = steps * kMappedStepM
+    double r = 0.0;
+    for (int k = 0; k < steps; ++k) r += kMappedStepM;  // as the test's loop accumulates it
+    const double want = r + c - kCorridorMarginM - 1e-9 * unit(rng);
+    TopoMap m;
+    Node t;
+    t.x_m = x + want * std::cos(a), t.y_m = y + want * std::sin(a);
+    m.add_node(t);
+    const double lx = t.x_m - x, ly = t.y_m - y, len = std::hypot(lx, ly);
+    if (!(r < len && len - r <= c - kCorridorMarginM)) continue;  // the rounding moved it past the bound
+    ++tested;
+    const double px = x + lx * r / len, py = y + ly * r / len;
+    ASSERT_LE(std::hypot(t.x_m - px, t.y_m - py), len - r + 1e-10) << "trial " << trial;  // the rounding
+    ASSERT_TRUE(m.any_within(px, py, c)) << "trial " << trial;
+  }
+  EXPECT_GT(tested, 3000);
+}
+
 TEST(NavMap, GridQueriesAgreeWithAScanOfEveryNode) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(-1.0, 6.0), query(-3.0, 8.0), radius(0.05, 2.0);

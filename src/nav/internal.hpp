@@ -1,6 +1,6 @@
 // Constants and one helper shared by the navigation's source files (navigation.cpp: update,
 // localisation, map growth, D, memory, frontiers; planner.cpp: planning; vectors.cpp: Expl,
-// BKA, random walk, plan fusion). Internal: not included outside src/nav.
+// BKA, random walk, plan fusion). Internal: not included outside src/nav and its tests.
 #pragma once
 #include <limits>
 
@@ -21,6 +21,10 @@ inline constexpr double kUnderfootM = 0.05;
 inline constexpr double kCentreReachedM = 0.1;
 // Step of the "in mapped space" test along a string-pulling line.
 inline constexpr double kMappedStepM = 0.25;
+// A point of that line whose distance from the line's target node, len - r, is at most
+// plan_corridor_m less this is within the corridor of that node (pull_string; the rounding of the
+// point and of its squared distance stays far below it, NavMap.LinePointsNearTheirTargetAreInItsCorridor).
+inline constexpr double kCorridorMarginM = 1e-6;
 // Directions a new node's stored sonars are tested along for a frontier (every 30 deg).
 inline constexpr int kFrontierDirections = 12;
 

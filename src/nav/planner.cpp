@@ -285,9 +285,19 @@ double Navigation::pull_string(const std::vector<int>& path, double x_m, double 
   if (aim && *aim >= 0)
     for (std::size_t k = first; k <= last && k < path.size(); ++k)
       if (path[k] == *aim) kept = k;
+  // Every point r along the line to a path node within plan_corridor_m of some node. A point
+  // with len - r <= corridor - kCorridorMarginM is within the corridor of the target node
+  // itself, which any_within scans (the all-nodes grid holds every node's position), and so is
+  // every later point: the loop ends there with the answer any_within would give. With |x|, |y|,
+  // len below 1e4 m the rounding of the point and of its squared distance is under 1e-10 m.
+  const double covered = params_.plan_corridor_m - kCorridorMarginM;
+  const bool bounded = std::abs(x_m) < 1e4 && std::abs(y_m) < 1e4;
   auto in_mapped_space = [&](double lx, double ly, double len) {
-    for (double r = kMappedStepM; r < len; r += kMappedStepM)
+    const bool by_target = bounded && len < 1e4;
+    for (double r = kMappedStepM; r < len; r += kMappedStepM) {
+      if (by_target && len - r <= covered) return true;
       if (!map_.any_within(x_m + lx * r / len, y_m + ly * r / len, params_.plan_corridor_m)) return false;
+    }
     return true;
   };
   // With `aim`, nodes within plan_aim_reached_m are reached: aiming at the node the animat
