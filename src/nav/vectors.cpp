@@ -251,12 +251,12 @@ void Navigation::expl_vector(const Perception& in, double dt_s, double x, double
   }
   if (raw_max >= params_.expl_local_min) {
     const int w = params_.expl_spread_channels;
-    for (int k = 0; k < kCameraSectors; ++k)
-      for (int j = -w; j <= w; ++j) {
-        const int src = ((k + j) % kCameraSectors + kCameraSectors) % kCameraSectors;
-        const double v = raw[static_cast<std::size_t>(src)] * (1.0 - std::abs(j) / static_cast<double>(w + 1));
-        out_.expl[static_cast<std::size_t>(k)] = std::max(out_.expl[static_cast<std::size_t>(k)], v);
-      }
+    for (int k = 0; k < kCameraSectors; ++k) {
+      double& e = out_.expl[static_cast<std::size_t>(k)];
+      int src = ((k - w) % kCameraSectors + kCameraSectors) % kCameraSectors;  // (k + j) mod 36, from j = -w
+      for (int j = -w; j <= w; ++j, src = src + 1 == kCameraSectors ? 0 : src + 1)
+        e = std::max(e, raw[static_cast<std::size_t>(src)] * (1.0 - std::abs(j) / static_cast<double>(w + 1)));
+    }
     return;
   }
   // No local novelty: the anchor is no frontier any more; head for the nearest frontier node.
