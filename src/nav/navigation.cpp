@@ -443,9 +443,11 @@ bool Navigation::update_memory(const Perception& in, double dt_s) {
   // Active nodes are among the propagated hypotheses (or the new node).
   if (out_.created) {
     learn(anchor_);
-  } else {
-    for (int j = 0; j < map_.size(); ++j)
-      if (post_[static_cast<std::size_t>(j)] >= params_.hebb_active_min * pmax) learn(j);
+  } else {  // the threshold and the posterior in locals: learn's stores made the loop reload them
+    const double active = params_.hebb_active_min * pmax;
+    const double* post = post_.data();
+    for (int j = 0, n = map_.size(); j < n; ++j)
+      if (post[j] >= active) learn(j);
   }
   return changed;
 }
