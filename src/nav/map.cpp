@@ -89,6 +89,7 @@ Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCamera
                      const std::array<double, kSonars>& sonar_m, double heading_rad) const {
   const Node& n = nodes_[static_cast<std::size_t>(i)];
   double cam = 0.0;
+#pragma GCC unroll 36  // no loop counter between the 36 additions (their order is kept)
   for (std::size_t k = 0; k < kCameraSectors; ++k) cam += std::abs(gray[k] - n.gray[k]);
   cam /= 255.0 * kCameraSectors;
   // Every current sonar k sits at the same fractional offset f0 + k in the node's sonar ring
