@@ -11,6 +11,7 @@
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/json_error.hpp"
+#include "nav/internal.hpp"
 
 namespace animat::nav {
 
@@ -69,6 +70,12 @@ SonarPair sonar_pair(const SonarView& v, double dir_rad) {
 double SonarView::at(double dir_rad) const {
   const SonarPair s = sonar_pair(*this, dir_rad);
   return (1.0 - s.w) * s.r0 + s.w * s.r1;
+}
+
+std::array<double, kCameraSectors> SonarView::at_sectors() const {
+  std::array<double, kCameraSectors> out;
+  for (std::size_t k = 0; k < kCameraSectors; ++k) out[k] = at(static_cast<double>(k) * detail::kSectorRad);
+  return out;
 }
 
 double SonarView::min_at(double dir_rad) const {

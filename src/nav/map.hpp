@@ -66,6 +66,9 @@ struct SonarView {
   double heading_rad = 0.0;
   // Linear interpolation of the two ranges.
   double at(double dir_rad) const;
+  // at(k * 10 deg) for every camera sector k, the direction computed as in a loop of at() calls
+  // (one call, in which the interpolation is inlined).
+  std::array<double, kCameraSectors> at_sectors() const;
   // The lesser of the two (a conservative free range: linear interpolation between sonars
   // 45 deg apart sees past a wall end).
   double min_at(double dir_rad) const;

@@ -215,8 +215,7 @@ int Navigation::focus_channel(const Vec36& raw, double raw_max) const {
 void Navigation::expl_vector(const Perception& in, double dt_s, double x, double y, const SonarView& sonar) {
   const int prev_k = static_cast<int>(std::lround(expl_dir_rad_ / kSectorRad)) % kCameraSectors;
   const bool may_keep = params_.expl_focus && params_.expl_focus_keep && expl_dir_valid_;
-  Vec36 free_m;  // the sonars' free range along each direction, read once for both uses
-  for (std::size_t k = 0; k < kCameraSectors; ++k) free_m[k] = sonar.at(static_cast<double>(k) * kSectorRad);
+  const Vec36 free_m = sonar.at_sectors();  // the sonars' free range along each direction, read once for both uses
   if (params_.expl_keep_free_memory_s > 0.0) remember_free(free_m, x, y);
   const Vec36 raw = local_novelty(x, y, free_m, may_keep ? prev_k : -1);
   const double raw_max = *std::max_element(raw.begin(), raw.end());
