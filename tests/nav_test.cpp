@@ -915,6 +915,37 @@ TEST(VisitedGrid, MarksTheCellsHypotPutsWithinTheRadius) {
   }
 }
 
+// mark() returns at once when called again with the same position and radius. Over calls that
+// repeat (in a row, after a clear, after a mark_cell) the grid is the one the definition gives:
+// every cell within a call's radius since the last clear, and the cells set one by one.
+TEST(VisitedGrid, ARepeatedMarkMarksWhatTheDefinitionDoes) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto centre = [](int i) { return (i + 0.5) * VisitedGrid::kCellM; };
+  VisitedGrid g;
+  std::vector<std::array<double, 3>> calls;  // since the last clear
+  std::vector<std::array<int, 2>> set_cells;
+  double x = 0.0, y = 0.0, r = 0.5;
+  for (int step = 0; step < 600; ++step) {
+    const double u = unit(rng);
+    if (u < 0.03) {
+      g.clear(), calls.clear(), set_cells.clear();
+    } else if (u < 0.06) {
+      const std::array<int, 2> c{static_cast<int>(unit(rng) * 20) - 10, static_cast<int>(unit(rng) * 20) - 10};
+      g.mark_cell(c[0], c[1]), set_cells.push_back(c);
+    } else if (u < 0.5) {  // a new place (else the last one again)
+      x += unit(rng) * 0.2 - 0.1, y += unit(rng) * 0.2 - 0.1, r = 0.2 + 0.5 * unit(rng);
+    }
+    if (u >= 0.03) g.mark(x, y, r), calls.push_back({x, y, r});
+    for (int j = -12; j < 12; ++j)
+      for (int i = -12; i < 12; ++i) {
+        bool want = std::find(set_cells.begin(), set_cells.end(), std::array{i, j}) != set_cells.end();
+        for (const auto& c : calls) want = want || std::hypot(centre(i) - c[0], centre(j) - c[1]) <= c[2];
+        ASSERT_EQ(g.marked_cell(i, j), want) << "step " << step << " cell " << i << ", " << j;
+      }
+  }
+}
+
 // A place the animat has been is not novel (expl_visited_m). One node; a point 1 m east is novel
 // (the east sonar reaches 1.05 m). The estimate goes there and back by odometry, no node is
 // created on the way (the perception matches the node within 1 m), and the point stays novel

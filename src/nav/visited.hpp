@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <vector>
 
 namespace animat::nav {
@@ -25,7 +27,13 @@ class VisitedGrid {
   // update, so nearly every cell in reach was marked by the updates before. The hypot is called
   // only where the squared distance is within 1e-9 of the squared radius: the squares are
   // rounded by a few 1e-16 and hypot by less than an ulp, so beyond that band both sides agree.
+  // A call with the last call's position and radius (bits) marks nothing: that call marked
+  // every cell within reach, and the others fail the same test again. It returns at once
+  // (the estimate stands still while the body turns on the spot); clear() forgets the call.
   void mark(double x_m, double y_m, double radius_m) {
+    const std::array<double, 3> call{x_m, y_m, radius_m};
+    if (std::memcmp(call.data(), last_mark_.data(), sizeof call) == 0) return;
+    last_mark_ = call;
     if (cells_.empty()) cells_.assign(static_cast<std::size_t>(kCells) * kCells, 0);
     const int reach = static_cast<int>(std::ceil(radius_m / kCellM));
     const int cx = cell(x_m), cy = cell(y_m);
@@ -46,7 +54,7 @@ class VisitedGrid {
     const int i = cell(x_m), j = cell(y_m);
     return i >= 0 && j >= 0 && i < kCells && j < kCells && cells_[index(i, j)] != 0;
   }
-  void clear() { cells_.clear(), ++version_; }
+  void clear() { cells_.clear(), ++version_, last_mark_ = kNoMark; }
 
   // Cells as signed indices (cell i spans [i, i + 1) * kCellM), marked ones in index order.
   std::vector<std::array<int, 2>> marked_cells() const {
@@ -76,6 +84,8 @@ class VisitedGrid {
   static std::size_t index(int i, int j) { return static_cast<std::size_t>(j) * kCells + static_cast<std::size_t>(i); }
   std::vector<unsigned char> cells_;
   uint64_t version_ = 0;
+  static constexpr std::array<double, 3> kNoMark{std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
+  std::array<double, 3> last_mark_ = kNoMark;  // the last mark's position and radius (NaN: none since clear)
 };
 
 }  // namespace animat::nav
