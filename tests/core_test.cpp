@@ -5,12 +5,14 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "core/angles.hpp"
 #include "core/csv.hpp"
 #include "core/event_kind.hpp"
+#include "core/exp.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "test_util.hpp"
@@ -127,4 +129,19 @@ TEST(AtomicFile, OnlyCompleteFilesAppear) {
   }
   EXPECT_EQ(test::read_file(path), "whole");
   EXPECT_THROW(AtomicFile((dir / "no/such/dir/x").string()), InputError);
+}
+
+// exp_kernel (core/exp.hpp) is std::exp without glibc's errno wrapper: every bit the same, over
+// random arguments in the navigation's range and beyond, and at the edges (zeros, infinities,
+// NaN, overflow, underflow to subnormals and to 0).
+TEST(Exp, WithoutTheWrapperIsStdExpBitForBit) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> near(-50.0, 1.0), wide(-800.0, 800.0);
+  std::vector<double> xs{0.0, -0.0, 1.0, -1.0, 709.78, 709.79, -708.39, -745.13, -745.14, -1e300, 1e300,
+                         std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::denorm_min(),
+                         -std::numeric_limits<double>::denorm_min(), 1e-300, -1e-300};
+  for (int i = 0; i < 1000000; ++i) xs.push_back(i % 2 ? near(rng) : wide(rng));
+  for (double x : xs)
+    ASSERT_EQ(std::bit_cast<uint64_t>(exp_kernel(x)), std::bit_cast<uint64_t>(std::exp(x))) << x;
 }

@@ -10,6 +10,7 @@
 #include "core/angles.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/exp.hpp"
 #include "core/json_error.hpp"
 #include "nav/internal.hpp"
 
@@ -117,7 +118,7 @@ Match TopoMap::match(const NavParams& p, int i, const std::array<double, kCamera
   Match m;
   const double zc = cam / p.match_camera_sigma;
   m.q = zc * zc + son / kSonars;
-  m.likelihood = std::exp(-0.5 * m.q);
+  m.likelihood = exp_kernel(-0.5 * m.q);
   return m;
 }
 

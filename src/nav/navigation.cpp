@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "core/exp.hpp"
 #include "nav/internal.hpp"
 
 namespace animat::nav {
@@ -174,7 +175,7 @@ void Navigation::predict() {
       const Node& a = map_.nodes()[static_cast<std::size_t>(h.node)];
       const double hp = h.p;
       map_.for_each_within(a.x_m + off_x_, a.y_m + off_y_, kKernelCutSigmas * s, [&](int j, double d2) {
-        const double v = hp * std::exp(-d2 * inv2s2);
+        const double v = hp * exp_kernel(-d2 * inv2s2);
         pred[j] += v;
         sum += v;
       });

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/exp.hpp"
 #include "nav/internal.hpp"
 
 namespace animat::nav {
@@ -111,7 +112,7 @@ namespace {
 // Sector k's value of a bump toward dir_rad: height exp(-d^2 inv2s2), d the wrapped angle.
 double bump_value(std::size_t k, double dir_rad, double height, double inv2s2) {
   const double dth = wrap_neg_pi(static_cast<double>(k) * kSectorRad - dir_rad);
-  return height * std::exp(-dth * dth * inv2s2);
+  return height * exp_kernel(-dth * dth * inv2s2);
 }
 }  // namespace
 
