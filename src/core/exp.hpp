@@ -3,9 +3,9 @@
 // errno (ERANGE) when the result overflows or underflows, returning the kernel's value as it is;
 // __exp_finite, kept for binaries linked before glibc 2.31, is an alias of that same
 // __ieee754_exp (an ifunc: __ieee754_exp_fma on a CPU with FMA, as the wrapper's call resolves).
-// Nothing in the project reads errno. The wrapper was ~16 of an exp's ~84 instructions, and the
-// navigation calls exp ~100 times an update (its bumps, prediction kernels and matches). Without
-// glibc on x86_64 this is std::exp. Test Exp.WithoutTheWrapperIsStdExpBitForBit.
+// Nothing in the project reads errno. The wrapper was ~16 of an exp's ~84 instructions, and an
+// update of BM_NavUpdateSteady/10 calls exp ~150 times (the bumps, the prediction's kernels, the
+// matches). Off glibc or x86_64 this is std::exp. Test Exp.WithoutTheWrapperIsStdExpBitForBit.
 #pragma once
 #include <cmath>
 
