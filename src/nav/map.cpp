@@ -338,7 +338,7 @@ struct Reader {
   }
 };
 
-// "visited": [[i, j], ...], each cell on the grid and listed once.
+// "scene": {"name": ..., "layout": 16 hex digits or ""}, the scene the map was built in.
 MapOrigin read_origin(const Reader& r, const json& o) {
   if (!o.is_object()) r.fail("scene", "expected an object {\"name\": ..., \"layout\": ...}");
   r.only_keys(o, "scene", {"name", "layout"});
@@ -351,6 +351,7 @@ MapOrigin read_origin(const Reader& r, const json& o) {
   return {name.get<std::string>(), l};
 }
 
+// "visited": [[i, j], ...], each cell on the grid and listed once.
 void read_visited(const Reader& r, const json& v, VisitedGrid& out) {
   if (!v.is_array()) r.fail("visited", "expected an array of [i, j] cells");
   for (std::size_t k = 0; k < v.size(); ++k) {
