@@ -221,7 +221,7 @@ TEST(MapLocalisation, TMazeMappingIsNotMirroredByAGlobalRelocalisation) {
   before.lost_radius_m = 0.0, before.plan_goal_centre = false, before.hebb_forget_rate_per_s = 0.02;
   before.expl_keep_reach_margin_m = 0.0, before.frontier_sonar_min = false, before.expl_keep_free_memory_s = 0.0;
   before.link_isolated_to_anchor = false, before.expl_visited_m = 0.0, before.plan_skip_passed = false;
-  before.plan_danger_sigma_rad = 0.0;
+  before.plan_danger_sigma_rad = 0.0, before.random_walk_blocked_mapped_m = 0.6;
   world::Scene then = scene;  // ...and its senses: Prox from the closest hit among 8 rays per
   then.sensors.prox_rays_per_sector = 8;  // sector, the longest run over 7, and sonars without
   then.sensors.prox_full_sectors = 7;     // the axis error (the scenes' default since session 15)
@@ -301,7 +301,7 @@ double least_x_while_mapping(int scene_seed, const nav::NavParams& nav, double d
 // (frontier_sonar_axes) the run maps the E_P1 room (x < 2).
 TEST(ExplTraps, ACorridorSeenDownOneBeamIsAFrontier) {
   nav::NavParams before = ModelParams{}.nav;
-  before.frontier_sonar_axes = false;
+  before.frontier_sonar_axes = false, before.random_walk_blocked_mapped_m = 0.6;
   EXPECT_GT(least_x_while_mapping(224, before, 1200.0), 4.0);  // the trap, reproduced
   EXPECT_LT(least_x_while_mapping(224, ModelParams{}.nav, 1200.0), 2.0);
 }
@@ -325,6 +325,38 @@ RunEnd exp1_run(std::uint64_t seed, const nav::NavParams& nav, double until_s) {
 }
 
 }  // namespace
+
+// The random walk's redraw distance is the condition's: random_walk_blocked_m without a map
+// (condition B: the walk is all of its exploration, and a longer one halved its survival),
+// random_walk_blocked_mapped_m with one (src/sim/README.md, "The random walk's redraw distance").
+TEST(RouteTraps, EachConditionWalksWithItsOwnRedrawDistance) {
+  auto poses = [](Simulation& sim, double until_s) {
+    std::vector<double> xy;
+    while (sim.state().t_s < until_s) {
+      sim.tick();
+      xy.push_back(sim.state().pose.x_m), xy.push_back(sim.state().pose.y_m);
+    }
+    return xy;
+  };
+  auto no_map = [&](double blocked_m, double blocked_mapped_m) {  // exp1's condition B
+    SimParams p;
+    p.run.seed = 4, p.run.condition = Condition::B;
+    p.model.nav.random_walk_blocked_m = blocked_m, p.model.nav.random_walk_blocked_mapped_m = blocked_mapped_m;
+    Simulation sim(shipped("exp1.json"), p);
+    return poses(sim, 600.0);
+  };
+  auto mapping = [&](double blocked_m, double blocked_mapped_m) {  // the T-maze's mapping run
+    const world::Scene scene = shipped("exp3_tmaze_1.5.json");
+    nav::NavParams nav = ModelParams{}.nav;
+    nav.random_walk_blocked_m = blocked_m, nav.random_walk_blocked_mapped_m = blocked_mapped_m;
+    const auto owned = mapping_simulation(scene, mapping_seed(scene), nav);
+    return poses(*owned, 900.0);
+  };
+  EXPECT_EQ(no_map(0.6, 0.6), no_map(0.6, 1.2));
+  EXPECT_NE(no_map(0.6, 0.6), no_map(1.2, 0.6));
+  EXPECT_EQ(mapping(0.6, 0.6), mapping(1.2, 0.6));
+  EXPECT_NE(mapping(0.6, 0.6), mapping(0.6, 1.2));
+}
 
 // An exp1 animat (condition A, run seed 2442760612981035980, traced in session 18) walked along
 // the lower cross wall's north side from about 1,300 s until it died at 2,683 s, E at (1, 1)

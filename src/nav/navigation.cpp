@@ -140,7 +140,7 @@ void Navigation::update_no_map(const Perception& in, double dt_s) {
   out_ = NavOutput{};
   out_.odo_x_m = odo_x_, out_.odo_y_m = odo_y_;
   out_.x_m = odo_x_, out_.y_m = odo_y_;
-  random_walk(in, dt_s, out_.expl, params_.expl_random_height);
+  random_walk(in, dt_s, out_.expl, params_.expl_random_height, params_.random_walk_blocked_m);
 }
 
 // ---- Localisation -----------------------------------------------------------------------------

@@ -204,7 +204,7 @@ class Navigation {
   double goal_direction(int goal, const std::vector<double>& dist, const std::vector<int>& prev, double x_m,
                         double y_m, const SonarView& sonar, bool& ok) const;
   void compute_vectors(const Perception& in, double dt_s);
-  void random_walk(const Perception& in, double dt_s, Vec36& out, double height);
+  void random_walk(const Perception& in, double dt_s, Vec36& out, double height, double blocked_m);
   // compute_vectors' stages (vectors.cpp).
   void paths_from_anchor();
   void bka_vector(double x, double y, const SonarView& sonar);

@@ -125,6 +125,8 @@ struct NavParams {
   double random_walk_sigma_rad_per_sqrt_s = 0.5;  // heading diffusion of the random walk
   double random_walk_blocked_m = 0.6;             // re-draw the walk's heading when the sonar
                                                   // in that direction reads less than this
+  double random_walk_blocked_mapped_m = 0.6;      // ...and with a map (use_map; the one above
+                                                  // is the walk without a map, condition B)
   int frontier_refresh_per_update = 8;            // frontier flags recomputed per update (rolling)
 
   // ---- Resource memory (Hebbian, per resource type) ----------------------------------------

@@ -43,13 +43,13 @@ const SectorTrig kSectorTrig;
 
 // ---- Navigation vectors -----------------------------------------------------------------------
 
-void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out, double height) {
+void Navigation::random_walk(const Perception& in, double dt_s, Vec36& out, double height, double blocked_m) {
   std::normal_distribution<double> step(0.0, params_.random_walk_sigma_rad_per_sqrt_s * std::sqrt(dt_s));
   rw_heading_rad_ = wrap_neg_pi(rw_heading_rad_ + step(rng_));
-  if (sonar_at(in, rw_heading_rad_) < params_.random_walk_blocked_m) {
+  if (sonar_at(in, rw_heading_rad_) < blocked_m) {
     std::vector<double> free_dirs;
     for (int k = 0; k < kCameraSectors; ++k)
-      if (sonar_at(in, k * kSectorRad) >= 2.0 * params_.random_walk_blocked_m) free_dirs.push_back(k * kSectorRad);
+      if (sonar_at(in, k * kSectorRad) >= 2.0 * blocked_m) free_dirs.push_back(k * kSectorRad);
     if (!free_dirs.empty()) {
       std::uniform_int_distribution<std::size_t> pick(0, free_dirs.size() - 1);
       rw_heading_rad_ = wrap_neg_pi(free_dirs[pick(rng_)]);
@@ -275,7 +275,7 @@ void Navigation::expl_vector(const Perception& in, double dt_s, double x, double
       return;
     }
   }
-  random_walk(in, dt_s, out_.expl, params_.expl_random_height_mapped);
+  random_walk(in, dt_s, out_.expl, params_.expl_random_height_mapped, params_.random_walk_blocked_mapped_m);
 }
 
 // ---- Plan fusion (MODEL.md §3) ----------------------------------------------------------------
