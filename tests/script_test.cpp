@@ -141,6 +141,11 @@ TEST(Script, BadLinesAreOneLineErrorsNamingTheLine) {
   EXPECT_EQ(parse_error("at 1 record pause\n"), "s.txt:1: expected 'record start FILE' or 'record stop', got 'pause'");
   EXPECT_EQ(parse_error("at 5 jump 4\n"), "s.txt:1: jump goes forward only: 4 is before the action's time");
   EXPECT_EQ(parse_error("at 1 add Food F1 1 1\n"), "s.txt:1: unknown resource type 'Food' (expected E, Ep or DA)");
+  // A new label is a word as a scene's labels are (runs.csv, a script's `move`).
+  EXPECT_EQ(parse_error("at 1 add Ep ../x 1 1\n"),
+            "s.txt:1: expected a name of 1 to 64 letters, digits, '_', '.' or '-', beginning with a letter, digit or '_' as the new label, got '../x'");
+  EXPECT_EQ(parse_error("at 1 add Ep " + std::string(65, 'a') + " 1 1\n").substr(0, 26), "s.txt:1: expected a name o");
+  EXPECT_EQ(parse_error("at 1 add Ep _E.p-2 1 1\n"), "");
   EXPECT_EQ(parse_error("at 1 screenshot\n"), "s.txt:1: expected a PNG file name after 'screenshot'");
   EXPECT_EQ(parse_error(""), "");
 }

@@ -188,6 +188,8 @@ void read_add(ActionContext& c) {
   if (k == kResourceTypes) c.p.fail("unknown resource type '" + t + "' (expected E, Ep or DA)");
   c.a.type = static_cast<ResourceType>(k);
   read_label(c);
+  if (!world::is_name_word(c.a.text))
+    c.p.fail(std::string("expected ") + world::kNameWordRule + " as the new label, got " + in_quotes(c.a.text));
   read_position(c);
 }
 

@@ -221,11 +221,7 @@ std::string string(const Ctx& c, const json& j, const std::string& path) {
 // label no script can name.
 std::string word(const Ctx& c, const json& j, const std::string& path) {
   const std::string w = string(c, j, path);
-  const auto ok = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-'; };
-  const bool good = !w.empty() && w.size() <= 64 && (std::isalnum(static_cast<unsigned char>(w[0])) || w[0] == '_') &&
-                    std::all_of(w.begin(), w.end(), ok);
-  if (!good)
-    c.fail(path, "expected a name of 1 to 64 letters, digits, '_', '.' or '-', beginning with a letter, digit or '_', got " + shown(j));
+  if (!is_name_word(w)) c.fail(path, std::string("expected ") + kNameWordRule + ", got " + shown(j));
   return w;
 }
 
@@ -672,6 +668,12 @@ Scene parse_scene(const std::string& text, const std::string& name) {
   check_resources_clear(c, s);
   check_start(c, s);
   return s;
+}
+
+bool is_name_word(const std::string& w) {
+  const auto ok = [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-'; };
+  return !w.empty() && w.size() <= 64 && (std::isalnum(static_cast<unsigned char>(w[0])) || w[0] == '_') &&
+         std::all_of(w.begin(), w.end(), ok);
 }
 
 bool resource_inside_arena(const Scene& s, Vec2 centre, double size_m) {

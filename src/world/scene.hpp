@@ -218,6 +218,13 @@ struct Scene {
 // the seed, the resources and every other key do not enter it.
 std::string layout_fingerprint(const Scene& scene);
 
+// Whether `w` is a name other inputs and outputs can use as a word: 1 to 64 letters, digits,
+// '_', '.' or '-', beginning with a letter, digit or '_' (a scene's name, a resource's label, a
+// region's name; a script's `add` label). kNameWordRule says it in an error message.
+bool is_name_word(const std::string& w);
+inline constexpr const char* kNameWordRule =
+    "a name of 1 to 64 letters, digits, '_', '.' or '-', beginning with a letter, digit or '_'";
+
 // Throws InputError(where, ...) unless the animat's disc at `pose` is inside the arena and
 // clear of every wall (the check the loader applies to `start`).
 void check_pose(const Scene& scene, const Pose& pose, const std::string& where);
