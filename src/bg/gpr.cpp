@@ -347,18 +347,25 @@ struct Salience {
 };
 
 // The sums of y_STN and y_TRN over the n channels, each in channel order from 0.0 (two
-// independent chains in one loop): those of the state a run of steps starts from.
+// independent chains in one loop): those of the state a run of steps starts from. With a
+// compile-time count (kN > 0) the loop is unrolled: its additions read memory, without a counter.
+template <int kN>
 ANIMAT_INLINE void output_sums(Pass& c, int n) {
   double stn_sum = 0.0, trn_sum = 0.0;
   const double *y_stn = c.u[STN].y, *y_trn = c.u[TRN].y;
-  for (int i = 0; i < n; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
+  if constexpr (kN > 0) {
+#pragma GCC unroll 64
+    for (int i = 0; i < kN; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
+  } else {
+    for (int i = 0; i < n; ++i) stn_sum += y_stn[i], trn_sum += y_trn[i];
+  }
   c.stn_sum = stn_sum, c.trn_sum = trn_sum;
 }
 
 // What a loop's steps read that does not change from step to step: the model's constants, the
 // state's arrays, the salience's pointers, and the scale of the lateral sums as step_sums
-// stores them (1 if already scaled); and the first step's STN and TRN sums. Set once for a run
-// of steps (coupled_step).
+// stores them (1 if already scaled). Set once for a run of steps (coupled_step), before the
+// first step's STN and TRN sums (output_sums).
 ANIMAT_INLINE void init_pass(Pass& c, const LoopModel& m, LoopState& s, const Salience& sal, bool persist) {
   const GprParams& p = m.params();
   for (int nu = 0; nu < kNucleusCount; ++nu)
@@ -372,7 +379,6 @@ ANIMAT_INLINE void init_pass(Pass& c, const LoopModel& m, LoopState& s, const Sa
   c.w_gp_stn = p.w_gp_stn, c.w_d2_gp = p.w_d2_gp, c.w_d1_ep = p.w_d1_ep, c.w_gp_ep = p.w_gp_ep;
   c.w_p_vl = p.w_p_vl, c.w_ep_vl = p.w_ep_vl, c.w_trn_vl = p.w_trn_vl, c.w_vl_trn = p.w_vl_trn;
   c.w_p_trn = p.w_p_trn, c.w_vl_p = p.w_vl_p;
-  output_sums(c, m.channels());
 }
 
 // The uniform lateral sum of 2 channels, unscaled: Eigen's y.sum() - y[i].
@@ -422,6 +428,7 @@ template <class Wide, bool kPersist, bool kUnit>
 ANIMAT_INLINE void step_loop(const LoopModel& m, LoopState& s, const Salience& S, double extra_ep_input) {
   Pass c;
   init_pass(c, m, s, S, kPersist);
+  output_sums<0>(c, m.channels());
   step_sums<0>(m, s, c, extra_ep_input);
   step_passes<Wide, kPersist, kUnit, true, 0>(m, c);
 }
@@ -443,7 +450,8 @@ ANIMAT_INLINE void coupled_once(const CoupledModel& m, CoupledState& s, Pass& cd
   step_passes<Wide, kPersist, kUnit, kInputs, kDorsalN>(m.dorsal, cd);
   step_passes<Wide, kPersist, kUnit, kInputs, kVentralN>(m.ventral, cv);
 }
-// `steps` of them, each loop's Pass set once; the inputs stored at the last (euler).
+// `steps` of them, each loop's Pass set once and its sums taken once; the inputs stored at the
+// last (euler).
 template <class Wide, bool kPersist, bool kUnit, int kDorsalN, int kVentralN>
 ANIMAT_INLINE void coupled_steps(const CoupledModel& m, CoupledState& s, Pass& cd, Pass& cv, int steps) {
   const double w_trans_stn = m.ventral.params().w_trans_stn;
@@ -459,10 +467,13 @@ ANIMAT_INLINE void coupled_step(const CoupledModel& m, CoupledState& s, const Sa
   init_pass(cv, m.ventral, s.ventral, ventral, kPersist);
   // The simulation's 2 dorsal and 36 ventral channels as constants: the passes and sums without
   // the run-time counts' tests and tails. Any other pair of counts takes the run-time path.
-  if (m.dorsal.channels() == 2 && m.ventral.channels() == 36)
+  if (m.dorsal.channels() == 2 && m.ventral.channels() == 36) {
+    output_sums<2>(cd, 2), output_sums<36>(cv, 36);
     coupled_steps<Wide, kPersist, kUnit, 2, 36>(m, s, cd, cv, steps);
-  else
+  } else {
+    output_sums<0>(cd, m.dorsal.channels()), output_sums<0>(cv, m.ventral.channels());
     coupled_steps<Wide, kPersist, kUnit, 0, 0>(m, s, cd, cv, steps);
+  }
 }
 
 // One copy of the steps per target (baseline, AVX2, AVX-512), picked once from the CPU: a
