@@ -140,7 +140,8 @@ ANIMAT_INLINE void load_pairs(v4d& v, const double* p, const double* q) {
 ANIMAT_INLINE void circular_pair(int n, const double* dist2, const double* ya, const double* yb, double* oa,
                                  double* ob) {
   const int half = n / 2;
-  v4d t = {0, 0, 0, 0}, d = {0, 0, 0, 0}, w4 = {0, 0, 0, 0};
+  v4d t = {0, 0, 0, 0}, d = {0, 0, 0, 0}, w4 = {0, 0, 0, 0}, before = {0, 0, 0, 0};
+#pragma GCC unroll 18  // 36 channels: no counting, and the window's test folds
   for (int j = 0; j < n; j += 2) {
     v4d yj;
     load_pairs(yj, ya + j, yb + j);
@@ -148,30 +149,43 @@ ANIMAT_INLINE void circular_pair(int n, const double* dist2, const double* ya, c
     load(dj, dist2 + 2 * j);
     t += yj;
     d += dj * yj;
+    // A_0's terms k = 1..N/2 by blocks {a_k, a_k+1, b_k, b_k+1} of odd k, in order: the block of
+    // k = j - 1 is one shuffle of this block and the one before (not two loads and an insert).
+    if (j >= 2 && j <= half) w4 += __builtin_shufflevector(before, yj, 1, 4, 3, 6);
+    before = yj;
   }
-  int k = 1;
-  for (; k + 1 <= half; k += 2) {
-    v4d yk;
-    load_pairs(yk, ya + k, yb + k);
-    w4 += yk;
-  }
-  if (k <= half) w4[0] += ya[k], w4[2] += yb[k];
+  if (half % 2 == 1) w4[0] += ya[half], w4[2] += yb[half];  // odd N/2: its last term alone
   const v2d total = {t[0] + t[1], t[2] + t[3]};
   v2d dfirst = {d[0] + d[1], d[2] + d[3]}, w = {w4[0] + w4[1], w4[2] + w4[3]};
   v2d dsecond = static_cast<double>(half) * total - dfirst;  // D_{N/2} = (N/2) T - D_0
-  // Unrolled by 4: a quarter of the loop's counting and branching (the same operations, in order).
-  int i = 0;
-#pragma GCC unroll 4
-  for (; i + 1 < half; ++i) {
-    oa[i] = dfirst[0], ob[i] = dfirst[1];
-    oa[i + half] = dsecond[0], ob[i + half] = dsecond[1];
+  // One step of the recurrence from i to i + 1: the outputs at i and i + N/2, then D and A at
+  // i + 1, A's by its slide (y_{i+N/2+1} - y_{i+1}, the window's entering and leaving terms).
+  const auto step_to_next = [&](int at, const v2d& slide) ANIMAT_LAMBDA_INLINE {
+    oa[at] = dfirst[0], ob[at] = dfirst[1];
+    oa[at + half] = dsecond[0], ob[at + half] = dsecond[1];
     // Second half's window is the complement of the first's: A_{i+N/2} = T - A_i, so its
     // increment is the first's negated (exactly: fl(2w - T) = -fl(T - 2w)).
     const v2d step = total - 2.0 * w;
     dfirst += step;
     dsecond -= step;
-    // Slide the window from (i+1 .. i+half) to (i+2 .. i+half+1); i + half + 1 < n here.
-    w += v2d{ya[i + half + 1], yb[i + half + 1]} - v2d{ya[i + 1], yb[i + 1]};
+    w += slide;
+  };
+  // Two steps at a time: the slides of i and i + 1 of both vectors are one 4-lane difference of
+  // two blocks {a_i, a_i+1, b_i, b_i+1}, each lane the scalar difference (not four scalars
+  // loaded into lanes per step); i + half + 2 < n. Unrolled: 36 channels are 8 pairs and one.
+  int i = 0;
+#pragma GCC unroll 8
+  for (; i + 2 < half; i += 2) {
+    v4d entering, leaving;
+    load_pairs(entering, ya + i + half + 1, yb + i + half + 1);
+    load_pairs(leaving, ya + i + 1, yb + i + 1);
+    const v4d slides = entering - leaving;
+    step_to_next(i, __builtin_shufflevector(slides, slides, 0, 2));
+    step_to_next(i + 1, __builtin_shufflevector(slides, slides, 1, 3));
+  }
+  if (i + 1 < half) {  // an odd number of steps, N/2 - 1: the last alone
+    step_to_next(i, v2d{ya[i + half + 1], yb[i + half + 1]} - v2d{ya[i + 1], yb[i + 1]});
+    ++i;
   }
   oa[i] = dfirst[0], ob[i] = dfirst[1];
   oa[i + half] = dsecond[0], ob[i + half] = dsecond[1];
