@@ -218,8 +218,8 @@ void lateral_sum(const LoopModel& m, const Eigen::ArrayXd& y, Eigen::ArrayXd& ou
 // arithmetic in the same order (element-wise, and never contracted into FMA: animat_bg
 // compiles with -ffp-contract=off, since the AVX-512 copy has FMA), so the results are those of
 // a scalar loop, bit for bit, in every copy; the copy is picked once at run time from the CPU.
-// The sums are sequential scalar chains in all (the STN and TRN sums added up by the passes
-// of the step before, add_lanes). (A plain loop does not auto-vectorise: GCC
+// The sums are sequential scalar chains in all (the STN and TRN sums added up by the striatal
+// pass of the step before, add_lanes). (A plain loop does not auto-vectorise: GCC
 // cannot prove the arrays apart.) Callgrind (README "Speed") runs the AVX2 copy: valgrind 3.19
 // has no AVX-512.
 namespace {
@@ -256,7 +256,7 @@ struct Pass {
 // the last step's inputs); a run of steps stores them at its last step only, since no step reads
 // them (the striatal pass reads D1's and D2's lateral sums, which each step writes first).
 template <int nu, bool kUnit, bool kInputs, class V>
-ANIMAT_INLINE void euler(const Pass& c, int i, const V& input, V* y_out = nullptr) {
+ANIMAT_INLINE void euler(const Pass& c, int i, const V& input) {
   constexpr bool kSlopeOne = kUnit && nu != VL && nu != TRN, kEpsZero = kUnit && (nu == TRN || nu == P);
   const Nucleus& u = c.u[nu];
   if constexpr (kInputs) store(u.in + i, input);
@@ -269,7 +269,6 @@ ANIMAT_INLINE void euler(const Pass& c, int i, const V& input, V* y_out = nullpt
   if constexpr (!kSlopeOne) yi = u.slope * yi;
   clamp01(yi);
   store(u.y + i, yi);
-  if (y_out) *y_out = yi;
 }
 // w * v, or v where kUnit fixes w at 1 (the paper's unit weights: the same value).
 #define ANIMAT_W(w, v) (kUnit ? (v) : (w) * (v))
@@ -278,10 +277,13 @@ ANIMAT_INLINE void euler(const Pass& c, int i, const V& input, V* y_out = nullpt
 // v8d), each group's inputs then its updates. Run in this order, every input reads outputs
 // of the previous step only: the thalamic group reads EP/SNr (updated by the pallidal group
 // after it), the pallidal group reads D1 and D2 (updated by the striatal group after it).
-// The next step's STN or TRN sum (`next`) gains a block's new outputs, from the register, lane
-// by lane in channel order: the additions of output_sums's loop, in its order, so that the sum's
-// chain runs beside the passes instead of at the next step's start. Not at a run's last step
-// (kInputs): the next run starts from output_sums.
+// The next step's STN and TRN sums (`next`) gain a block's new outputs lane by lane in channel
+// order: the additions of output_sums's loop, in its order, so that the sums' chains run beside
+// the passes instead of at the next step's start. The striatal pass adds both, from the y_STN
+// and y_TRN the pallidal and thalamic passes stored: the two chains side by side in the one
+// pass, where each chain in its own pass had held that pass to its pace (natively 5-13 % less
+// time per step of BM_CoupledStepPersistence). Not at a run's last step (kInputs): the next
+// run starts from output_sums.
 template <class V>
 ANIMAT_INLINE void add_lanes(double& next, const V& y) {
   if constexpr (std::is_same_v<V, double>)
@@ -290,35 +292,37 @@ ANIMAT_INLINE void add_lanes(double& next, const V& y) {
     for (int j = 0; j < static_cast<int>(sizeof(V) / sizeof(double)); ++j) next += y[j];
 }
 template <class V, bool kUnit, bool kInputs>
-ANIMAT_INLINE void thalamic_block(const Pass& c, int i, double& trn_next) {  // VL, TRN, P
+ANIMAT_INLINE void thalamic_block(const Pass& c, int i) {  // VL, TRN, P
   V yep, yvl, ytrn, yp;
   load(yep, c.u[EP].y + i), load(yvl, c.u[VL].y + i), load(ytrn, c.u[TRN].y + i), load(yp, c.u[P].y + i);
   const V in_vl = ANIMAT_W(c.w_p_vl, yp) - ANIMAT_W(c.w_ep_vl, yep) - c.w_trn_vl * (c.trn_sum - ytrn);
   const V in_trn = ANIMAT_W(c.w_vl_trn, yvl) + ANIMAT_W(c.w_p_trn, yp);
   const V in_p = ANIMAT_W(c.w_vl_p, yvl);
   euler<VL, kUnit, kInputs>(c, i, in_vl);
-  V y_trn;
-  euler<TRN, kUnit, kInputs>(c, i, in_trn, &y_trn);
-  if constexpr (!kInputs) add_lanes(trn_next, y_trn);
+  euler<TRN, kUnit, kInputs>(c, i, in_trn);
   euler<P, kUnit, kInputs>(c, i, in_p);
 }
 // (-w) * y with w = 1 is -y for every finite y; only a NaN's sign bit could differ, and a NaN
 // stops the run (NonFiniteState).
 template <class V, bool kUnit, bool kInputs>
-ANIMAT_INLINE void pallidal_block(const Pass& c, int i, double& stn_next) {  // STN, GP, EP/SNr
+ANIMAT_INLINE void pallidal_block(const Pass& c, int i) {  // STN, GP, EP/SNr
   V sv, yd1, yd2, ygp;
   load(sv, c.S + i), load(yd1, c.u[D1].y + i), load(yd2, c.u[D2].y + i), load(ygp, c.u[GP].y + i);
   const V in_stn = sv - ANIMAT_W(c.w_gp_stn, ygp);
   const V in_gp = (kUnit ? -yd2 : -c.w_d2_gp * yd2) + c.gp_common;
   const V in_ep = (kUnit ? -yd1 : -c.w_d1_ep * yd1) - c.w_gp_ep * ygp + c.ep_common;
-  V y_stn;
-  euler<STN, kUnit, kInputs>(c, i, in_stn, &y_stn);
-  if constexpr (!kInputs) add_lanes(stn_next, y_stn);
+  euler<STN, kUnit, kInputs>(c, i, in_stn);
   euler<GP, kUnit, kInputs>(c, i, in_gp);
   euler<EP, kUnit, kInputs>(c, i, in_ep);
 }
 template <class V, bool kUnit, bool kInputs>
-ANIMAT_INLINE void striatal_block(const Pass& c, int i) {  // D1, D2
+ANIMAT_INLINE void striatal_block(const Pass& c, int i, double& stn_next, double& trn_next) {  // D1, D2
+  if constexpr (!kInputs) {  // this step's y_STN and y_TRN, into the next step's sums
+    V y_stn, y_trn;
+    load(y_stn, c.u[STN].y + i), load(y_trn, c.u[TRN].y + i);
+    add_lanes(stn_next, y_stn);
+    add_lanes(trn_next, y_trn);
+  }
   V sv, l1, l2;
   load(sv, c.S + i), load(l1, c.u[D1].in + i), load(l2, c.u[D2].in + i);  // the lateral sums
   const V in_d1 = c.g1 * sv - c.lat * l1;
@@ -403,8 +407,8 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
 }
 
 // A step of a loop on its Pass (init_pass) in two halves: step_sums, the terms of the STN sum
-// and the lateral sums, and step_passes, the passes, which also add up the next step's STN and
-// TRN sums (add_lanes). The lateral sums are sequential add chains; the coupled step starts the
+// and the lateral sums, and step_passes, the passes, whose striatal pass also adds up the next
+// step's STN and TRN sums (add_lanes). The lateral sums are sequential add chains; the coupled step starts the
 // ventral loop's before the dorsal loop's step, so that the CPU overlaps them with that work.
 template <int kN>
 ANIMAT_INLINE void step_sums(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
@@ -428,13 +432,11 @@ ANIMAT_INLINE void step_passes(const LoopModel& m, Pass& c) {
   double stn_next = 0.0, trn_next = 0.0;  // the next step's sums (add_lanes)
   if constexpr (kPersist)
     for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { salience_block<ANIMAT_BLOCK_TYPE(tag)>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
+  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
   for_blocks<Wide>(n, [&](auto tag, int i) ANIMAT_LAMBDA_INLINE {
-    thalamic_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i, trn_next);
+    striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i, stn_next, trn_next);
   });
-  for_blocks<Wide>(n, [&](auto tag, int i) ANIMAT_LAMBDA_INLINE {
-    pallidal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i, stn_next);
-  });
-  for_blocks<Wide>(n, [&c](auto tag, int i) ANIMAT_LAMBDA_INLINE { striatal_block<ANIMAT_BLOCK_TYPE(tag), kUnit, kInputs>(c, i); });
   c.stn_sum = stn_next, c.trn_sum = trn_next;
 }
 
