@@ -408,8 +408,9 @@ ANIMAT_INLINE void uniform_pair(const double* y, double* out) {
 
 // A step of a loop on its Pass (init_pass) in two halves: step_sums, the terms of the STN sum
 // and the lateral sums, and step_passes, the passes, whose striatal pass also adds up the next
-// step's STN and TRN sums (add_lanes). The lateral sums are sequential add chains; the coupled step starts the
-// ventral loop's before the dorsal loop's step, so that the CPU overlaps them with that work.
+// step's STN and TRN sums (add_lanes). The lateral sums are sequential add chains; the coupled
+// step starts the ventral loop's before the dorsal loop's step, so that the CPU overlaps them
+// with that work.
 template <int kN>
 ANIMAT_INLINE void step_sums(const LoopModel& m, LoopState& s, Pass& c, double extra_ep_input) {
   auto& I = s.input;
