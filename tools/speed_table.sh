@@ -6,8 +6,8 @@
 #      the least of 5 repetitions, the median beside it: another job slows a repetition down,
 #      never speeds it up, so the least is the fairer figure of the code on a shared machine);
 #   3. `animat bg --loop coupled`, 2 + 36 channels, 300 s, --every 100000: process wall time
-#      per step, and its ratio to BM_CoupledStep measured minutes earlier (the issue's bar:
-#      within 1.5x).
+#      per step (the least of 5 runs), and its ratio to BM_CoupledStep measured minutes earlier
+#      (the issue's bar: within 1.5x).
 # Wall time on a shared machine moves with the load, so the load average is printed before
 # and after, CPU (user) time beside wall time, and the bg command as a ratio to the library
 # step. `tools/speed_table.sh [--hours H]` (H = 4 by default; seed 4 dies at 4.3 h, so memory over
@@ -42,8 +42,13 @@ cols = ["t", "d0", "d1"] + [f"v{k}" for k in range(36)]
 vals = [0, 0.3, 0.1] + [round(0.5 * math.exp(-0.5 * (k - 9) ** 2 / 4.0), 6) for k in range(36)]
 open(sys.argv[1], "w").write(",".join(cols) + "\n" + ",".join(map(str, vals)) + "\n")
 EOF
-/usr/bin/time -v "$bin" bg --loop coupled --saliences "$tmp/s.csv" --duration 300 --every 100000 \
-  --out "$tmp/bg.csv" >/dev/null 2>"$tmp/bg.time"
+# The least of 5 runs, each timed to the millisecond by bash (GNU time prints 10 ms, a fifth of
+# the ~50 ms run: its figure moved by +-20 % with the rounding alone).
+TIMEFORMAT='%3R %3U'
+for _ in 1 2 3 4 5; do
+  { time "$bin" bg --loop coupled --saliences "$tmp/s.csv" --duration 300 --every 100000 \
+      --out "$tmp/bg.csv" >/dev/null 2>&1; } 2>>"$tmp/bg.times"
+done
 load_after="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 python3 - "$tmp" "$hours" "$load_before" "$load_after" <<'EOF'
@@ -68,7 +73,7 @@ bench = {k: min(v) for k, v in reps.items()}
 median = {k: sorted(v)[len(v) // 2] for k, v in reps.items()}
 run = json.load(open(f"{tmp}/run/summary.json"))
 run_wall, run_cpu, run_rss = gnu_time(f"{tmp}/run.time")
-bg_wall, bg_cpu, _ = gnu_time(f"{tmp}/bg.time")
+bg_wall, bg_cpu = min(tuple(map(float, line.split())) for line in open(f"{tmp}/bg.times") if line.strip())
 bg_steps = 300 / 0.001
 sim_s = run["survival_s"]
 
@@ -82,7 +87,7 @@ cs = bench["BM_CoupledStep"]
 print(f"| coupled BG step, 2 + 36 channels (BM_CoupledStep, CPU) | {cs:.0f} ns ({1e9 / cs / 1e6:.2f} M steps/s; "
       f"median {median['BM_CoupledStep']:.0f} ns) | 120 ns | 80 ns |")
 per_step = bg_wall / bg_steps * 1e9
-print(f"| `animat bg --loop coupled`, 300 s, 2 + 36 channels, --every 100000, per step of process wall time "
+print(f"| `animat bg --loop coupled`, 300 s, 2 + 36 channels, --every 100000, per step of process wall time (least of 5) "
       f"| {per_step:.0f} ns ({per_step / cs:.2f}x the benchmark; CPU {bg_cpu / bg_steps * 1e9:.0f} ns) "
       f"| within 1.5x | 1x |")
 nav, sense = "BM_NavUpdateSteady/10", "BM_StepAndSense/0"
