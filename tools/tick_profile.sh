@@ -5,7 +5,7 @@
 # build/animat_profile, the run without the recorder's files (`animat run` runs under valgrind
 # too, since the render stack is a module it does not load, but writes its trace: README,
 # "Speed"); valgrind has no AVX-512, so the BG step runs its AVX2 copy here.
-# `tools/tick_profile.sh [--seconds S] [--keep FILE]`; 600 s take about 3 minutes under valgrind.
+# `tools/tick_profile.sh [--seconds S] [--keep FILE]`; 600 s take about 20 s under valgrind (session 21).
 # --keep FILE keeps the callgrind output (for callgrind_annotate's function-level view).
 set -euo pipefail
 cd "$(dirname "$0")/.."
