@@ -756,6 +756,33 @@ TEST(NavPlanning, TheDangerBumpIsWideEnoughToInhibitTheRoutePastIt) {
   }
 }
 
+// The danger's bump points at the dangerous area, not at its nearest node. A DA place of two
+// nodes, (1, 0) and (1, 1.5), linked in a row from the animat's node at the origin: the route
+// aims at the nearest, east; with plan_danger_at_centre the bump points at their centre (1,
+// 0.75), 36.9 deg, at the same height (exp(-path / decay): the danger's distance along the map).
+TEST(NavPlanning, TheDangerBumpPointsAtTheDangerousArea) {
+  nlohmann::json d1 = map_node(1.0, 0.0, 5.0, 0.0), d2 = map_node(1.0, 1.5, 5.0, 0.0);
+  d1["assoc"] = d2["assoc"] = {0.0, 0.0, 1.0};
+  const std::string path =
+      saved_map("nav_danger_centre", {map_node(0.0, 0.0, 5.0, 0.0), d1, d2},
+                {{{"a", 0}, {"b", 1}, {"dx_m", 1.0}, {"dy_m", 0.0}}, {{"a", 1}, {"b", 2}, {"dx_m", 0.0}, {"dy_m", 1.5}}});
+  double height[2] = {0.0, 0.0};
+  for (const bool centre : {false, true}) {
+    NavParams p;
+    p.plan_danger_at_centre = centre;
+    Navigation nav(p, 1);
+    nav.load_map(path);
+    const Vec36 pda = nav.planner_from(0, 0.0, 0.0)[static_cast<std::size_t>(ResourceType::DA)];
+    const double dir = centre ? std::atan2(0.75, 1.0) : 0.0, s = p.plan_bump_sigma_rad;
+    const auto shape = [&](int k) { return std::exp(-0.5 * std::pow((k * kPi / 18 - dir) / s, 2)); };
+    EXPECT_NEAR(pda[3] / pda[4], shape(3) / shape(4), 1e-9) << "centre " << centre;  // a bump at dir
+    EXPECT_NEAR(pda[1] / pda[0], shape(1) / shape(0), 1e-9) << "centre " << centre;
+    height[centre] = pda[0] / shape(0);
+  }
+  EXPECT_GT(height[0], 0.0);
+  EXPECT_NEAR(height[1], height[0], 1e-9 * height[0]);  // the same height: the path to the danger
+}
+
 // A path whose start the animat has walked past. Five nodes in a row 0.5 m apart, the goal at
 // the east end; the animat stands at x = 0.3, between nodes 0 and 1, and its east sonar reads
 // 0.1 m, so the start (a node near it that the sonars see) is node 0, behind it. Every node

@@ -171,6 +171,12 @@ struct NavParams {
   double plan_danger_sigma_rad = 0.0;  // > 0: the width of P(DA)'s bumps instead: the route toward
                                       // the danger and a route past it aim at nodes 10-30 deg apart,
                                       // and a bump as narrow as the goal's missed what it inhibits
+  // true: P(DA)'s bump points at the danger place's centre (its nodes' association-weighted
+  // centre: the dangerous area), its height still exp(-path / plan_decay_m). The route toward
+  // the danger's nearest node (string pulling's aim) can leave the start 50 deg off the route
+  // that passes the danger: exp 3.1's learned nodes reached 1.6 m short of the area, the bump
+  // pointed into the start room's corner and E_P1's route past the danger was not inhibited.
+  bool plan_danger_at_centre = false;
   double route_block_after_s = 0.0;   // > 0: a route whose aim lies behind an obstacle the
                                       // sonars see within route_block_range_m loses its first
                                       // link from planning once that has lasted this long (net:

@@ -407,7 +407,9 @@ std::array<Vec36, kResourceTypes> Navigation::planner_from(int node, double x_m,
     if (std::isnan(dir) && params_.plan_goal_centre && std::hypot(field.cx_m - x_m, field.cy_m - y_m) > kCentreReachedM)
       dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
     if (std::isnan(dir)) continue;
-    const bool danger = r == static_cast<std::size_t>(ResourceType::DA) && params_.plan_danger_sigma_rad > 0.0;
+    const bool is_da = r == static_cast<std::size_t>(ResourceType::DA);
+    if (is_da && params_.plan_danger_at_centre) dir = std::atan2(field.cy_m - y_m, field.cx_m - x_m);
+    const bool danger = is_da && params_.plan_danger_sigma_rad > 0.0;
     add_bump(p[r], dir, std::exp(-here / params_.plan_decay_m) * arrival_factor(field, x_m, y_m, r, ctx.seen_mprox),
              danger ? params_.plan_danger_sigma_rad : params_.plan_bump_sigma_rad, place_bumps_[r][c]);
   }

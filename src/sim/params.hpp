@@ -61,6 +61,7 @@ inline nav::NavParams simulation_nav_params() {
   p.expl_visited_m = 0.5;         // no novelty where the animat has been (exp1 deaths along a wall)
   p.plan_skip_passed = true;      // no plan pointing back at a node the animat has passed (T-maze)
   p.plan_danger_sigma_rad = 0.6;  // the danger inhibits the route past it, not 20 deg beside it
+  p.plan_danger_at_centre = true;  // ...pointing at the dangerous area, not at its nearest node
   p.map_start_sigma_m = 0.3;      // a test starts where its map's run started, not lost
   p.route_block_after_s = 30.0;   // no push against a wall toward a node misplaced beyond it (exp1)
   p.random_walk_blocked_mapped_m = 0.9;  // a map's walk leaves a corridor's wall further off (T-maze maps)
